@@ -1,0 +1,40 @@
+# cfm — Cohesive Fragment Model solver.
+cmake_minimum_required(VERSION 3.18)
+project(cfm LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# -fno-math-errno lets sqrt/exp in the law vectorise; no -ffast-math (NaN checks stay valid).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+include(${DEAL_II_TARGET_CONFIG}) # defines the imported deal.ii target
+find_package(GTest REQUIRED)
+find_library(MUPARSER_LIBRARY muparser REQUIRED)
+
+# The core: no deal.II header in these sources (fast to compile, hot loop inside).
+add_library(cfm_core STATIC
+  source/laws/cfm_law.cc
+  source/laws/micro_parameters.cc
+  source/mesh/gmsh_reader.cc
+  source/model/model.cc
+  source/dynamics/expression.cc
+  source/dynamics/explicit_solver.cc
+  source/io/output.cc)
+target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY})
+
+# The parameter file, through deal.II's ParameterHandler (one deal.II unit).
+add_library(cfm_input STATIC source/io/scene.cc)
+target_include_directories(cfm_input SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
+
+add_executable(cfm-solver source/app/main.cc)
+target_link_libraries(cfm-solver PRIVATE cfm_input)
+
+enable_testing()
+add_subdirectory(tests)

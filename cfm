@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# cfm — Cohesive Fragment Model solver: the one entry point.
+#   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet]   run a scene
+#   ./cfm run --help-parameters                               every documented entry
+#   ./cfm test                                                the CI test suites
+#   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
+# On first use it installs the Debian packages it needs, configures (Release) and
+# builds into build/; later calls rebuild only what changed.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+build="$root/build"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+packages=(cmake make g++ libdeal.ii-dev libgtest-dev libmuparser-dev libeigen3-dev gmsh
+          numdiff openmpi-bin libopenmpi-dev)
+
+ensure_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "cfm: installing Debian packages: ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >&2
+}
+
+ensure_build() {
+  ensure_packages
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    echo "cfm: configuring (Release) in build/" >&2
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$root/build.log" 2>&1 ||
+      { cat "$root/build.log" >&2; exit 1; }
+  fi
+  if ! cmake --build "$build" -j "$(nproc)" >"$root/build.log" 2>&1; then
+    grep -E "error|Error" "$root/build.log" | head -40 >&2
+    echo "cfm: build failed; the full log is in build.log" >&2
+    exit 1
+  fi
+}
+
+command="${1:-help}"
+shift || true
+case "$command" in
+  run)
+    ranks=1
+    args=()
+    while [ $# -gt 0 ]; do
+      case "$1" in
+        -n) ranks="${2:?-n needs a number of ranks}"; shift 2 ;;
+        -n*) ranks="${1#-n}"; shift ;;
+        *) args+=("$1"); shift ;;
+      esac
+    done
+    ensure_build
+    if [ "$ranks" != 1 ]; then
+      echo "cfm: error: -n $ranks: runs on more than one rank are not available yet" \
+           "(see the open issue 'MPI'); run without -n" >&2
+      exit 2
+    fi
+    exec "$build/cfm-solver" run "${args[@]}"
+    ;;
+  mesh-stats)
+    ensure_build
+    exec "$build/cfm-solver" mesh-stats "$@"
+    ;;
+  test)
+    ensure_build
+    cd "$build"
+    exec ctest -L 'unit|verification|reference|mpi' --output-on-failure -j "$(nproc)" "$@"
+    ;;
+  build)
+    ensure_build
+    ;;
+  help|-h|--help)
+    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+    ;;
+  *)
+    echo "cfm: unknown command '$command' (run, test, mesh-stats, build, help)" >&2
+    exit 2
+    ;;
+esac

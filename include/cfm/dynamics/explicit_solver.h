@@ -1,0 +1,127 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Central-difference time integration on the flat arrays of a Model (thesis Ch. 4).
+#pragma once
+
+#include <cfm/dynamics/expression.h>
+#include <cfm/model/model.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cfm::dynamics
+{
+  enum class BoundaryKind
+  {
+    free,
+    fixed,
+    displacement, ///< u = g(x, y, t) per given component [m]
+    velocity,     ///< v = h(x, y, t) per given component [m/s]
+    traction      ///< t = f(x, y, t) per component [Pa], on the outer edges
+  };
+
+  struct BoundaryCondition
+  {
+    std::string                               boundary;
+    BoundaryKind                              kind = BoundaryKind::free;
+    std::array<std::optional<Expression>, 2> component; ///< empty: not prescribed
+  };
+
+  struct SolverSettings
+  {
+    double end_time      = 0;   ///< [s]
+    double time_step     = 0;   ///< [s]; 0 = safety_factor * stable bound
+    double safety_factor = 0.8;
+    double local_damping = 0;   ///< Cundall alpha (Eq 4-23), quasi-static runs only
+    std::array<double, 2> body_force{0, 0}; ///< [m/s^2]
+    std::array<std::optional<Expression>, 2> initial_velocity; ///< [m/s]
+    std::vector<BoundaryCondition> boundary_conditions;
+  };
+
+  /// Integrated quantities at one instant: the energy balance (spec §6) and counts.
+  struct Measurements
+  {
+    std::size_t step = 0;
+    double      time = 0;
+    double      external_work = 0;         ///< work of tractions, body force, supports [J]
+    double      initial_energy = 0;        ///< kinetic energy at t = 0 [J]
+    double      bulk_elastic = 0;          ///< [J]
+    double      interface_elastic = 0;     ///< [J]
+    double      kinetic = 0;               ///< [J]
+    double      interface_dissipated = 0;  ///< damage + friction [J]
+    double      damping_dissipated = 0;    ///< [J]
+    double      energy_error = 0;          ///< |in - stored - dissipated| / max(...)
+    std::size_t damaged = 0, broken = 0;   ///< interface points
+    std::vector<std::array<double, 2>> boundary_force;        ///< per boundary [N]
+    std::vector<std::array<double, 2>> boundary_displacement; ///< mean, per boundary [m]
+  };
+
+  class ExplicitSolver
+  {
+  public:
+    /// Throws std::invalid_argument for settings that do not fit the model
+    /// (unknown boundary, a time step above the stable bound).
+    ExplicitSolver(const model::Model &model, SolverSettings settings);
+
+    double stable_time_step() const { return dt_bound; }
+    double time_step() const { return dt; }
+    std::size_t steps_done() const { return step_count; }
+    double time() const { return step_count * dt; }
+
+    /// Advances one step; with measure = true also fills `last` for the state at
+    /// the start of the step.
+    void step(bool measure);
+    const Measurements &measurements() const { return last; }
+
+    // State for output: displacement and velocity (2 per node), per-point history.
+    const std::vector<double> &displacement() const { return u; }
+    const std::vector<double> &velocity() const { return v; }
+    const std::vector<laws::InterfaceHistory> &history() const { return hist; }
+    /// Cell strain (xx, yy, gamma_xy) and stress (xx, yy, xy) of the current u.
+    void cell_fields(std::vector<double> &strain, std::vector<double> &stress) const;
+    /// Per interface point: opening, slip (local frame), tractions of the current u.
+    void interface_fields(std::vector<double> &jump, std::vector<double> &traction) const;
+
+  private:
+    template <bool measure>
+    void advance();
+    void apply_tractions(double t);
+
+    const model::Model &m;
+    SolverSettings      settings;
+    double              dt = 0, dt_bound = 0;
+    std::size_t         step_count = 0;
+
+    std::vector<double> u, v, force, external, point_force;
+    std::vector<laws::InterfaceHistory> hist;
+
+    struct Constraint
+    {
+      unsigned          dof;
+      const Expression *value;
+      bool              is_velocity;
+      unsigned          boundary;
+      double            x, y;
+    };
+    std::vector<Constraint>    constraints;
+    std::vector<unsigned char> constrained; ///< per dof
+    struct TractionEdge
+    {
+      unsigned                                 node[2];
+      double                                   x, y, length;
+      const BoundaryCondition                 *bc;
+      unsigned                                 boundary;
+      double                                   force[2] = {0, 0}; ///< last applied [N]
+    };
+    std::vector<TractionEdge> traction_edges;
+    std::vector<unsigned>     traction_dofs;
+    bool                      has_body_force = false;
+
+    double initial_dissipated = 0;
+    double power_previous = 0, external_work = 0;
+    double damping_power_previous = 0, damping_work = 0;
+    std::vector<std::array<double, 2>> reaction;
+    Measurements last;
+  };
+} // namespace cfm::dynamics

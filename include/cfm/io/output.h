@@ -1,0 +1,58 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Writers: VTU/PVD fields (bulk and interface line mesh), CSV time series, JSON.
+#pragma once
+
+#include <cfm/dynamics/explicit_solver.h>
+#include <cfm/model/model.h>
+
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cfm::io
+{
+  /// One VTU frame of the bulk (deformed-ready: displacement as point data) and
+  /// one of the interfaces (a line per edge through its two interface points);
+  /// both collected in .pvd files that ParaView opens as time series.
+  class FieldWriter
+  {
+  public:
+    FieldWriter(std::string directory, const model::Model &model);
+    void write(const dynamics::ExplicitSolver &solver, double time);
+    ~FieldWriter();
+
+  private:
+    void close_collections();
+    std::string                               directory;
+    const model::Model                       &m;
+    std::vector<std::pair<double, std::string>> bulk_frames, interface_frames;
+  };
+
+  /// time_series.csv: time, energies, error, counts, force and displacement per
+  /// named boundary.
+  class TimeSeriesWriter
+  {
+  public:
+    TimeSeriesWriter(const std::string &file, const model::Model &model);
+    void write(const dynamics::Measurements &m);
+
+  private:
+    std::ofstream out;
+  };
+
+  /// Minimal JSON object writer, enough for summary.json and reports.
+  class JsonObject
+  {
+  public:
+    JsonObject &add(const std::string &key, double value);
+    JsonObject &add(const std::string &key, long long value);
+    JsonObject &add(const std::string &key, const std::string &value);
+    JsonObject &add_raw(const std::string &key, const std::string &json);
+    std::string str() const;
+
+  private:
+    std::vector<std::pair<std::string, std::string>> items;
+  };
+  std::string json_string(const std::string &s);
+} // namespace cfm::io

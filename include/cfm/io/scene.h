@@ -1,0 +1,47 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// A scene: everything a run needs, read from a .prm file and validated. Holds no
+// deal.II type so that the rest of the code can include it cheaply.
+#pragma once
+
+#include <cfm/dynamics/explicit_solver.h>
+#include <cfm/model/model.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cfm::io
+{
+  /// Bad input: the message names the file, the entry and what is allowed.
+  struct InputError : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  struct OutputSettings
+  {
+    std::string directory;          ///< where the run writes
+    double      series_interval = 0;///< [s] time-series sampling; 0 = end time / 200
+    double      field_interval  = 0;///< [s] VTU frames; 0 = end time / 20
+    bool        write_fields    = true;
+  };
+
+  struct Scene
+  {
+    std::string prm_file;
+    std::string title;
+    std::string mesh_file;    ///< .msh or .geo, resolved relative to the prm file
+    double      length_unit = 1;
+    model::ModelSpec          model;
+    dynamics::SolverSettings  solver;
+    OutputSettings            output;
+    std::string               used_parameters; ///< the full parameter file as used
+  };
+
+  /// Reads and validates a scene; throws InputError.
+  Scene read_scene(const std::string &prm_file, const std::string &output_override = "");
+
+  /// The whole documented parameter file, with example Region/Interface/Boundary
+  /// subsections.
+  std::string documented_parameters();
+} // namespace cfm::io

@@ -1,0 +1,225 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The rate-independent CFM cohesive law (thesis Ch. 5, spec cfm-model.md §3).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+namespace cfm::laws
+{
+  /// Parameters of one interface material, SI units (Pa/m, Pa, rad, m).
+  /// Constructed from its parameters alone; derived constants are computed once.
+  struct CfmLawParameters
+  {
+    double normal_stiffness;     ///< k_t [Pa/m]
+    double shear_stiffness;      ///< k_s [Pa/m]
+    double tensile_strength;     ///< t_c [Pa]
+    double cohesion;             ///< c_c [Pa]
+    double friction_angle;       ///< phi_c [rad]
+    double ultimate_opening;     ///< delta_ut [m]
+    bool   unbreakable = false;  ///< an interface that never damages (R1)
+    /// How a point with partial tensile damage (delta_ct < delta_max < delta_ut)
+    /// carries shear while closed (delta_n < 0). true (default): on the tension
+    /// law's secant at delta_eff = |delta_s|, so that traction and stored energy
+    /// are continuous at delta_n = 0 (doc/model-notes.md); false: the spec's
+    /// Eq 5-6 curve with cohesion c_c(1-D), which creates energy on every closure.
+    bool   secant_closure = true;
+
+    // Derived, filled by finalize().
+    double critical_opening     = 0; ///< delta_ct = e t_c / k_t       (Eq 5-4)
+    double critical_slip        = 0; ///< delta_cs = e c_c / k_s       (Eq 5-7)
+    double inv_critical_opening = 0;
+    double inv_softening_length = 0; ///< 1 / (delta_ut - delta_ct)
+    double friction_coefficient = 0; ///< tan(phi_c)
+
+    /// Computes the derived constants and throws std::invalid_argument with a
+    /// message naming the offending quantity if the set is inconsistent.
+    void finalize();
+
+    /// The largest tangent stiffness the law can show in any state [Pa/m]: every
+    /// branch has a secant and tangent bounded by k_t (tension, compression normal)
+    /// or k_s (compression shear). Used by the stable time step bound.
+    double max_stiffness() const
+    {
+      return std::max(normal_stiffness, shear_stiffness);
+    }
+  };
+
+  /// delta_ut from the fracture energy by Eq 5-11 (with the erratum delta_ca = delta_ct):
+  /// G_f = t_c delta_ct (e-2) + t_c (delta_ut - delta_ct)/2.
+  double ultimate_opening_from_fracture_energy(double fracture_energy,
+                                               double tensile_strength,
+                                               double normal_stiffness);
+
+  /// Eq 5-11: the energy dissipated per unit area by a full pure opening.
+  double fracture_energy(const CfmLawParameters &p);
+
+  /// History of one interface point: a plain struct owned by the caller.
+  struct InterfaceHistory
+  {
+    double max_opening      = 0; ///< delta_max: largest delta_eff in tension so far
+    double shear_traction   = 0; ///< T_s carried by residual friction (Eq 5-8)
+    double previous_slip    = 0; ///< delta_s of the previous evaluation
+    double shear_dissipated = 0; ///< energy/area dissipated in compression-shear [J/m^2]
+    unsigned char broken    = 0; ///< 1: failed in tension (D=1), 2: failed in shear
+  };
+
+  struct Traction
+  {
+    double normal;  ///< T_n [Pa], positive in tension
+    double shear;   ///< T_s [Pa], along the edge tangent
+  };
+
+  /// Integral of the Eq 5-6 hardening curve k x exp(-x/x_c) from 0 to x [J/m^2]
+  /// (also the tension hardening curve with k_t, delta_ct).
+  inline double shear_hardening_energy(const double k, const double x, const double x_c)
+  {
+    if (x_c <= 0.0)
+      return 0.0;
+    const double r = x / x_c;
+    return k * x_c * x_c * (1.0 - (1.0 + r) * std::exp(-r));
+  }
+
+  /// Damage of Eq 5-5 for a given history, in [0,1].
+  inline double damage(const CfmLawParameters &p, const InterfaceHistory &h)
+  {
+    if (h.broken)
+      return 1.0;
+    if (h.max_opening <= p.critical_opening)
+      return 0.0;
+    const double d = (h.max_opening - p.critical_opening) * p.inv_softening_length;
+    return d < 1.0 ? d : 1.0;
+  }
+
+  /// Eq 5-3 in delta_eff (Eq 5-2) with traction along the jump (Eq 5-9, 5-10).
+  inline Traction tension_branch(const CfmLawParameters &p,
+                                 const double            delta_n,
+                                 const double            delta_s,
+                                 InterfaceHistory       &h)
+  {
+    if (h.broken)
+      return Traction{0.0, 0.0};
+    const double delta_eff = std::sqrt(delta_n * delta_n + delta_s * delta_s);
+    if (delta_eff > h.max_opening)
+      h.max_opening = delta_eff;
+    double secant; // sigma / delta_eff
+    if (h.max_opening <= p.critical_opening)
+      secant = p.normal_stiffness * std::exp(-delta_eff * p.inv_critical_opening);
+    else
+      {
+        const double d = (h.max_opening - p.critical_opening) * p.inv_softening_length;
+        if (d >= 1.0)
+          {
+            h.broken      = 1;
+            h.max_opening = p.ultimate_opening;
+            return Traction{0.0, 0.0};
+          }
+        // On the envelope (delta_eff = delta_max) this is t_c(1-D)/delta_eff;
+        // inside it is the secant unload/reload stiffness k_red (Fig 5-1a).
+        secant = p.tensile_strength * (1.0 - d) / h.max_opening;
+      }
+    return Traction{secant * delta_n, secant * delta_s};
+  }
+
+  /// Evaluates the law for the jump (delta_n, delta_s) and advances the history.
+  /// Branches (spec §3):
+  ///  tension (delta_n >= 0): exponential hardening up to delta_ct (reversible),
+  ///    linear softening of the envelope (Eq 5-3, 5-5), secant unload/reload,
+  ///    failure at delta_ut; traction along the jump (Eq 5-9, 5-10).
+  ///  compression (delta_n < 0): normal penalty k_t delta_n; shear exponential
+  ///    hardening with cohesion c_c(1-D) up to delta_cs (Eq 5-6), then residual
+  ///    Coulomb friction by elastic-slip return mapping (Eq 5-8).
+  /// Choices where the thesis is silent: a point that has failed in either mode is
+  /// broken for good (no tension, only penalty + friction); partial tensile damage
+  /// scales the cohesion by (1-D).
+  inline Traction evaluate(const CfmLawParameters &p,
+                           const double            delta_n,
+                           const double            delta_s,
+                           InterfaceHistory       &h)
+  {
+    Traction t;
+    if (p.unbreakable)
+      {
+        // R1-type interfaces: linear elastic springs that never damage.
+        t.normal = p.normal_stiffness * delta_n;
+        t.shear  = p.shear_stiffness * delta_s;
+        h.previous_slip = delta_s;
+        return t;
+      }
+
+    if (delta_n >= 0.0)
+      {
+        h.shear_traction = 0.0; // friction memory is lost once the faces separate
+        h.previous_slip  = delta_s;
+        return tension_branch(p, delta_n, delta_s, h);
+      }
+
+    // Compression: the normal penalty is always elastic (Eq 5-9).
+    t.normal = p.normal_stiffness * delta_n;
+    const double slip_increment = delta_s - h.previous_slip;
+    const double abs_slip       = std::abs(delta_s);
+
+    if (!h.broken && p.secant_closure && h.max_opening > p.critical_opening)
+      {
+        // A damaged bond, closed: shear on its tension secant (delta_n = 0 in
+        // Eq 5-3), continuous with the open state; it may soften further to failure.
+        t.shear          = tension_branch(p, 0.0, delta_s, h).shear;
+        h.shear_traction = h.broken ? 0.0 : t.shear;
+        h.previous_slip  = delta_s;
+        if (!h.broken)
+          return t;
+      }
+    if (!h.broken)
+      {
+        const double d        = damage(p, h);
+        const double cohesion = p.cohesion * (1.0 - d);
+        const double delta_cs = p.critical_slip * (1.0 - d);
+        if (cohesion > 0.0 && abs_slip <= delta_cs)
+          {
+            // Eq 5-6: reversible exponential hardening up to c_c at delta_cs.
+            t.shear = p.shear_stiffness * delta_s * std::exp(-abs_slip / delta_cs);
+            h.shear_traction = t.shear;
+            h.previous_slip  = delta_s;
+            return t;
+          }
+        // First time past delta_cs: the bond is gone, residual friction from now on.
+        // The bond's stored energy, less what a friction spring carrying the same
+        // traction stores, is released here.
+        h.shear_dissipated +=
+          shear_hardening_energy(p.shear_stiffness, std::abs(h.previous_slip), delta_cs) -
+          0.5 * h.shear_traction * h.shear_traction / p.shear_stiffness;
+        h.broken = 2;
+      }
+
+    // Residual Coulomb friction, elastic predictor / slip corrector (Eq 5-8).
+    const double limit = -t.normal * p.friction_coefficient;
+    const double trial = h.shear_traction + p.shear_stiffness * slip_increment;
+    const double shear = std::abs(trial) > limit ? (trial > 0 ? limit : -limit) : trial;
+    if (shear != trial)
+      {
+        // Sliding at the limit over the plastic slip (|trial| - limit)/k_s; and if
+        // a drop of the normal pressure put the limit below the old traction, the
+        // spring energy released by that drop, (|T_old| - limit)^2/(2 k_s). Both
+        // >= 0; sticking dissipates nothing.
+        const double excess = std::abs(h.shear_traction) - limit;
+        h.shear_dissipated += limit * (std::abs(trial) - limit) / p.shear_stiffness +
+                              (excess > 0 ? 0.5 * excess * excess / p.shear_stiffness : 0.0);
+      }
+    h.shear_traction = shear;
+    h.previous_slip  = delta_s;
+    t.shear          = shear;
+    return t;
+  }
+
+  /// Energy per unit area stored (recoverable) in the interface point [J/m^2].
+  double stored_energy(const CfmLawParameters &p,
+                       double                  delta_n,
+                       double                  delta_s,
+                       const InterfaceHistory &h);
+
+  /// Energy per unit area dissipated in tension so far: work along the envelope up
+  /// to delta_max minus the energy the secant unloading gives back. A function of
+  /// delta_max alone (path independent), equal to G_f at delta_ut (Eq 5-11).
+  double tensile_dissipated_energy(const CfmLawParameters &p, const InterfaceHistory &h);
+
+} // namespace cfm::laws

@@ -1,0 +1,110 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The assembled model as flat arrays: what the time loop reads (architecture.md).
+#pragma once
+
+#include <cfm/laws/cfm_law.h>
+#include <cfm/mesh/mesh.h>
+
+#include <string>
+#include <vector>
+
+namespace cfm::model
+{
+  enum class RegionType
+  {
+    breakable, ///< per-cell nodes, a CFM interface on every edge
+    elastic    ///< continuous elements, no interfaces inside
+  };
+
+  struct BulkMaterial
+  {
+    double youngs_modulus; ///< [Pa]
+    double poissons_ratio; ///< [-]
+    double density;        ///< [kg/m^3]
+  };
+
+  struct RegionSpec
+  {
+    std::string  name;
+    RegionType   type;
+    BulkMaterial material;
+  };
+
+  struct InterfaceMaterialSpec
+  {
+    std::string           region_a, region_b; ///< unordered pair of region names
+    laws::CfmLawParameters law;
+  };
+
+  struct ModelSpec
+  {
+    std::vector<RegionSpec>            regions;
+    std::vector<InterfaceMaterialSpec> interface_materials;
+    std::vector<std::string>           precracked_curves; ///< interfaces on them start broken
+    bool                               plane_strain = false;
+    double                             thickness    = 1; ///< [m]
+  };
+
+  /// Thrown for a model that cannot be built; the message names what is wrong.
+  struct ModelError : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  struct Model
+  {
+    // Nodes (2 dofs each, interleaved x,y).
+    std::size_t         n_nodes = 0;
+    std::vector<double> reference_position; ///< 2 per node [m]
+    std::vector<double> mass;               ///< lumped, per node [kg]
+    std::vector<unsigned> node_vertex;      ///< mesh vertex of each node
+
+    // Cells (CST): nodes, constant shape gradients, volume, elasticity.
+    std::size_t           n_cells = 0;
+    std::vector<unsigned> cell_nodes;     ///< 3 per cell
+    std::vector<double>   cell_gradients; ///< 6 per cell: dN0..2/dx, dN0..2/dy [1/m]
+    std::vector<double>   cell_volume;    ///< area * thickness [m^3]
+    std::vector<double>   cell_elasticity;///< 3 per cell: C11, C12, C33 [Pa] (C22 = C11)
+    std::vector<int>      cell_region;    ///< index into spec.regions
+    std::vector<unsigned> cell_mesh_index;///< the mesh triangle of each cell
+
+    // Interface points (nodal integration, weight L/2 * thickness).
+    std::size_t           n_interface_points = 0;
+    std::vector<unsigned> point_nodes;  ///< 2 per point: node on face A, node on face B
+    std::vector<double>   point_normal; ///< 2 per point, unit normal from A to B
+    std::vector<double>   point_area;   ///< tributary area [m^2]
+    std::vector<unsigned> point_law;    ///< index into laws
+    std::vector<laws::CfmLawParameters> laws;
+    std::vector<std::string>            law_names;
+    std::vector<laws::InterfaceHistory> initial_history;
+
+    /// node -> interface points it belongs to (CSR); sign +1 on face B, -1 on face A.
+    std::vector<unsigned> node_point_offset;
+    std::vector<int>      node_point_signed; ///< (point+1) * sign
+
+    // Named boundaries: nodes on them and their edges (for tractions).
+    struct Boundary
+    {
+      std::string           name;
+      std::vector<unsigned> nodes;
+      std::vector<unsigned> edge_nodes;  ///< 2 per boundary edge
+    };
+    std::vector<Boundary> boundaries;
+
+    double thickness = 1;
+    bool   plane_strain = false;
+    std::vector<RegionSpec> regions;
+
+    const Boundary &boundary(const std::string &name) const;
+  };
+
+  /// Builds the model: cells sorted along a space-filling curve so that neighbours
+  /// are near in memory, then nodes numbered in cell order.
+  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec);
+
+  /// Rigorous stable step for central differences: dt = 2/sqrt(lambda_max(M^-1 K))
+  /// with lambda_max bounded by Gershgorin row sums of M^-1 K, where K holds the
+  /// bulk stiffness and, per interface point, max(k_t, k_s) on both dofs (which
+  /// dominates the tangent of every branch of the law, see CfmLawParameters).
+  double stable_time_step(const Model &model);
+} // namespace cfm::model

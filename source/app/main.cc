@@ -1,0 +1,308 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The solver executable behind the ./cfm wrapper:
+//   cfm-solver run SCENE.prm [--output DIR] [--quiet]
+//   cfm-solver --help-parameters
+//   cfm-solver mesh-stats MESH.msh|.geo [--unit mm]
+// Exit codes: 0 success, 2 bad input (nothing written), 3 the run went unstable.
+#include <cfm/dynamics/explicit_solver.h>
+#include <cfm/io/output.h>
+#include <cfm/io/scene.h>
+#include <cfm/mesh/mesh.h>
+#include <cfm/model/model.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+  using Clock = std::chrono::steady_clock;
+
+  int usage()
+  {
+    std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet]\n"
+                 "       cfm run --help-parameters\n"
+                 "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n";
+    return 2;
+  }
+
+  std::string format_duration(double s)
+  {
+    char buf[32];
+    if (!std::isfinite(s) || s < 0)
+      return "--";
+    if (s < 60)
+      std::snprintf(buf, sizeof buf, "%.0fs", s);
+    else if (s < 3600)
+      std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+    else
+      std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
+    return buf;
+  }
+
+  void print_statistics(const cfm::mesh::MeshStatistics &s, std::size_t interface_points,
+                        double length_unit, std::ostream &out)
+  {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "mesh: %zu cells, %zu vertices, %zu interface points; edge min/mean/max "
+                  "%.4g/%.4g/%.4g (mesh units); smallest angle %.1f deg\n",
+                  s.cells, s.vertices, interface_points, s.edge_min / length_unit,
+                  s.edge_mean / length_unit, s.edge_max / length_unit, s.smallest_angle_deg);
+    out << buf;
+  }
+
+  std::string resolve_mesh(const std::string &file, const std::string &cache)
+  {
+    if (std::filesystem::path(file).extension() == ".geo")
+      return cfm::mesh::mesh_geo_file(file, cache);
+    return file;
+  }
+
+  int run(const std::string &prm_file, const std::string &output_override, const bool quiet)
+  {
+    using namespace cfm;
+    io::Scene                                 scene;
+    mesh::Mesh                                mesh;
+    std::unique_ptr<model::Model>             model;
+    std::unique_ptr<dynamics::ExplicitSolver> solver;
+    double                                    end_time = 0;
+    // Everything is read and checked before anything is written.
+    try
+      {
+        scene = io::read_scene(prm_file, output_override);
+        const auto cache =
+          (std::filesystem::path(scene.output.directory).parent_path() / ".mesh-cache").string();
+        mesh   = mesh::read_gmsh(resolve_mesh(scene.mesh_file, cache), scene.length_unit);
+        model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
+        end_time = scene.solver.end_time;
+        solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
+      }
+    catch (const io::InputError &e)
+      {
+        std::cerr << "cfm: error: " << e.what() << '\n';
+        return 2;
+      }
+    catch (const std::exception &e) // mesh, model and solver errors
+      {
+        std::cerr << "cfm: error: '" << prm_file << "': " << e.what() << '\n';
+        return 2;
+      }
+
+    const std::string dir = scene.output.directory;
+    std::filesystem::create_directories(dir);
+    std::filesystem::remove_all(dir + "/fields");
+    std::ofstream(dir + "/used.prm") << scene.used_parameters;
+
+    const auto stats = mesh::statistics(mesh);
+    std::ostream &log = std::cout;
+    if (!quiet)
+      {
+        log << "cfm: " << prm_file << (scene.title.empty() ? "" : " — " + scene.title) << '\n';
+        print_statistics(stats, model->n_interface_points, scene.length_unit, log);
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "time step %.4g s (stable bound %.4g s), %.0f steps\n",
+                      solver->time_step(), solver->stable_time_step(),
+                      std::ceil(end_time / solver->time_step()));
+        log << buf;
+      }
+    const double dt       = solver->time_step();
+    const auto   n_steps  = std::size_t(std::ceil(end_time / dt - 1e-9));
+
+    io::TimeSeriesWriter                series(dir + "/time_series.csv", *model);
+    std::unique_ptr<io::FieldWriter>    fields;
+    if (scene.output.write_fields)
+      fields = std::make_unique<io::FieldWriter>(dir, *model);
+
+    const bool   terminal = isatty(STDOUT_FILENO) && !quiet;
+    const auto   start    = Clock::now();
+    auto         last_progress = start;
+    double       next_series = 0, next_field = 0, max_energy_error = 0;
+    bool         warned = false, unstable = false;
+    dynamics::Measurements last;
+    std::vector<std::array<double, 2>> peak_force(model->boundaries.size(), {0, 0});
+    for (std::size_t n = 0; n <= n_steps; ++n)
+      {
+        const double t       = n * dt;
+        const bool   measure = t >= next_series - 0.5 * dt || n == n_steps;
+        solver->step(measure);
+        if (measure)
+          {
+            last = solver->measurements();
+            series.write(last);
+            next_series += scene.output.series_interval;
+            if (!std::isfinite(last.energy_error) || !std::isfinite(last.kinetic))
+              {
+                unstable = true;
+                std::cerr << "\ncfm: error: the solution became non-finite at step " << n
+                          << " (t = " << t << " s); the time series up to here is in " << dir
+                          << '\n';
+                break;
+              }
+            if (n > 0)
+              max_energy_error = std::max(max_energy_error, last.energy_error);
+            if (last.energy_error > 0.05 && !warned && n > 10)
+              {
+                warned = true;
+                std::cerr << "\ncfm: warning: energy balance error " << last.energy_error
+                          << " at t = " << t << " s exceeds 5 %\n";
+              }
+            for (std::size_t b = 0; b < peak_force.size(); ++b)
+              for (int d = 0; d < 2; ++d)
+                if (std::abs(last.boundary_force[b][d]) > std::abs(peak_force[b][d]))
+                  peak_force[b][d] = last.boundary_force[b][d];
+          }
+        if (fields && (t >= next_field - 0.5 * dt || n == n_steps))
+          {
+            fields->write(*solver, solver->time());
+            next_field += scene.output.field_interval;
+          }
+        const auto   now     = Clock::now();
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double since   = std::chrono::duration<double>(now - last_progress).count();
+        if (!quiet && (since > (terminal ? 0.25 : 10.0) || n == n_steps))
+          {
+            last_progress = now;
+            const double frac = double(n + 1) / double(n_steps + 1);
+            char         buf[256];
+            std::snprintf(buf, sizeof buf,
+                          "step %zu/%zu  t = %.4g s  %5.1f%%  ETA %s  energy error %.2e  "
+                          "broken %zu/%zu",
+                          n, n_steps, t, 100 * frac,
+                          format_duration(elapsed / frac - elapsed).c_str(), last.energy_error,
+                          last.broken, model->n_interface_points);
+            log << (terminal ? "\r" : "") << buf << (terminal ? "\033[K" : "\n") << std::flush;
+          }
+      }
+    if (terminal)
+      log << '\n';
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+
+    io::JsonObject interfaces;
+    interfaces.add("total", (long long)model->n_interface_points)
+      .add("damaged", (long long)last.damaged)
+      .add("broken", (long long)last.broken);
+    io::JsonObject energy;
+    energy.add("external_work_J", last.external_work + last.initial_energy)
+      .add("bulk_elastic_J", last.bulk_elastic)
+      .add("interface_elastic_J", last.interface_elastic)
+      .add("kinetic_J", last.kinetic)
+      .add("interface_dissipated_J", last.interface_dissipated)
+      .add("damping_dissipated_J", last.damping_dissipated);
+    std::string boundaries = "{";
+    for (std::size_t b = 0; b < model->boundaries.size(); ++b)
+      {
+        io::JsonObject o;
+        o.add("final_force_x_N", last.boundary_force[b][0])
+          .add("final_force_y_N", last.boundary_force[b][1])
+          .add("peak_force_x_N", peak_force[b][0])
+          .add("peak_force_y_N", peak_force[b][1])
+          .add("final_displacement_x_m", last.boundary_displacement[b][0])
+          .add("final_displacement_y_m", last.boundary_displacement[b][1]);
+        boundaries += (b ? ", " : "") + io::json_string(model->boundaries[b].name) + ": " + o.str();
+      }
+    boundaries += "}";
+    io::JsonObject mesh_json;
+    mesh_json.add("cells", (long long)stats.cells)
+      .add("vertices", (long long)stats.vertices)
+      .add("edge_min_m", stats.edge_min)
+      .add("edge_mean_m", stats.edge_mean)
+      .add("edge_max_m", stats.edge_max)
+      .add("smallest_angle_deg", stats.smallest_angle_deg);
+    io::JsonObject summary;
+    summary.add("scene", prm_file)
+      .add("status", unstable ? std::string("unstable") : std::string("completed"))
+      .add("steps", (long long)solver->steps_done())
+      .add("simulated_time_s", last.time)
+      .add("time_step_s", dt)
+      .add("stable_time_step_bound_s", solver->stable_time_step())
+      .add("wall_time_s", wall)
+      .add("cell_steps_per_s", double(model->n_cells) * double(solver->steps_done()) / wall)
+      .add("energy_balance_error", last.energy_error)
+      .add("energy_balance_error_max", max_energy_error)
+      .add("ranks", 1LL)
+      .add_raw("energy", energy.str())
+      .add_raw("interfaces", interfaces.str())
+      .add_raw("mesh", mesh_json.str())
+      .add_raw("boundaries", boundaries);
+    std::ofstream(dir + "/summary.json") << summary.str() << '\n';
+    if (!quiet)
+      {
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "done: %zu steps in %s (%.3g cell-steps/s); energy error %.2e (max %.2e); "
+                      "broken %zu of %zu interface points\noutput: %s\n",
+                      solver->steps_done(), format_duration(wall).c_str(),
+                      double(model->n_cells) * double(solver->steps_done()) / wall,
+                      last.energy_error, max_energy_error, last.broken,
+                      model->n_interface_points, dir.c_str());
+        log << buf;
+      }
+    return unstable ? 3 : 0;
+  }
+
+  int mesh_stats(const std::string &file, const std::string &unit)
+  {
+    try
+      {
+        const double scale = unit == "mm" ? 1e-3 : unit == "cm" ? 1e-2 : unit == "um" ? 1e-6 : 1.0;
+        const auto   mesh  = cfm::mesh::read_gmsh(resolve_mesh(file, "output/.mesh-cache"), scale);
+        print_statistics(cfm::mesh::statistics(mesh), 0, scale, std::cout);
+        for (const auto &[name, tag] : mesh.surface_tags)
+          std::cout << "  physical surface '" << name << "' (tag " << tag << ")\n";
+        for (const auto &[name, tag] : mesh.curve_tags)
+          std::cout << "  physical curve '" << name << "' (tag " << tag << ")\n";
+        return 0;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "cfm: error: " << e.what() << '\n';
+        return 2;
+      }
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty())
+    return usage();
+  const std::string command = args[0];
+  if (command == "--help-parameters" ||
+      (command == "run" && args.size() > 1 && args[1] == "--help-parameters"))
+    {
+      std::cout << cfm::io::documented_parameters();
+      return 0;
+    }
+  if (command == "run")
+    {
+      std::string prm, output;
+      bool        quiet = false;
+      for (std::size_t i = 1; i < args.size(); ++i)
+        {
+          if (args[i] == "--output" && i + 1 < args.size())
+            output = args[++i];
+          else if (args[i] == "--quiet")
+            quiet = true;
+          else if (!args[i].empty() && args[i][0] != '-' && prm.empty())
+            prm = args[i];
+          else
+            {
+              std::cerr << "cfm run: unknown argument '" << args[i] << "'\n";
+              return usage();
+            }
+        }
+      if (prm.empty())
+        return usage();
+      return run(prm, output, quiet);
+    }
+  if (command == "mesh-stats" && args.size() >= 2)
+    return mesh_stats(args[1], args.size() >= 4 && args[2] == "--unit" ? args[3] : "m");
+  return usage();
+}

@@ -1,0 +1,370 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The hot loop: three passes over flat arrays per step, no allocation, no virtual
+// call. (1) interface points: jump -> law -> force per point; (2) cells: CST
+// stress -> nodal forces; (3) nodes: gather interface forces, add loads, update.
+#include <cfm/dynamics/explicit_solver.h>
+#include <cfm/laws/interface_kinematics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace cfm::dynamics
+{
+  ExplicitSolver::ExplicitSolver(const model::Model &model, SolverSettings s)
+    : m(model), settings(std::move(s))
+  {
+    dt_bound = model::stable_time_step(m);
+    if (settings.time_step > 0)
+      {
+        if (settings.time_step > dt_bound)
+          {
+            std::ostringstream msg;
+            msg << "the time step " << settings.time_step
+                << " s exceeds the stable bound " << dt_bound
+                << " s (Gershgorin bound of M^-1 K incl. interface stiffness); use at most "
+                << dt_bound << " s, or 0 for " << settings.safety_factor << " x the bound";
+            throw std::invalid_argument(msg.str());
+          }
+        dt = settings.time_step;
+      }
+    else
+      dt = settings.safety_factor * dt_bound;
+
+    const std::size_t n_dofs = 2 * m.n_nodes;
+    u.assign(n_dofs, 0.0);
+    v.assign(n_dofs, 0.0);
+    force.assign(n_dofs, 0.0);
+    external.assign(n_dofs, 0.0);
+    point_force.assign(2 * m.n_interface_points, 0.0);
+    hist         = m.initial_history;
+    constrained.assign(n_dofs, 0);
+    has_body_force = settings.body_force[0] != 0 || settings.body_force[1] != 0;
+    reaction.assign(m.boundaries.size(), {0, 0});
+    // Pre-cracked points start with D = 1 but have dissipated nothing in this run.
+    for (std::size_t p = 0; p < m.n_interface_points; ++p)
+      initial_dissipated += m.point_area[p] * laws::tensile_dissipated_energy(
+                                                m.laws[m.point_law[p]], hist[p]);
+
+    for (std::size_t n = 0; n < m.n_nodes; ++n)
+      for (int d = 0; d < 2; ++d)
+        if (settings.initial_velocity[d])
+          v[2 * n + d] = (*settings.initial_velocity[d])(
+            m.reference_position[2 * n], m.reference_position[2 * n + 1], 0.0);
+
+    for (const auto &bc : settings.boundary_conditions)
+      {
+        unsigned b = 0;
+        while (b < m.boundaries.size() && m.boundaries[b].name != bc.boundary)
+          ++b;
+        if (b == m.boundaries.size())
+          throw std::invalid_argument("boundary '" + bc.boundary +
+                                      "' is not a physical curve of the mesh");
+        const auto &boundary = m.boundaries[b];
+        if (bc.kind == BoundaryKind::traction)
+          {
+            for (std::size_t e = 0; e < boundary.edge_nodes.size() / 2; ++e)
+              {
+                TractionEdge te;
+                te.node[0] = boundary.edge_nodes[2 * e];
+                te.node[1] = boundary.edge_nodes[2 * e + 1];
+                const double *p0 = &m.reference_position[2 * te.node[0]];
+                const double *p1 = &m.reference_position[2 * te.node[1]];
+                te.x      = 0.5 * (p0[0] + p1[0]);
+                te.y      = 0.5 * (p0[1] + p1[1]);
+                te.length = std::hypot(p1[0] - p0[0], p1[1] - p0[1]);
+                te.bc       = &bc;
+                te.boundary = b;
+                traction_edges.push_back(te);
+                for (int k = 0; k < 2; ++k)
+                  for (int d = 0; d < 2; ++d)
+                    traction_dofs.push_back(2 * te.node[k] + d);
+              }
+            continue;
+          }
+        if (bc.kind == BoundaryKind::free)
+          continue;
+        for (const unsigned node : boundary.nodes)
+          for (int d = 0; d < 2; ++d)
+            {
+              const Expression *value = nullptr;
+              if (bc.kind != BoundaryKind::fixed)
+                {
+                  if (!bc.component[d])
+                    continue;
+                  value = &*bc.component[d];
+                }
+              const unsigned dof = 2 * node + d;
+              if (constrained[dof])
+                continue; // a corner shared by two constrained boundaries: first wins
+              constrained[dof] = 1;
+              constraints.push_back({dof, value, bc.kind == BoundaryKind::velocity, b,
+                                     m.reference_position[2 * node],
+                                     m.reference_position[2 * node + 1]});
+            }
+      }
+    std::sort(traction_dofs.begin(), traction_dofs.end());
+    traction_dofs.erase(std::unique(traction_dofs.begin(), traction_dofs.end()),
+                        traction_dofs.end());
+    last.boundary_force.assign(m.boundaries.size(), {0, 0});
+    last.boundary_displacement.assign(m.boundaries.size(), {0, 0});
+  }
+
+  void ExplicitSolver::apply_tractions(const double t)
+  {
+    for (const unsigned dof : traction_dofs)
+      external[dof] = 0;
+    for (auto &e : traction_edges)
+      for (int d = 0; d < 2; ++d)
+        if (e.bc->component[d])
+          {
+            // Piecewise-constant traction per edge: half the edge force per node.
+            const double f = (*e.bc->component[d])(e.x, e.y, t) * e.length * m.thickness * 0.5;
+            e.force[d]     = 2 * f;
+            external[2 * e.node[0] + d] += f;
+            external[2 * e.node[1] + d] += f;
+          }
+  }
+
+  void ExplicitSolver::step(const bool measure)
+  {
+    if (measure)
+      advance<true>();
+    else
+      advance<false>();
+  }
+
+  template <bool measure>
+  void ExplicitSolver::advance()
+  {
+    const double t = step_count * dt;
+    double       interface_energy = 0, bulk_energy = 0;
+
+    // (1) Interface points.
+    const unsigned *pn = m.point_nodes.data();
+    const double   *nrm = m.point_normal.data();
+    const double   *area = m.point_area.data();
+    const unsigned *law  = m.point_law.data();
+    for (std::size_t p = 0; p < m.n_interface_points; ++p)
+      {
+        const unsigned a = pn[2 * p], b = pn[2 * p + 1];
+        const auto    &lp = m.laws[law[p]];
+        double         delta_n, delta_s;
+        laws::interface_force(lp, nrm[2 * p], nrm[2 * p + 1], u[2 * b] - u[2 * a],
+                              u[2 * b + 1] - u[2 * a + 1], area[p], hist[p],
+                              point_force[2 * p], point_force[2 * p + 1], delta_n, delta_s);
+        if constexpr (measure)
+          interface_energy += area[p] * laws::stored_energy(lp, delta_n, delta_s, hist[p]);
+      }
+
+    // (2) Cells: constant-strain triangles, small strain.
+    std::fill(force.begin(), force.end(), 0.0);
+    const unsigned *cn = m.cell_nodes.data();
+    const double   *grad = m.cell_gradients.data();
+    const double   *vol  = m.cell_volume.data();
+    const double   *el   = m.cell_elasticity.data();
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        const unsigned n0 = cn[3 * c], n1 = cn[3 * c + 1], n2 = cn[3 * c + 2];
+        const double  *g  = grad + 6 * c;
+        const double   exx = g[0] * u[2 * n0] + g[1] * u[2 * n1] + g[2] * u[2 * n2];
+        const double   eyy = g[3] * u[2 * n0 + 1] + g[4] * u[2 * n1 + 1] + g[5] * u[2 * n2 + 1];
+        const double   gxy = g[3] * u[2 * n0] + g[4] * u[2 * n1] + g[5] * u[2 * n2] +
+                           g[0] * u[2 * n0 + 1] + g[1] * u[2 * n1 + 1] + g[2] * u[2 * n2 + 1];
+        const double *C   = el + 3 * c;
+        const double  V   = vol[c];
+        const double  sxx = V * (C[0] * exx + C[1] * eyy);
+        const double  syy = V * (C[1] * exx + C[0] * eyy);
+        const double  sxy = V * C[2] * gxy;
+        if constexpr (measure)
+          bulk_energy += 0.5 * (sxx * exx + syy * eyy + sxy * gxy);
+        force[2 * n0] -= g[0] * sxx + g[3] * sxy;
+        force[2 * n1] -= g[1] * sxx + g[4] * sxy;
+        force[2 * n2] -= g[2] * sxx + g[5] * sxy;
+        force[2 * n0 + 1] -= g[3] * syy + g[0] * sxy;
+        force[2 * n1 + 1] -= g[4] * syy + g[1] * sxy;
+        force[2 * n2 + 1] -= g[5] * syy + g[2] * sxy;
+      }
+
+    // (3) Nodes: gather, load, integrate. The first step is a half step so that
+    // v holds v(t + dt/2) from an initial v(0).
+    const bool   first   = step_count == 0;
+    const double dt_v    = first ? 0.5 * dt : dt;
+    const bool   tractions = !traction_edges.empty();
+    if (tractions)
+      apply_tractions(t);
+    const double alpha  = settings.local_damping;
+    double       power  = 0, damping_power = 0, kinetic = 0;
+    const unsigned *off = m.node_point_offset.data();
+    const int      *ps  = m.node_point_signed.data();
+    for (std::size_t n = 0; n < m.n_nodes; ++n)
+      {
+        double f[2] = {force[2 * n], force[2 * n + 1]};
+        for (unsigned k = off[n]; k < off[n + 1]; ++k)
+          {
+            const int      s = ps[k];
+            const unsigned p = unsigned(std::abs(s) - 1);
+            if (s > 0)
+              f[0] += point_force[2 * p], f[1] += point_force[2 * p + 1];
+            else
+              f[0] -= point_force[2 * p], f[1] -= point_force[2 * p + 1];
+          }
+        const double mass = m.mass[n];
+        for (int d = 0; d < 2; ++d)
+          {
+            const std::size_t dof = 2 * n + d;
+            double            load = 0;
+            if (tractions)
+              load += external[dof];
+            if (has_body_force)
+              load += mass * settings.body_force[d];
+            f[d] += load;
+            force[dof] = f[d]; // the unbalanced force, used for reactions
+            if (constrained[dof])
+              continue;
+            const double v_old = v[dof];
+            double       damp  = 0;
+            if (alpha > 0 && v_old != 0)
+              damp = -alpha * std::abs(f[d]) * (v_old > 0 ? 1.0 : -1.0); // Eq 4-23
+            const double v_new = v_old + dt_v * (f[d] + damp) / mass;
+            const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
+            power += load * v_mid;
+            damping_power += damp * v_mid;
+            if constexpr (measure)
+              kinetic += 0.5 * mass * v_mid * v_mid;
+            v[dof] = v_new;
+            u[dof] += dt * v_new;
+          }
+      }
+
+    // Prescribed dofs: the support supplies whatever force realises the motion.
+    for (auto &r : reaction)
+      r = {0, 0};
+    for (const auto &c : constraints)
+      {
+        const double mass  = m.mass[c.dof / 2];
+        const double v_old = v[c.dof];
+        double       v_new = 0;
+        if (c.value)
+          v_new = c.is_velocity ? (*c.value)(c.x, c.y, t + 0.5 * dt) :
+                                  ((*c.value)(c.x, c.y, t + dt) - u[c.dof]) / dt;
+        const double support = mass * (v_new - v_old) / dt_v - force[c.dof];
+        const double v_mid   = first ? v_old : 0.5 * (v_old + v_new);
+        power += support * v_mid;
+        if constexpr (measure)
+          kinetic += 0.5 * mass * v_mid * v_mid;
+        reaction[c.boundary][c.dof % 2] += support;
+        v[c.dof] = v_new;
+        u[c.dof] += dt * v_new;
+      }
+
+    // Trapezoidal work of loads, supports and damping over [t - dt, t].
+    if (!first)
+      {
+        external_work += 0.5 * dt * (power_previous + power);
+        damping_work += 0.5 * dt * (damping_power_previous + damping_power);
+      }
+    power_previous         = power;
+    damping_power_previous = damping_power;
+
+    if constexpr (measure)
+      {
+        Measurements &r        = last;
+        r.step                 = step_count;
+        r.time                 = t;
+        r.kinetic              = kinetic;
+        if (first)
+          r.initial_energy = kinetic;
+        r.bulk_elastic         = bulk_energy;
+        r.interface_elastic    = interface_energy;
+        r.external_work        = external_work;
+        r.damping_dissipated   = -damping_work;
+        double dissipated      = 0;
+        std::size_t damaged = 0, broken = 0;
+        for (std::size_t p = 0; p < m.n_interface_points; ++p)
+          {
+            const auto &lp = m.laws[m.point_law[p]];
+            const auto &h  = hist[p];
+            dissipated += m.point_area[p] * (laws::tensile_dissipated_energy(lp, h) + h.shear_dissipated);
+            if (h.broken)
+              ++broken;
+            else if (!lp.unbreakable && h.max_opening > lp.critical_opening)
+              ++damaged;
+          }
+        r.interface_dissipated = dissipated - initial_dissipated;
+        r.damaged              = damaged;
+        r.broken               = broken;
+        const double input  = r.initial_energy + r.external_work;
+        const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic;
+        const double lost   = r.interface_dissipated + r.damping_dissipated;
+        const double scale  = std::max({std::abs(input), stored + lost, 1e-300});
+        r.energy_error      = std::abs(input - stored - lost) / scale;
+        if (!(stored == stored) || !(input == input))
+          r.energy_error = std::numeric_limits<double>::quiet_NaN();
+
+        for (std::size_t b = 0; b < m.boundaries.size(); ++b)
+          {
+            const auto &nodes = m.boundaries[b].nodes;
+            double      sum[2] = {0, 0};
+            // u has advanced to t + dt; report the mean displacement at t.
+            for (const unsigned n : nodes)
+              for (int d = 0; d < 2; ++d)
+                sum[d] += u[2 * n + d] - dt * v[2 * n + d];
+            for (int d = 0; d < 2; ++d)
+              r.boundary_displacement[b][d] = nodes.empty() ? 0 : sum[d] / nodes.size();
+            r.boundary_force[b] = reaction[b];
+          }
+        for (const auto &e : traction_edges)
+          for (int d = 0; d < 2; ++d)
+            r.boundary_force[e.boundary][d] +=
+              e.force[d];
+      }
+    ++step_count;
+  }
+
+  void ExplicitSolver::cell_fields(std::vector<double> &strain, std::vector<double> &stress) const
+  {
+    strain.resize(3 * m.n_cells);
+    stress.resize(3 * m.n_cells);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        const unsigned *n = &m.cell_nodes[3 * c];
+        const double   *g = &m.cell_gradients[6 * c];
+        double          e[3] = {0, 0, 0};
+        for (int j = 0; j < 3; ++j)
+          {
+            e[0] += g[j] * u[2 * n[j]];
+            e[1] += g[3 + j] * u[2 * n[j] + 1];
+            e[2] += g[3 + j] * u[2 * n[j]] + g[j] * u[2 * n[j] + 1];
+          }
+        const double *C = &m.cell_elasticity[3 * c];
+        strain[3 * c]     = e[0];
+        strain[3 * c + 1] = e[1];
+        strain[3 * c + 2] = e[2];
+        stress[3 * c]     = C[0] * e[0] + C[1] * e[1];
+        stress[3 * c + 1] = C[1] * e[0] + C[0] * e[1];
+        stress[3 * c + 2] = C[2] * e[2];
+      }
+  }
+
+  void ExplicitSolver::interface_fields(std::vector<double> &jump,
+                                        std::vector<double> &traction) const
+  {
+    jump.resize(2 * m.n_interface_points);
+    traction.resize(2 * m.n_interface_points);
+    for (std::size_t p = 0; p < m.n_interface_points; ++p)
+      {
+        const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
+        const double   jx = u[2 * b] - u[2 * a], jy = u[2 * b + 1] - u[2 * a + 1];
+        const double   nx = m.point_normal[2 * p], ny = m.point_normal[2 * p + 1];
+        jump[2 * p]       = jx * nx + jy * ny;
+        jump[2 * p + 1]   = -jx * ny + jy * nx;
+        // Evaluated on a copy of the history: the traction the next step will see.
+        auto       h  = hist[p];
+        const auto tr = laws::evaluate(m.laws[m.point_law[p]], jump[2 * p], jump[2 * p + 1], h);
+        traction[2 * p]     = tr.normal;
+        traction[2 * p + 1] = tr.shear;
+      }
+  }
+} // namespace cfm::dynamics

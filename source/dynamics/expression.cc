@@ -1,0 +1,47 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+#include <cfm/dynamics/expression.h>
+
+#include <muParser.h>
+
+#include <stdexcept>
+
+namespace cfm::dynamics
+{
+  struct Expression::Impl
+  {
+    mu::Parser     parser;
+    mutable double x = 0, y = 0, t = 0;
+  };
+
+  Expression::Expression(const std::string &text) : impl(std::make_unique<Impl>()), source(text)
+  {
+    try
+      {
+        impl->parser.DefineVar("x", &impl->x);
+        impl->parser.DefineVar("y", &impl->y);
+        impl->parser.DefineVar("t", &impl->t);
+        impl->parser.DefineConst("pi", 3.14159265358979323846);
+        impl->parser.SetExpr(text.empty() ? "0" : text);
+        impl->parser.Eval();
+        const auto used = impl->parser.GetUsedVar();
+        uniform         = used.count("x") == 0 && used.count("y") == 0;
+      }
+    catch (const mu::Parser::exception_type &e)
+      {
+        throw std::invalid_argument("'" + text + "' is not a valid expression in x, y, t: " +
+                                    e.GetMsg());
+      }
+  }
+
+  Expression::~Expression()                                = default;
+  Expression::Expression(Expression &&) noexcept            = default;
+  Expression &Expression::operator=(Expression &&) noexcept = default;
+
+  double Expression::operator()(const double x, const double y, const double t) const
+  {
+    impl->x = x;
+    impl->y = y;
+    impl->t = t;
+    return impl->parser.Eval();
+  }
+} // namespace cfm::dynamics

@@ -1,0 +1,277 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Our own VTU writer (raw appended binary): the discontinuous nodes of breakable
+// regions map one-to-one onto VTU points, and the interface line mesh has no
+// deal.II counterpart; writing both directly is short, fast, and keeps deal.II
+// headers out of this translation unit.
+#include <cfm/io/output.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace cfm::io
+{
+  namespace
+  {
+    class VtuFile
+    {
+    public:
+      void add_point_array(const std::string &name, int components, std::vector<float> data)
+      {
+        point_arrays.push_back({name, components, std::move(data)});
+      }
+      void add_cell_array(const std::string &name, int components, std::vector<float> data)
+      {
+        cell_arrays.push_back({name, components, std::move(data)});
+      }
+
+      void write(const std::string &file, const std::vector<float> &points,
+                 const std::vector<std::int32_t> &connectivity, int nodes_per_cell,
+                 std::uint8_t cell_type) const
+      {
+        const std::size_t n_points = points.size() / 3;
+        const std::size_t n_cells  = connectivity.size() / nodes_per_cell;
+        std::vector<std::int32_t> offsets(n_cells);
+        for (std::size_t c = 0; c < n_cells; ++c)
+          offsets[c] = std::int32_t((c + 1) * nodes_per_cell);
+        std::vector<std::uint8_t> types(n_cells, cell_type);
+
+        std::ofstream out(file, std::ios::binary);
+        std::uint64_t offset = 0;
+        std::ostringstream head;
+        auto array_header = [&](const std::string &type, const std::string &name,
+                                int components, std::size_t bytes) {
+          head << "<DataArray type=\"" << type << "\" Name=\"" << name
+               << "\" NumberOfComponents=\"" << components
+               << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+          offset += sizeof(std::uint64_t) + bytes;
+        };
+        head << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
+             << "<Piece NumberOfPoints=\"" << n_points << "\" NumberOfCells=\"" << n_cells << "\">\n";
+        head << "<PointData>\n";
+        for (const auto &a : point_arrays)
+          array_header("Float32", a.name, a.components, a.data.size() * 4);
+        head << "</PointData>\n<CellData>\n";
+        for (const auto &a : cell_arrays)
+          array_header("Float32", a.name, a.components, a.data.size() * 4);
+        head << "</CellData>\n<Points>\n";
+        array_header("Float32", "Points", 3, points.size() * 4);
+        head << "</Points>\n<Cells>\n";
+        array_header("Int32", "connectivity", 1, connectivity.size() * 4);
+        array_header("Int32", "offsets", 1, offsets.size() * 4);
+        array_header("UInt8", "types", 1, types.size());
+        head << "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+        out << head.str();
+        auto raw = [&](const void *data, std::size_t bytes) {
+          const std::uint64_t n = bytes;
+          out.write(reinterpret_cast<const char *>(&n), sizeof n);
+          out.write(static_cast<const char *>(data), std::streamsize(bytes));
+        };
+        for (const auto &a : point_arrays)
+          raw(a.data.data(), a.data.size() * 4);
+        for (const auto &a : cell_arrays)
+          raw(a.data.data(), a.data.size() * 4);
+        raw(points.data(), points.size() * 4);
+        raw(connectivity.data(), connectivity.size() * 4);
+        raw(offsets.data(), offsets.size() * 4);
+        raw(types.data(), types.size());
+        out << "\n</AppendedData>\n</VTKFile>\n";
+      }
+
+    private:
+      struct Array
+      {
+        std::string        name;
+        int                components;
+        std::vector<float> data;
+      };
+      std::vector<Array> point_arrays, cell_arrays;
+    };
+
+    void write_pvd(const std::string &file, const std::vector<std::pair<double, std::string>> &frames)
+    {
+      std::ofstream out(file);
+      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+      out << std::setprecision(10);
+      for (const auto &[t, name] : frames)
+        out << "<DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << name << "\"/>\n";
+      out << "</Collection>\n</VTKFile>\n";
+    }
+  } // namespace
+
+  FieldWriter::FieldWriter(std::string dir, const model::Model &model)
+    : directory(std::move(dir)), m(model)
+  {
+    std::filesystem::create_directories(directory + "/fields");
+  }
+
+  FieldWriter::~FieldWriter() = default;
+
+  void FieldWriter::write(const dynamics::ExplicitSolver &solver, const double time)
+  {
+    const std::size_t frame = bulk_frames.size();
+    char              suffix[32];
+    std::snprintf(suffix, sizeof suffix, "%05zu.vtu", frame);
+
+    // Bulk: points = nodes.
+    {
+      std::vector<float> points(3 * m.n_nodes), disp(3 * m.n_nodes), vel(3 * m.n_nodes);
+      const auto        &u = solver.displacement();
+      const auto        &v = solver.velocity();
+      for (std::size_t n = 0; n < m.n_nodes; ++n)
+        for (int d = 0; d < 2; ++d)
+          {
+            points[3 * n + d] = float(m.reference_position[2 * n + d]);
+            disp[3 * n + d]   = float(u[2 * n + d]);
+            vel[3 * n + d]    = float(v[2 * n + d]);
+          }
+      std::vector<double> strain, stress;
+      solver.cell_fields(strain, stress);
+      std::vector<float> s(3 * m.n_cells), e(3 * m.n_cells), region(m.n_cells);
+      for (std::size_t c = 0; c < m.n_cells; ++c)
+        {
+          for (int k = 0; k < 3; ++k)
+            s[3 * c + k] = float(stress[3 * c + k]), e[3 * c + k] = float(strain[3 * c + k]);
+          region[c] = float(m.cell_region[c]);
+        }
+      std::vector<std::int32_t> conn(m.cell_nodes.begin(), m.cell_nodes.end());
+      VtuFile f;
+      f.add_point_array("displacement", 3, std::move(disp));
+      f.add_point_array("velocity", 3, std::move(vel));
+      f.add_cell_array("stress_xx_yy_xy", 3, std::move(s));
+      f.add_cell_array("strain_xx_yy_gxy", 3, std::move(e));
+      f.add_cell_array("region", 1, std::move(region));
+      const std::string name = std::string("fields/bulk_") + suffix;
+      f.write(directory + "/" + name, points, conn, 3, 5 /* VTK_TRIANGLE */);
+      bulk_frames.emplace_back(time, name);
+    }
+
+    // Interfaces: one VTU point per interface point at the middle of its node pair;
+    // points 2k and 2k+1 belong to the same edge (model.cc) and form a line.
+    if (m.n_interface_points > 0)
+      {
+        const std::size_t   np = m.n_interface_points;
+        std::vector<double> jump, traction;
+        solver.interface_fields(jump, traction);
+        const auto        &u = solver.displacement();
+        const auto        &h = solver.history();
+        std::vector<float> points(3 * np), disp(3 * np), opening(np), slip(np), tn(np), ts(np),
+          damage(np), broken(np);
+        for (std::size_t p = 0; p < np; ++p)
+          {
+            const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
+            for (int d = 0; d < 2; ++d)
+              {
+                points[3 * p + d] = float(m.reference_position[2 * a + d]);
+                disp[3 * p + d]   = float(0.5 * (u[2 * a + d] + u[2 * b + d]));
+              }
+            opening[p] = float(jump[2 * p]);
+            slip[p]    = float(jump[2 * p + 1]);
+            tn[p]      = float(traction[2 * p]);
+            ts[p]      = float(traction[2 * p + 1]);
+            damage[p]  = float(laws::damage(m.laws[m.point_law[p]], h[p]));
+            broken[p]  = float(h[p].broken ? 1 : 0);
+          }
+        std::vector<std::int32_t> conn(np);
+        for (std::size_t p = 0; p < np; ++p)
+          conn[p] = std::int32_t(p);
+        VtuFile f;
+        f.add_point_array("displacement", 3, std::move(disp));
+        f.add_point_array("opening", 1, std::move(opening));
+        f.add_point_array("slip", 1, std::move(slip));
+        f.add_point_array("normal_traction", 1, std::move(tn));
+        f.add_point_array("shear_traction", 1, std::move(ts));
+        f.add_point_array("damage", 1, std::move(damage));
+        f.add_point_array("broken", 1, std::move(broken));
+        const std::string name = std::string("fields/interfaces_") + suffix;
+        f.write(directory + "/" + name, points, conn, 2, 3 /* VTK_LINE */);
+        interface_frames.emplace_back(time, name);
+      }
+    close_collections();
+  }
+
+  void FieldWriter::close_collections()
+  {
+    write_pvd(directory + "/bulk.pvd", bulk_frames);
+    if (!interface_frames.empty())
+      write_pvd(directory + "/interfaces.pvd", interface_frames);
+  }
+
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &file, const model::Model &model)
+    : out(file)
+  {
+    out << "step,time_s,external_work_J,bulk_elastic_J,interface_elastic_J,kinetic_J,"
+           "interface_dissipated_J,damping_dissipated_J,energy_error,damaged,broken";
+    for (const auto &b : model.boundaries)
+      out << ",force_x_N[" << b.name << "],force_y_N[" << b.name << "],disp_x_m[" << b.name
+          << "],disp_y_m[" << b.name << "]";
+    out << '\n' << std::setprecision(10);
+  }
+
+  void TimeSeriesWriter::write(const dynamics::Measurements &r)
+  {
+    out << r.step << ',' << r.time << ',' << r.external_work + r.initial_energy << ','
+        << r.bulk_elastic << ',' << r.interface_elastic << ',' << r.kinetic << ','
+        << r.interface_dissipated << ',' << r.damping_dissipated << ',' << r.energy_error << ','
+        << r.damaged << ',' << r.broken;
+    for (std::size_t b = 0; b < r.boundary_force.size(); ++b)
+      out << ',' << r.boundary_force[b][0] << ',' << r.boundary_force[b][1] << ','
+          << r.boundary_displacement[b][0] << ',' << r.boundary_displacement[b][1];
+    out << '\n';
+    out.flush();
+  }
+
+  std::string json_string(const std::string &s)
+  {
+    std::string out = "\"";
+    for (const char c : s)
+      {
+        if (c == '"' || c == '\\')
+          out += '\\', out += c;
+        else if (c == '\n')
+          out += "\\n";
+        else if (static_cast<unsigned char>(c) < 0x20)
+          out += ' ';
+        else
+          out += c;
+      }
+    return out + "\"";
+  }
+
+  JsonObject &JsonObject::add(const std::string &key, const double value)
+  {
+    std::ostringstream s;
+    if (std::isfinite(value))
+      s << std::setprecision(12) << value;
+    else
+      s << "null";
+    items.emplace_back(key, s.str());
+    return *this;
+  }
+  JsonObject &JsonObject::add(const std::string &key, const long long value)
+  {
+    items.emplace_back(key, std::to_string(value));
+    return *this;
+  }
+  JsonObject &JsonObject::add(const std::string &key, const std::string &value)
+  {
+    items.emplace_back(key, json_string(value));
+    return *this;
+  }
+  JsonObject &JsonObject::add_raw(const std::string &key, const std::string &json)
+  {
+    items.emplace_back(key, json);
+    return *this;
+  }
+  std::string JsonObject::str() const
+  {
+    std::string out = "{";
+    for (std::size_t i = 0; i < items.size(); ++i)
+      out += (i ? ", " : "") + json_string(items[i].first) + ": " + items[i].second;
+    return out + "}";
+  }
+} // namespace cfm::io

@@ -1,0 +1,459 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The parameter file, through deal.II's ParameterHandler. Entries are bound to the
+// members they fill (add_parameter), so name, default, unit and documentation sit
+// in one place. Region, Interface and Boundary subsections are named by the user
+// after Gmsh physical groups; the file is scanned for them before it is parsed so
+// that every entry is still declared and checked.
+#include <cfm/io/scene.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace cfm::io
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+    namespace Patterns = dealii::Patterns;
+
+    const double max_double = std::numeric_limits<double>::max();
+
+    struct RegionEntries
+    {
+      std::string name;
+      std::string type = "breakable";
+      double      youngs_modulus_GPa = 0;
+      double      poissons_ratio     = 0.25;
+      double      density            = 2650;
+    };
+
+    struct InterfaceEntries
+    {
+      std::string name;
+      double      normal_stiffness_MPa_per_mm = 0;
+      double      shear_stiffness_MPa_per_mm  = 0;
+      double      tensile_strength_MPa        = 0;
+      double      cohesion_MPa                = 0;
+      double      friction_angle_deg          = 0;
+      double      fracture_energy             = 0;
+      double      ultimate_opening_um         = 0;
+      bool        unbreakable                 = false;
+    };
+
+    struct BoundaryEntries
+    {
+      std::string name;
+      std::string type = "free";
+      std::string x, y;
+    };
+
+    struct Entries
+    {
+      std::string title          = "";
+      std::string plane          = "plane stress";
+      double      thickness      = 1;
+      double      end_time       = 0;
+      double      time_step      = 0;
+      double      safety_factor  = 0.8;
+      double      local_damping  = 0;
+      double      body_force[2]  = {0, 0};
+      std::string initial_velocity[2] = {"0", "0"};
+      std::string mesh_file;
+      std::string length_unit    = "m";
+      std::string precracked;
+      std::string output_directory;
+      double      series_interval = 0;
+      double      field_interval  = 0;
+      bool        write_fields    = true;
+      std::vector<RegionEntries>    regions;
+      std::vector<InterfaceEntries> interfaces;
+      std::vector<BoundaryEntries>  boundaries;
+    };
+
+    void declare(ParameterHandler &prm, Entries &e)
+    {
+      prm.enter_subsection("Simulation");
+      prm.add_parameter("Title", e.title, "A one-line description of the scene.");
+      prm.add_parameter("Plane state", e.plane,
+                        "2-D idealisation of the bulk (Eq 4-12..4-15).",
+                        Patterns::Selection("plane stress|plane strain"));
+      prm.add_parameter("Thickness [m]", e.thickness,
+                        "Out-of-plane thickness; scales masses, forces and energies.",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("End time [s]", e.end_time, "Simulated time.",
+                        Patterns::Double(0, max_double), true);
+      prm.add_parameter("Time step [s]", e.time_step,
+                        "0: safety factor x the stable bound. A value above the bound is "
+                        "refused with the bound in the message.",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("Safety factor", e.safety_factor,
+                        "Fraction of the stable bound used when Time step is 0.",
+                        Patterns::Double(0, 1));
+      prm.add_parameter("Local damping", e.local_damping,
+                        "Cundall local damping alpha (Eq 4-23), for quasi-static runs only; "
+                        "0 in dynamics. Its work is booked in the energy balance.",
+                        Patterns::Double(0, 1));
+      prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
+      prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");
+      prm.add_parameter("Initial velocity x [m/s]", e.initial_velocity[0],
+                        "Function of x, y (in m) in muParser syntax.");
+      prm.add_parameter("Initial velocity y [m/s]", e.initial_velocity[1],
+                        "Function of x, y (in m) in muParser syntax.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Mesh");
+      prm.add_parameter("File", e.mesh_file,
+                        "Gmsh .msh (format 4.1, ASCII) or .geo (meshed by gmsh, cached in "
+                        "the output's parent folder), relative to this parameter file. "
+                        "Physical surfaces are regions, physical curves are boundaries.",
+                        Patterns::Anything(), true);
+      prm.add_parameter("Length unit", e.length_unit, "Unit of the mesh coordinates.",
+                        Patterns::Selection("m|cm|mm|um"));
+      prm.add_parameter("Pre-cracked curves", e.precracked,
+                        "Comma-separated physical curves whose interfaces start broken "
+                        "(slits, notches, the zero-strength crack of R1).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Output");
+      prm.add_parameter("Directory", e.output_directory,
+                        "Output folder; empty: output/<name of this file>. "
+                        "The command line's --output wins.");
+      prm.add_parameter("Time series interval [s]", e.series_interval,
+                        "Sampling of time_series.csv and the energy balance; 0: End time/200.",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("Field output interval [s]", e.field_interval,
+                        "Interval of VTU frames; 0: End time/20.",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("Write fields", e.write_fields, "Write VTU/PVD fields.");
+      prm.leave_subsection();
+
+      for (auto &r : e.regions)
+        {
+          prm.enter_subsection("Region " + r.name);
+          prm.add_parameter("Type", r.type,
+                            "breakable: every triangle is a fragment with a CFM interface on "
+                            "each edge; elastic: continuous elements, no interfaces.",
+                            Patterns::Selection("breakable|elastic"));
+          prm.add_parameter("Young's modulus [GPa]", r.youngs_modulus_GPa,
+                            "E of the fragments (E_p = E, Eq 5-33).",
+                            Patterns::Double(0, max_double), true);
+          prm.add_parameter("Poisson's ratio", r.poissons_ratio, "nu of the fragments.",
+                            Patterns::Double(-1, 0.5));
+          prm.add_parameter("Density [kg/m^3]", r.density, "Mass density.",
+                            Patterns::Double(0, max_double));
+          prm.leave_subsection();
+        }
+      for (auto &i : e.interfaces)
+        {
+          prm.enter_subsection("Interface " + i.name);
+          prm.add_parameter("Normal stiffness [MPa/mm]", i.normal_stiffness_MPa_per_mm,
+                            "k_t (Eq 5-30/5-31).", Patterns::Double(0, max_double), true);
+          prm.add_parameter("Shear stiffness [MPa/mm]", i.shear_stiffness_MPa_per_mm,
+                            "k_s (Eq 5-30/5-31).", Patterns::Double(0, max_double), true);
+          prm.add_parameter("Tensile strength [MPa]", i.tensile_strength_MPa, "t_c.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Cohesion [MPa]", i.cohesion_MPa, "c_c.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Friction angle [deg]", i.friction_angle_deg,
+                            "phi_c, residual friction.", Patterns::Double(0, 89.999));
+          prm.add_parameter("Fracture energy [J/m^2]", i.fracture_energy,
+                            "G_f; gives delta_ut by Eq 5-11. Give this or Ultimate opening.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Ultimate opening [um]", i.ultimate_opening_um,
+                            "delta_ut directly (the thesis's PMMA uses 7.54 um). Give this "
+                            "or Fracture energy.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Unbreakable", i.unbreakable,
+                            "Linear springs k_t, k_s that never damage (R1).");
+          prm.leave_subsection();
+        }
+      for (auto &b : e.boundaries)
+        {
+          prm.enter_subsection("Boundary " + b.name);
+          prm.add_parameter("Type", b.type,
+                            "free | fixed | displacement [m] | velocity [m/s] | traction [Pa].",
+                            Patterns::Selection("free|fixed|displacement|velocity|traction"));
+          prm.add_parameter("x", b.x,
+                            "x component as a function of x, y [m] and t [s] (muParser); "
+                            "empty: not prescribed.");
+          prm.add_parameter("y", b.y, "y component, as x.");
+          prm.leave_subsection();
+        }
+    }
+
+    // Top-level "subsection <Kind> <name>" lines of the file.
+    void scan_named_subsections(const std::string &text, Entries &e)
+    {
+      std::istringstream in(text);
+      std::string        line;
+      int                depth = 0;
+      const std::regex   open(R"(^\s*subsection\s+(.*?)\s*$)"), close(R"(^\s*end\s*$)");
+      std::set<std::string> seen;
+      while (std::getline(in, line))
+        {
+          const auto hash = line.find('#');
+          if (hash != std::string::npos)
+            line = line.substr(0, hash);
+          std::smatch match;
+          if (std::regex_match(line, match, open))
+            {
+              if (depth++ == 0)
+                {
+                  const std::string name = match[1];
+                  if (!seen.insert(name).second)
+                    continue;
+                  auto kind = [&](const std::string &k) {
+                    return name.size() > k.size() + 1 && name.compare(0, k.size() + 1, k + " ") == 0;
+                  };
+                  if (kind("Region"))
+                    e.regions.emplace_back().name = name.substr(7);
+                  else if (kind("Interface"))
+                    e.interfaces.emplace_back().name = name.substr(10);
+                  else if (kind("Boundary"))
+                    e.boundaries.emplace_back().name = name.substr(9);
+                }
+            }
+          else if (std::regex_match(line, close))
+            --depth;
+        }
+    }
+
+    std::string exception_text(const dealii::ExceptionBase &exc)
+    {
+      std::ostringstream s;
+      exc.print_info(s);
+      std::string text = s.str();
+      // deal.II indents and wraps; keep one clean paragraph.
+      text = std::regex_replace(text, std::regex(R"(\s+)"), " ");
+      return std::regex_replace(text, std::regex(R"(^\s+|\s+$)"), "");
+    }
+
+    std::vector<std::string> split_list(const std::string &s)
+    {
+      std::vector<std::string> out;
+      std::stringstream        in(s);
+      std::string              item;
+      while (std::getline(in, item, ','))
+        {
+          item = std::regex_replace(item, std::regex(R"(^\s+|\s+$)"), "");
+          if (!item.empty())
+            out.push_back(item);
+        }
+      return out;
+    }
+  } // namespace
+
+  Scene read_scene(const std::string &prm_file, const std::string &output_override)
+  {
+    auto fail = [&](const std::string &where, const std::string &what) -> InputError {
+      return InputError("'" + prm_file + "'" + (where.empty() ? "" : ", " + where) + ": " + what);
+    };
+    std::ifstream in(prm_file);
+    if (!in)
+      throw InputError("cannot open parameter file '" + prm_file + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+
+    Entries e;
+    scan_named_subsections(text.str(), e);
+    ParameterHandler prm;
+    declare(prm, e);
+    try
+      {
+        std::istringstream input(text.str());
+        prm.parse_input(input, prm_file, "", false);
+        prm.assert_that_entries_have_been_set();
+      }
+    catch (const dealii::ExceptionBase &exc)
+      {
+        throw InputError("'" + prm_file + "': " + exception_text(exc) +
+                         " (run './cfm run --help-parameters' for every entry and its allowed values)");
+      }
+
+    Scene scene;
+    scene.prm_file = prm_file;
+    scene.title    = e.title;
+    const auto base = std::filesystem::path(prm_file).parent_path();
+
+    // Mesh.
+    if (e.mesh_file.empty())
+      throw fail("subsection 'Mesh', entry 'File'", "a mesh file is required");
+    const auto mesh_path = std::filesystem::path(e.mesh_file).is_absolute() ?
+                             std::filesystem::path(e.mesh_file) :
+                             base / e.mesh_file;
+    if (!std::filesystem::exists(mesh_path))
+      throw fail("subsection 'Mesh', entry 'File'",
+                 "mesh file '" + mesh_path.string() + "' does not exist");
+    const auto ext = mesh_path.extension().string();
+    if (ext != ".msh" && ext != ".geo")
+      throw fail("subsection 'Mesh', entry 'File'",
+                 "'" + mesh_path.string() + "' is neither a .msh nor a .geo file");
+    scene.mesh_file   = mesh_path.string();
+    scene.length_unit = e.length_unit == "m" ? 1 : e.length_unit == "cm" ? 1e-2 :
+                        e.length_unit == "mm" ? 1e-3 : 1e-6;
+    scene.model.precracked_curves = split_list(e.precracked);
+
+    // Simulation.
+    scene.model.plane_strain = e.plane == "plane strain";
+    scene.model.thickness    = e.thickness;
+    if (!(e.thickness > 0))
+      throw fail("subsection 'Simulation', entry 'Thickness [m]'", "must be > 0");
+    if (!(e.end_time > 0))
+      throw fail("subsection 'Simulation', entry 'End time [s]'", "must be > 0");
+    if (!(e.safety_factor > 0))
+      throw fail("subsection 'Simulation', entry 'Safety factor'", "must be in (0, 1]");
+    auto &s         = scene.solver;
+    s.end_time      = e.end_time;
+    s.time_step     = e.time_step;
+    s.safety_factor = e.safety_factor;
+    s.local_damping = e.local_damping;
+    s.body_force    = {e.body_force[0], e.body_force[1]};
+    for (int d = 0; d < 2; ++d)
+      try
+        {
+          if (!e.initial_velocity[d].empty() && e.initial_velocity[d] != "0")
+            s.initial_velocity[d].emplace(e.initial_velocity[d]);
+        }
+      catch (const std::invalid_argument &x)
+        {
+          throw fail(std::string("subsection 'Simulation', entry 'Initial velocity ") +
+                       (d ? "y" : "x") + " [m/s]'",
+                     x.what());
+        }
+
+    // Regions and interface materials.
+    if (e.regions.empty())
+      throw fail("", "no 'subsection Region <physical surface>' given; every physical "
+                     "surface of the mesh needs one");
+    for (const auto &r : e.regions)
+      {
+        const std::string where = "subsection 'Region " + r.name + "'";
+        if (!(r.youngs_modulus_GPa > 0))
+          throw fail(where + ", entry 'Young's modulus [GPa]'", "must be > 0");
+        if (!(r.density > 0))
+          throw fail(where + ", entry 'Density [kg/m^3]'", "must be > 0");
+        if (!(r.poissons_ratio < 0.5 && r.poissons_ratio > -1))
+          throw fail(where + ", entry 'Poisson's ratio'", "must be in (-1, 0.5)");
+        scene.model.regions.push_back(
+          {r.name, r.type == "breakable" ? model::RegionType::breakable : model::RegionType::elastic,
+           {r.youngs_modulus_GPa * 1e9, r.poissons_ratio, r.density}});
+      }
+    for (const auto &i : e.interfaces)
+      {
+        const std::string where = "subsection 'Interface " + i.name + "'";
+        // "<region>-<region>": split at the dash that leaves two declared regions.
+        std::string a, b;
+        for (std::size_t k = i.name.find('-'); k != std::string::npos; k = i.name.find('-', k + 1))
+          {
+            const std::string l = i.name.substr(0, k), r = i.name.substr(k + 1);
+            bool              hl = false, hr = false;
+            for (const auto &reg : e.regions)
+              hl |= reg.name == l, hr |= reg.name == r;
+            if (hl && hr)
+              a = l, b = r;
+          }
+        if (a.empty())
+          throw fail(where, "the name must be '<region>-<region>' with two declared regions");
+        laws::CfmLawParameters law{};
+        law.normal_stiffness = i.normal_stiffness_MPa_per_mm * 1e9; // MPa/mm -> Pa/m
+        law.shear_stiffness  = i.shear_stiffness_MPa_per_mm * 1e9;
+        law.tensile_strength = i.tensile_strength_MPa * 1e6;
+        law.cohesion         = i.cohesion_MPa * 1e6;
+        law.friction_angle   = i.friction_angle_deg * M_PI / 180;
+        law.unbreakable      = i.unbreakable;
+        if (!i.unbreakable)
+          {
+            if (!(law.tensile_strength > 0))
+              throw fail(where + ", entry 'Tensile strength [MPa]'", "must be > 0");
+            const bool energy = i.fracture_energy > 0, opening = i.ultimate_opening_um > 0;
+            if (energy == opening)
+              throw fail(where, "give exactly one of 'Fracture energy [J/m^2]' and "
+                                "'Ultimate opening [um]' (> 0)");
+            law.ultimate_opening =
+              opening ? i.ultimate_opening_um * 1e-6 :
+                        laws::ultimate_opening_from_fracture_energy(i.fracture_energy,
+                                                                    law.tensile_strength,
+                                                                    law.normal_stiffness);
+          }
+        try
+          {
+            law.finalize();
+          }
+        catch (const std::invalid_argument &x)
+          {
+            throw fail(where, x.what());
+          }
+        scene.model.interface_materials.push_back({a, b, law});
+      }
+
+    // Boundary conditions.
+    for (const auto &b : e.boundaries)
+      {
+        const std::string          where = "subsection 'Boundary " + b.name + "'";
+        dynamics::BoundaryCondition bc;
+        bc.boundary = b.name;
+        bc.kind     = b.type == "free"         ? dynamics::BoundaryKind::free :
+                      b.type == "fixed"        ? dynamics::BoundaryKind::fixed :
+                      b.type == "displacement" ? dynamics::BoundaryKind::displacement :
+                      b.type == "velocity"     ? dynamics::BoundaryKind::velocity :
+                                                 dynamics::BoundaryKind::traction;
+        const std::string *comp[2] = {&b.x, &b.y};
+        for (int d = 0; d < 2; ++d)
+          if (!comp[d]->empty())
+            {
+              if (bc.kind == dynamics::BoundaryKind::free || bc.kind == dynamics::BoundaryKind::fixed)
+                throw fail(where + ", entry '" + (d ? "y" : "x") + "'",
+                           "a " + b.type + " boundary takes no components; leave x and y empty");
+              try
+                {
+                  bc.component[d].emplace(*comp[d]);
+                }
+              catch (const std::invalid_argument &x)
+                {
+                  throw fail(where + ", entry '" + (d ? "y" : "x") + "'", x.what());
+                }
+            }
+        if ((bc.kind == dynamics::BoundaryKind::displacement ||
+             bc.kind == dynamics::BoundaryKind::velocity ||
+             bc.kind == dynamics::BoundaryKind::traction) &&
+            !bc.component[0] && !bc.component[1])
+          throw fail(where, "a " + b.type + " boundary needs x, y or both");
+        s.boundary_conditions.push_back(std::move(bc));
+      }
+
+    // Output.
+    auto &o = scene.output;
+    o.directory = !output_override.empty() ? output_override :
+                  !e.output_directory.empty() ?
+                                             e.output_directory :
+                                             "output/" + std::filesystem::path(prm_file).stem().string();
+    o.series_interval = e.series_interval > 0 ? e.series_interval : e.end_time / 200;
+    o.field_interval  = e.field_interval > 0 ? e.field_interval : e.end_time / 20;
+    o.write_fields    = e.write_fields;
+
+    std::ostringstream used;
+    prm.print_parameters(used, ParameterHandler::PRM);
+    scene.used_parameters = used.str();
+    return scene;
+  }
+
+  std::string documented_parameters()
+  {
+    Entries e;
+    e.regions.emplace_back().name    = "<physical surface>";
+    e.interfaces.emplace_back().name = "<region>-<region>";
+    e.boundaries.emplace_back().name = "<physical curve>";
+    ParameterHandler prm;
+    declare(prm, e);
+    std::ostringstream out;
+    out << "# cfm parameter file: every entry, its default and its documentation.\n"
+           "# Region, Interface and Boundary subsections repeat, one per physical group.\n";
+    prm.print_parameters(out, ParameterHandler::PRM);
+    return out.str();
+  }
+} // namespace cfm::io

@@ -1,0 +1,101 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+#include <cfm/laws/cfm_law.h>
+
+#include <stdexcept>
+
+namespace cfm::laws
+{
+  namespace
+  {
+    constexpr double e = 2.718281828459045235360287; // spec §3: e is exp(1)
+
+    void require(const bool ok, const std::string &what)
+    {
+      if (!ok)
+        throw std::invalid_argument(what);
+    }
+  } // namespace
+
+  void CfmLawParameters::finalize()
+  {
+    require(normal_stiffness > 0, "normal stiffness k_t must be > 0");
+    require(shear_stiffness > 0, "shear stiffness k_s must be > 0");
+    friction_coefficient = std::tan(friction_angle);
+    if (unbreakable)
+      return;
+    require(tensile_strength > 0, "tensile strength t_c must be > 0");
+    require(cohesion >= 0, "cohesion c_c must be >= 0");
+    require(friction_angle >= 0 && friction_angle < 1.5707963267948966,
+            "friction angle phi_c must be in [0, 90) degrees");
+    critical_opening     = e * tensile_strength / normal_stiffness;
+    critical_slip        = e * cohesion / shear_stiffness;
+    inv_critical_opening = 1.0 / critical_opening;
+    require(ultimate_opening > critical_opening,
+            "ultimate opening delta_ut (" + std::to_string(ultimate_opening) +
+              " m) must exceed delta_ct = e t_c/k_t (" + std::to_string(critical_opening) +
+              " m); raise the fracture energy or the stiffness");
+    inv_softening_length = 1.0 / (ultimate_opening - critical_opening);
+  }
+
+  double ultimate_opening_from_fracture_energy(const double fracture_energy,
+                                               const double tensile_strength,
+                                               const double normal_stiffness)
+  {
+    const double delta_ct = e * tensile_strength / normal_stiffness;
+    return delta_ct + 2.0 * (fracture_energy - tensile_strength * delta_ct * (e - 2.0)) /
+                        tensile_strength;
+  }
+
+  double fracture_energy(const CfmLawParameters &p)
+  {
+    return p.tensile_strength * p.critical_opening * (e - 2.0) +
+           0.5 * p.tensile_strength * (p.ultimate_opening - p.critical_opening);
+  }
+
+  double tensile_dissipated_energy(const CfmLawParameters &p, const InterfaceHistory &h)
+  {
+    if (p.unbreakable)
+      return 0.0;
+    if (h.broken == 1 || h.max_opening >= p.ultimate_opening)
+      return fracture_energy(p);
+    if (h.max_opening <= p.critical_opening)
+      return 0.0; // the hardening branch is reversible
+    const double excess = h.max_opening - p.critical_opening;
+    const double d      = excess * p.inv_softening_length;
+    const double work_to_max =
+      p.tensile_strength * p.critical_opening * (e - 2.0) +
+      p.tensile_strength * (excess - 0.5 * excess * excess * p.inv_softening_length);
+    const double secant_recoverable = 0.5 * p.tensile_strength * (1.0 - d) * h.max_opening;
+    return work_to_max - secant_recoverable;
+  }
+
+  double stored_energy(const CfmLawParameters &p,
+                       const double            delta_n,
+                       const double            delta_s,
+                       const InterfaceHistory &h)
+  {
+    if (p.unbreakable)
+      return 0.5 * (p.normal_stiffness * delta_n * delta_n +
+                    p.shear_stiffness * delta_s * delta_s);
+    if (delta_n >= 0.0)
+      {
+        if (h.broken)
+          return 0.0;
+        const double delta_eff = std::sqrt(delta_n * delta_n + delta_s * delta_s);
+        if (h.max_opening <= p.critical_opening)
+          return shear_hardening_energy(p.normal_stiffness, delta_eff, p.critical_opening);
+        const double d = damage(p, h);
+        return 0.5 * p.tensile_strength * (1.0 - d) / h.max_opening * delta_eff * delta_eff;
+      }
+    double energy = 0.5 * p.normal_stiffness * delta_n * delta_n;
+    if (!h.broken && p.secant_closure && h.max_opening > p.critical_opening)
+      energy += stored_energy(p, 0.0, delta_s, h); // the tension secant, see evaluate()
+    else if (h.broken)
+      energy += 0.5 * h.shear_traction * h.shear_traction / p.shear_stiffness;
+    else
+      energy += shear_hardening_energy(p.shear_stiffness,
+                                       std::abs(delta_s),
+                                       p.critical_slip * (1.0 - damage(p, h)));
+    return energy;
+  }
+} // namespace cfm::laws

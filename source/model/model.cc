@@ -1,0 +1,377 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+#include <cfm/model/model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace cfm::model
+{
+  const Model::Boundary &Model::boundary(const std::string &name) const
+  {
+    for (const auto &b : boundaries)
+      if (b.name == name)
+        return b;
+    throw ModelError("no boundary named '" + name + "'");
+  }
+
+  namespace
+  {
+    // Morton (Z-order) key of a point in the unit square, 2 x 21 bits.
+    std::uint64_t morton_key(const double x, const double y)
+    {
+      auto spread = [](std::uint64_t v) {
+        v &= 0x1fffff;
+        v = (v | v << 32) & 0x1f00000000ffffULL;
+        v = (v | v << 16) & 0x1f0000ff0000ffULL;
+        v = (v | v << 8) & 0x100f00f00f00f00fULL;
+        v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+        v = (v | v << 2) & 0x1249249249249249ULL;
+        return v;
+      };
+      const double s = double((1u << 21) - 1);
+      return spread(std::uint64_t(x * s)) | (spread(std::uint64_t(y * s)) << 1);
+    }
+
+    void elasticity(const BulkMaterial &m, const bool plane_strain, double *c)
+    {
+      const double E = m.youngs_modulus, nu = m.poissons_ratio;
+      if (plane_strain)
+        {
+          const double f = E / ((1 + nu) * (1 - 2 * nu)); // Eq 4-14
+          c[0] = f * (1 - nu);
+          c[1] = f * nu;
+          c[2] = f * (1 - 2 * nu) / 2;
+        }
+      else
+        {
+          const double f = E / (1 - nu * nu); // Eq 4-12
+          c[0] = f;
+          c[1] = f * nu;
+          c[2] = f * (1 - nu) / 2;
+        }
+    }
+  } // namespace
+
+  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec)
+  {
+    Model model;
+    model.thickness    = spec.thickness;
+    model.plane_strain = spec.plane_strain;
+    model.regions      = spec.regions;
+
+    // Region of each mesh triangle, by physical-surface name.
+    std::unordered_map<int, int> region_of_tag;
+    for (std::size_t r = 0; r < spec.regions.size(); ++r)
+      {
+        const auto it = mesh.surface_tags.find(spec.regions[r].name);
+        if (it == mesh.surface_tags.end())
+          {
+            std::string known;
+            for (const auto &[n, t] : mesh.surface_tags)
+              known += (known.empty() ? "" : ", ") + n;
+            throw ModelError("region '" + spec.regions[r].name +
+                             "' is not a physical surface of mesh '" + mesh.source +
+                             "' (it has: " + (known.empty() ? "none" : known) + ")");
+          }
+        region_of_tag[it->second] = int(r);
+      }
+    const std::size_t n_triangles = mesh.triangles.size();
+    std::vector<int>  triangle_region(n_triangles);
+    for (std::size_t c = 0; c < n_triangles; ++c)
+      {
+        const auto it = region_of_tag.find(mesh.cell_region[c]);
+        if (it == region_of_tag.end())
+          throw ModelError("mesh '" + mesh.source + "': triangles of " +
+                           mesh.surface_name(mesh.cell_region[c]) +
+                           " belong to no region of the parameter file; add a 'subsection Region " +
+                           mesh.surface_name(mesh.cell_region[c]) + "'");
+        triangle_region[c] = it->second;
+      }
+
+    // Cell order: Morton curve of the centroids (neighbours near in memory).
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (const auto &v : mesh.vertices)
+      for (int d = 0; d < 2; ++d)
+        lo[d] = std::min(lo[d], v[d]), hi[d] = std::max(hi[d], v[d]);
+    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
+    std::vector<std::pair<std::uint64_t, unsigned>> keyed(n_triangles);
+    for (unsigned c = 0; c < n_triangles; ++c)
+      {
+        const auto &t = mesh.triangles[c];
+        double      centroid[2];
+        for (int d = 0; d < 2; ++d)
+          centroid[d] = (mesh.vertices[t[0]][d] + mesh.vertices[t[1]][d] + mesh.vertices[t[2]][d]) / 3;
+        keyed[c] = {morton_key((centroid[0] - lo[0]) / extent, (centroid[1] - lo[1]) / extent), c};
+      }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<unsigned> cell_of_triangle(n_triangles);
+    model.n_cells = n_triangles;
+    model.cell_mesh_index.resize(n_triangles);
+    for (unsigned c = 0; c < n_triangles; ++c)
+      {
+        model.cell_mesh_index[c]              = keyed[c].second;
+        cell_of_triangle[keyed[c].second] = c;
+      }
+
+    // Nodes in cell order: breakable cells own their three nodes; elastic cells
+    // share one node per mesh vertex.
+    model.cell_nodes.resize(3 * n_triangles);
+    model.cell_region.resize(n_triangles);
+    std::vector<unsigned> elastic_node(mesh.vertices.size(), mesh::invalid);
+    for (unsigned c = 0; c < n_triangles; ++c)
+      {
+        const unsigned tri = model.cell_mesh_index[c];
+        const int      r   = triangle_region[tri];
+        model.cell_region[c] = r;
+        for (int j = 0; j < 3; ++j)
+          {
+            const unsigned v = mesh.triangles[tri][j];
+            unsigned       node;
+            if (spec.regions[r].type == RegionType::breakable)
+              node = model.n_nodes++;
+            else if (elastic_node[v] == mesh::invalid)
+              node = elastic_node[v] = model.n_nodes++;
+            else
+              node = elastic_node[v];
+            model.cell_nodes[3 * c + j] = node;
+          }
+      }
+    model.reference_position.resize(2 * model.n_nodes);
+    model.node_vertex.resize(model.n_nodes);
+    model.mass.assign(model.n_nodes, 0.0);
+    model.cell_gradients.resize(6 * n_triangles);
+    model.cell_volume.resize(n_triangles);
+    model.cell_elasticity.resize(3 * n_triangles);
+    for (unsigned c = 0; c < n_triangles; ++c)
+      {
+        const auto &t = mesh.triangles[model.cell_mesh_index[c]];
+        double      x[3], y[3];
+        for (int j = 0; j < 3; ++j)
+          {
+            const unsigned node = model.cell_nodes[3 * c + j];
+            x[j] = mesh.vertices[t[j]][0];
+            y[j] = mesh.vertices[t[j]][1];
+            model.reference_position[2 * node]     = x[j];
+            model.reference_position[2 * node + 1] = y[j];
+            model.node_vertex[node]                = t[j];
+          }
+        const double two_area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        double      *g        = &model.cell_gradients[6 * c];
+        for (int j = 0; j < 3; ++j)
+          {
+            const int k = (j + 1) % 3, l = (j + 2) % 3;
+            g[j]     = (y[k] - y[l]) / two_area; // dN_j/dx
+            g[3 + j] = (x[l] - x[k]) / two_area; // dN_j/dy
+          }
+        const auto &material   = spec.regions[model.cell_region[c]].material;
+        model.cell_volume[c] = 0.5 * two_area * spec.thickness;
+        elasticity(material, spec.plane_strain, &model.cell_elasticity[3 * c]);
+        for (int j = 0; j < 3; ++j)
+          model.mass[model.cell_nodes[3 * c + j]] += material.density * model.cell_volume[c] / 3;
+      }
+
+    // Interface materials by unordered region pair.
+    auto pair_key = [](int a, int b) { return std::min(a, b) * 65536 + std::max(a, b); };
+    std::unordered_map<int, unsigned> law_of_pair;
+    for (const auto &m : spec.interface_materials)
+      {
+        int ra = -1, rb = -1;
+        for (std::size_t r = 0; r < spec.regions.size(); ++r)
+          {
+            if (spec.regions[r].name == m.region_a)
+              ra = int(r);
+            if (spec.regions[r].name == m.region_b)
+              rb = int(r);
+          }
+        if (ra < 0 || rb < 0)
+          throw ModelError("interface material '" + m.region_a + "-" + m.region_b +
+                           "' names a region that is not declared");
+        law_of_pair[pair_key(ra, rb)] = model.laws.size();
+        model.laws.push_back(m.law);
+        model.law_names.push_back(m.region_a + "-" + m.region_b);
+      }
+
+    // Pre-cracked curves: mesh edges on them.
+    std::unordered_set<std::uint64_t> precracked;
+    auto edge_key = [](unsigned a, unsigned b) {
+      return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+    };
+    for (const auto &name : spec.precracked_curves)
+      {
+        const auto it = mesh.curve_tags.find(name);
+        if (it == mesh.curve_tags.end())
+          throw ModelError("pre-cracked curve '" + name + "' is not a physical curve of mesh '" +
+                           mesh.source + "'");
+        for (const auto &e : mesh.boundary_edges)
+          if (e.physical_tag == it->second)
+            precracked.insert(edge_key(e.vertex[0], e.vertex[1]));
+      }
+
+    // Interface points: both vertices of every edge with a breakable cell on a side.
+    const auto all_edges = mesh::edges(mesh);
+    std::vector<std::pair<unsigned, std::size_t>> ordered_edges; // (first cell, edge)
+    for (std::size_t e = 0; e < all_edges.size(); ++e)
+      {
+        const auto &edge = all_edges[e];
+        if (edge.cell[1] == mesh::invalid)
+          continue;
+        const int r0 = triangle_region[edge.cell[0]], r1 = triangle_region[edge.cell[1]];
+        if (spec.regions[r0].type == RegionType::elastic &&
+            spec.regions[r1].type == RegionType::elastic)
+          continue;
+        ordered_edges.push_back(
+          {std::min(cell_of_triangle[edge.cell[0]], cell_of_triangle[edge.cell[1]]), e});
+      }
+    std::sort(ordered_edges.begin(), ordered_edges.end());
+    for (const auto &[first, e] : ordered_edges)
+      {
+        const auto    &edge = all_edges[e];
+        const unsigned ca = cell_of_triangle[edge.cell[0]], cb = cell_of_triangle[edge.cell[1]];
+        const int      ra = model.cell_region[ca], rb = model.cell_region[cb];
+        const auto     law = law_of_pair.find(pair_key(ra, rb));
+        if (law == law_of_pair.end())
+          throw ModelError("regions '" + spec.regions[ra].name + "' and '" +
+                           spec.regions[rb].name + "' meet along interfaces but the parameter "
+                           "file has no 'subsection Interface " + spec.regions[ra].name + "-" +
+                           spec.regions[rb].name + "'");
+        // The edge runs v0 -> v1 counter-clockwise in cell A: its outward normal
+        // (dy, -dx)/L points from A to B.
+        const unsigned j  = edge.local_edge[0];
+        const unsigned v0 = mesh.triangles[edge.cell[0]][j];
+        const unsigned v1 = mesh.triangles[edge.cell[0]][(j + 1) % 3];
+        const double   dx = mesh.vertices[v1][0] - mesh.vertices[v0][0];
+        const double   dy = mesh.vertices[v1][1] - mesh.vertices[v0][1];
+        const double   L  = std::hypot(dx, dy);
+        auto node_at = [&](unsigned cell, unsigned vertex) {
+          const auto &t = mesh.triangles[model.cell_mesh_index[cell]];
+          for (int k = 0; k < 3; ++k)
+            if (t[k] == vertex)
+              return model.cell_nodes[3 * cell + k];
+          throw ModelError("internal: vertex not in cell");
+        };
+        const bool broken = precracked.count(edge_key(v0, v1)) > 0;
+        for (const unsigned v : {v0, v1})
+          {
+            model.point_nodes.push_back(node_at(ca, v));
+            model.point_nodes.push_back(node_at(cb, v));
+            model.point_normal.push_back(dy / L);
+            model.point_normal.push_back(-dx / L);
+            model.point_area.push_back(0.5 * L * spec.thickness);
+            model.point_law.push_back(law->second);
+            laws::InterfaceHistory h;
+            h.broken = broken ? 1 : 0;
+            if (broken)
+              h.max_opening = model.laws[law->second].ultimate_opening;
+            model.initial_history.push_back(h);
+          }
+      }
+    model.n_interface_points = model.point_area.size();
+
+    // node -> points (CSR), for the gather in the node pass.
+    model.node_point_offset.assign(model.n_nodes + 1, 0);
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      for (int side = 0; side < 2; ++side)
+        ++model.node_point_offset[model.point_nodes[2 * p + side] + 1];
+    std::partial_sum(model.node_point_offset.begin(), model.node_point_offset.end(),
+                     model.node_point_offset.begin());
+    model.node_point_signed.resize(model.node_point_offset.back());
+    std::vector<unsigned> fill(model.node_point_offset.begin(), model.node_point_offset.end() - 1);
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      for (int side = 0; side < 2; ++side)
+        model.node_point_signed[fill[model.point_nodes[2 * p + side]]++] =
+          (side == 0 ? -1 : 1) * int(p + 1);
+
+    // Named boundaries: the nodes of the cells that own each boundary edge.
+    std::unordered_map<std::uint64_t, std::size_t> edge_index;
+    for (std::size_t e = 0; e < all_edges.size(); ++e)
+      edge_index[edge_key(all_edges[e].vertex[0], all_edges[e].vertex[1])] = e;
+    for (const auto &[name, tag] : mesh.curve_tags)
+      {
+        Model::Boundary b;
+        b.name = name;
+        std::unordered_set<unsigned> nodes;
+        for (const auto &be : mesh.boundary_edges)
+          {
+            if (be.physical_tag != tag)
+              continue;
+            const auto it = edge_index.find(edge_key(be.vertex[0], be.vertex[1]));
+            if (it == edge_index.end())
+              throw ModelError("mesh '" + mesh.source + "': a line of physical curve '" + name +
+                               "' is not an edge of any triangle");
+            const auto &edge = all_edges[it->second];
+            for (int side = 0; side < 2; ++side)
+              {
+                if (edge.cell[side] == mesh::invalid)
+                  continue;
+                const unsigned cell = cell_of_triangle[edge.cell[side]];
+                const auto    &t    = mesh.triangles[edge.cell[side]];
+                unsigned       en[2];
+                for (int q = 0; q < 2; ++q)
+                  for (int k = 0; k < 3; ++k)
+                    if (t[k] == be.vertex[q])
+                      en[q] = model.cell_nodes[3 * cell + k];
+                if (edge.cell[1] == mesh::invalid) // tractions only on the outer boundary
+                  {
+                    b.edge_nodes.push_back(en[0]);
+                    b.edge_nodes.push_back(en[1]);
+                  }
+                nodes.insert(en[0]);
+                nodes.insert(en[1]);
+              }
+          }
+        b.nodes.assign(nodes.begin(), nodes.end());
+        std::sort(b.nodes.begin(), b.nodes.end());
+        model.boundaries.push_back(std::move(b));
+      }
+    return model;
+  }
+
+  double stable_time_step(const Model &model)
+  {
+    std::vector<double> row_sum(2 * model.n_nodes, 0.0);
+    for (std::size_t c = 0; c < model.n_cells; ++c)
+      {
+        // K_e = V B^T C B with B rows (dN/dx,0), (0,dN/dy), (dN/dy,dN/dx).
+        const double *g = &model.cell_gradients[6 * c];
+        const double *C = &model.cell_elasticity[3 * c];
+        const double  V = model.cell_volume[c];
+        for (int i = 0; i < 3; ++i)
+          for (int di = 0; di < 2; ++di)
+            {
+              double sum = 0;
+              for (int j = 0; j < 3; ++j)
+                for (int dj = 0; dj < 2; ++dj)
+                  {
+                    const double gix = g[i], giy = g[3 + i], gjx = g[j], gjy = g[3 + j];
+                    double       k;
+                    if (di == 0 && dj == 0)
+                      k = C[0] * gix * gjx + C[2] * giy * gjy;
+                    else if (di == 1 && dj == 1)
+                      k = C[0] * giy * gjy + C[2] * gix * gjx;
+                    else if (di == 0)
+                      k = C[1] * gix * gjy + C[2] * giy * gjx;
+                    else
+                      k = C[1] * giy * gjx + C[2] * gix * gjy;
+                    sum += std::abs(V * k);
+                  }
+              row_sum[2 * model.cell_nodes[3 * c + i] + di] += sum;
+            }
+      }
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      {
+        // [K -K; -K K] with K = k_max a I: each row sums to 2 k_max a.
+        const double k = model.laws[model.point_law[p]].max_stiffness() * model.point_area[p];
+        for (int side = 0; side < 2; ++side)
+          for (int d = 0; d < 2; ++d)
+            row_sum[2 * model.point_nodes[2 * p + side] + d] += 2 * k;
+      }
+    double lambda_max = 0;
+    for (std::size_t n = 0; n < model.n_nodes; ++n)
+      for (int d = 0; d < 2; ++d)
+        lambda_max = std::max(lambda_max, row_sum[2 * n + d] / model.mass[n]);
+    return 2.0 / std::sqrt(lambda_max);
+  }
+} // namespace cfm::model

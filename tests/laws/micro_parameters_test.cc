@@ -1,0 +1,59 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The closed-form micro-parameters (Eq 5-27, 5-30, 5-31, 5-11) against the
+// thesis's values. The thesis prints 3 significant digits: tolerance 0.5 % (half a
+// unit in the last printed digit is 0.25-0.5 %).
+#include <cfm/laws/cfm_law.h>
+#include <cfm/laws/micro_parameters.h>
+
+#include <gtest/gtest.h>
+
+using namespace cfm::laws;
+
+namespace
+{
+  constexpr double MPa_per_mm = 1e9; // Pa/m
+  double           rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+  // Augig granite, Table 6-1: E 25.8 GPa, nu 0.23, K_IC 1.5, K_IIC 3.0 MPa sqrt(m).
+  RockProperties augig(double sigma_t) { return {25.8e9, 0.23, sigma_t, 1.5e6, 3.0e6}; }
+} // namespace
+
+TEST(MicroParameters, AugigGraniteStiffness)
+{
+  // Table 6-7 uses the rock's BTS 8.8 MPa as sigma_t in Eq 5-30/5-31.
+  const auto bts  = micro_parameters(augig(8.8e6), PlaneState::stress);
+  const auto comp = micro_parameters(augig(8.8e6), PlaneState::strain);
+  EXPECT_LT(rel(bts.normal_stiffness, 1.95e6 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(comp.normal_stiffness, 2.06e6 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(bts.shear_stiffness, 1.98e5 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(comp.shear_stiffness, 2.10e5 * MPa_per_mm), 5e-3);
+  // Eq 5-27: 436 J/m^2 (plane stress), 413 J/m^2 (plane strain).
+  EXPECT_LT(rel(bts.fracture_energy, 436), 5e-3);
+  EXPECT_LT(rel(comp.fracture_energy, 413), 5e-3);
+}
+
+TEST(MicroParameters, AugigGraniteUltimateOpening)
+{
+  // delta_ut 0.099 / 0.094 mm at t_c = 8.8 MPa (thesis, 2 digits: tolerance 1 %).
+  const auto bts  = micro_parameters(augig(8.8e6), PlaneState::stress);
+  const auto comp = micro_parameters(augig(8.8e6), PlaneState::strain);
+  EXPECT_LT(rel(ultimate_opening_from_fracture_energy(bts.fracture_energy, 8.8e6, bts.normal_stiffness), 0.099e-3), 1e-2);
+  EXPECT_LT(rel(ultimate_opening_from_fracture_energy(comp.fracture_energy, 8.8e6, comp.normal_stiffness), 0.094e-3), 1e-2);
+}
+
+TEST(MicroParameters, Pmma)
+{
+  // Chapter 8: E 3090 MPa, nu 0.35, sigma_t 75 MPa, K_IC 0.96, K_IIC 0.83 MPa sqrt(m).
+  const auto m = micro_parameters({3.09e9, 0.35, 75e6, 0.96e6, 0.83e6}, PlaneState::stress);
+  EXPECT_LT(rel(m.normal_stiffness, 5.83e5 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(m.shear_stiffness, 2.89e5 * MPa_per_mm), 5e-3);
+}
+
+TEST(MicroParameters, LaurentianGraniteUltimateOpening)
+{
+  // Table 9-2 (erratum: the unit is um): delta_ut = 3.805 um at t_c = 13.2 MPa,
+  // G_f = 25.1 J/m^2, k_t = 3.63e7 MPa/mm. Eq 5-11 gives 3.8026 um; the thesis
+  // rounds differently in the 4th digit, so the tolerance is 1e-3.
+  const double d = ultimate_opening_from_fracture_energy(25.1, 13.2e6, 3.63e7 * MPa_per_mm);
+  EXPECT_LT(rel(d, 3.805e-6), 1e-3);
+}
