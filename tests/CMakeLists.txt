@@ -5,3 +5,10 @@ add_executable(cfm_unit_tests
 target_link_libraries(cfm_unit_tests PRIVATE cfm_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Verification against analytical solutions (label verification).
+foreach(name wave vibration interface_energy time_step)
+  add_executable(verify_${name} verification/${name}_test.cc)
+  target_link_libraries(verify_${name} PRIVATE cfm_core GTest::gtest_main)
+  gtest_discover_tests(verify_${name} PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+endforeach()

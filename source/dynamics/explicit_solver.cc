@@ -18,7 +18,7 @@ namespace cfm::dynamics
     dt_bound = model::stable_time_step(m);
     if (settings.time_step > 0)
       {
-        if (settings.time_step > dt_bound)
+        if (settings.time_step > dt_bound && !settings.force_time_step)
           {
             std::ostringstream msg;
             msg << "the time step " << settings.time_step

@@ -43,6 +43,8 @@ namespace cfm::io
       double      fracture_energy             = 0;
       double      ultimate_opening_um         = 0;
       bool        unbreakable                 = false;
+      std::string open_shear                  = "k_t";
+      std::string damaged_closure             = "secant";
     };
 
     struct BoundaryEntries
@@ -170,6 +172,20 @@ namespace cfm::io
                             Patterns::Double(0, max_double));
           prm.add_parameter("Unbreakable", i.unbreakable,
                             "Linear springs k_t, k_s that never damage (R1).");
+          prm.add_parameter("Open shear stiffness", i.open_shear,
+                            "Shear stiffness while the interface is open (delta_n >= 0). "
+                            "k_t: Eq 5-2/5-10 as printed (open shear strength t_c); closing "
+                            "at non-zero slip creates energy when k_s != k_t. k_s: weighted "
+                            "delta_eff, energy-consistent, open shear strength "
+                            "sqrt(k_s/k_t) t_c. Same for pure opening or k_s = k_t "
+                            "(doc/model-notes.md).",
+                            Patterns::Selection("k_t|k_s"));
+          prm.add_parameter("Damaged closure", i.damaged_closure,
+                            "Shear of a partly damaged bond while closed. secant: on its "
+                            "tension secant, continuous and energy-consistent; scaled "
+                            "cohesion: Eq 5-6 with c_c(1-D), which creates energy at every "
+                            "closure (doc/model-notes.md).",
+                            Patterns::Selection("secant|scaled cohesion"));
           prm.leave_subsection();
         }
       for (auto &b : e.boundaries)
@@ -366,6 +382,8 @@ namespace cfm::io
         law.cohesion         = i.cohesion_MPa * 1e6;
         law.friction_angle   = i.friction_angle_deg * M_PI / 180;
         law.unbreakable      = i.unbreakable;
+        law.orthotropic_tension = i.open_shear == "k_s";
+        law.secant_closure      = i.damaged_closure == "secant";
         if (!i.unbreakable)
           {
             if (!(law.tensile_strength > 0))

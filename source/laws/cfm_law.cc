@@ -21,6 +21,7 @@ namespace cfm::laws
     require(normal_stiffness > 0, "normal stiffness k_t must be > 0");
     require(shear_stiffness > 0, "shear stiffness k_s must be > 0");
     friction_coefficient = std::tan(friction_angle);
+    shear_weight         = orthotropic_tension ? shear_stiffness / normal_stiffness : 1.0;
     if (unbreakable)
       return;
     require(tensile_strength > 0, "tensile strength t_c must be > 0");
@@ -81,7 +82,8 @@ namespace cfm::laws
       {
         if (h.broken)
           return 0.0;
-        const double delta_eff = std::sqrt(delta_n * delta_n + delta_s * delta_s);
+        const double delta_eff =
+          std::sqrt(delta_n * delta_n + p.shear_weight * delta_s * delta_s);
         if (h.max_opening <= p.critical_opening)
           return shear_hardening_energy(p.normal_stiffness, delta_eff, p.critical_opening);
         const double d = damage(p, h);

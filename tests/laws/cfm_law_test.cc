@@ -29,10 +29,12 @@ namespace
     return p;
   }
 
-  // A law whose numbers are easy to read: k 1, t_c 1, delta_ct = e, delta_ut = 10.
-  CfmLawParameters unit_law()
+  // A law whose numbers are easy to read: k 1, t_c 1, delta_ct = e, delta_ut = 10;
+  // open shear on k_s (weighted delta_eff) unless the test says otherwise.
+  CfmLawParameters unit_law(const bool orthotropic = true)
   {
     CfmLawParameters p{};
+    p.orthotropic_tension = orthotropic;
     p.normal_stiffness = 1;
     p.shear_stiffness  = 0.5;
     p.tensile_strength = 1;
@@ -170,27 +172,53 @@ TEST(CfmLaw, ResidualFrictionSticksAndSlips)
 
 TEST(CfmLaw, MixedModeUsesEffectiveOpening)
 {
-  const auto       p = unit_law();
+  const auto       p = unit_law(); // k_s/k_t = 0.5
   InterfaceHistory h;
-  const double     dn = 3.0, ds = 4.0, deff = 5.0; // Eq 5-2
+  const double     dn = 3.0, ds = 4.0, deff = std::sqrt(9.0 + 0.5 * 16.0); // weighted Eq 5-2
   const auto       t = evaluate(p, dn, ds, h);
   const double     sigma = 1 - (deff - e) / (10 - e);
-  EXPECT_NEAR(t.normal, sigma * dn / deff, 1e-15); // Eq 5-9
-  EXPECT_NEAR(t.shear, sigma * ds / deff, 1e-15);  // Eq 5-10
+  EXPECT_NEAR(t.normal, sigma * dn / deff, 1e-15);      // Eq 5-9
+  EXPECT_NEAR(t.shear, 0.5 * sigma * ds / deff, 1e-15); // Eq 5-10, weighted
   EXPECT_NEAR(h.max_opening, deff, 1e-15);
-  // Pure sliding with delta_n = 0 counts as opening: delta_eff = |delta_s|.
+  // The letter of the thesis (shear on k_t when open): delta_eff = 5.
+  auto q = unit_law(false);
+  InterfaceHistory h1;
+  const auto       t1 = evaluate(q, dn, ds, h1);
+  const double     s1 = 1 - (5.0 - e) / (10 - e);
+  EXPECT_NEAR(t1.normal, s1 * dn / 5.0, 1e-15);
+  EXPECT_NEAR(t1.shear, s1 * ds / 5.0, 1e-15);
+  // Pure sliding with delta_n = 0 counts as opening: it fails at
+  // sqrt(k_s/k_t) |delta_s| = delta_ut.
   InterfaceHistory h2;
-  evaluate(p, 0.0, -11.0, h2);
+  evaluate(p, 0.0, -0.99 * 10 / std::sqrt(0.5), h2);
+  EXPECT_FALSE(h2.broken);
+  evaluate(p, 0.0, -1.01 * 10 / std::sqrt(0.5), h2);
   EXPECT_TRUE(h2.broken);
+}
+
+TEST(CfmLaw, InitialShearStiffnessIsKsOpenAndClosed)
+{
+  // Orthotropic: k_t normal, k_s shear, on both sides of delta_n = 0 (thesis §5.1).
+  auto p                = granite();
+  p.orthotropic_tension = true;
+  p.finalize();
+  const double ds = 1e-6 * p.critical_slip;
+  for (const double dn : {1e-3 * p.critical_opening, -1e-3 * p.critical_opening})
+    {
+      InterfaceHistory h;
+      const auto       t = evaluate(p, dn, ds, h);
+      EXPECT_LT(relative(t.shear, p.shear_stiffness * ds), 2e-3) << "delta_n = " << dn;
+      EXPECT_LT(relative(t.normal, p.normal_stiffness * dn), 2e-3);
+    }
 }
 
 TEST(CfmLaw, DamageNeverDecreasesOnRandomPaths)
 {
-  const auto                             p = unit_law();
   std::mt19937                           rng(42);
   std::uniform_real_distribution<double> step(-0.6, 0.6);
-  for (int path = 0; path < 200; ++path)
+  for (int path = 0; path < 400; ++path)
     {
+      const auto       p = unit_law(path % 2 == 0); // both open-shear options
       InterfaceHistory h;
       double           dn = 0, ds = 0, previous = 0;
       for (int i = 0; i < 400; ++i)

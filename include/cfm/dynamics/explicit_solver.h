@@ -33,6 +33,7 @@ namespace cfm::dynamics
     double end_time      = 0;   ///< [s]
     double time_step     = 0;   ///< [s]; 0 = safety_factor * stable bound
     double safety_factor = 0.8;
+    bool   force_time_step = false; ///< accept a time_step above the bound (tests only)
     double local_damping = 0;   ///< Cundall alpha (Eq 4-23), quasi-static runs only
     std::array<double, 2> body_force{0, 0}; ///< [m/s^2]
     std::array<std::optional<Expression>, 2> initial_velocity; ///< [m/s]

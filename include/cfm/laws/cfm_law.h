@@ -24,6 +24,14 @@ namespace cfm::laws
     /// are continuous at delta_n = 0 (doc/model-notes.md); false: the spec's
     /// Eq 5-6 curve with cohesion c_c(1-D), which creates energy on every closure.
     bool   secant_closure = true;
+    /// Shear stiffness of the open (tension) branch. false (default, the thesis):
+    /// Eq 5-2/5-10 as printed, shear on k_t with strength t_c when open. true:
+    /// k_s, via the weighted effective opening delta_eff = sqrt(delta_n^2 +
+    /// (k_s/k_t) delta_s^2) and T_s = (k_s/k_t) sigma delta_s/delta_eff, so that
+    /// k_s is the initial shear stiffness on both sides of delta_n = 0 and closure
+    /// creates no energy; the open shear strength becomes sqrt(k_s/k_t) t_c.
+    /// Pure opening and k_s = k_t are the same in both (doc/model-notes.md).
+    bool   orthotropic_tension = false;
 
     // Derived, filled by finalize().
     double critical_opening     = 0; ///< delta_ct = e t_c / k_t       (Eq 5-4)
@@ -31,6 +39,7 @@ namespace cfm::laws
     double inv_critical_opening = 0;
     double inv_softening_length = 0; ///< 1 / (delta_ut - delta_ct)
     double friction_coefficient = 0; ///< tan(phi_c)
+    double shear_weight         = 1; ///< k_s/k_t if orthotropic_tension, else 1
 
     /// Computes the derived constants and throws std::invalid_argument with a
     /// message naming the offending quantity if the set is inconsistent.
@@ -91,7 +100,8 @@ namespace cfm::laws
     return d < 1.0 ? d : 1.0;
   }
 
-  /// Eq 5-3 in delta_eff (Eq 5-2) with traction along the jump (Eq 5-9, 5-10).
+  /// Eq 5-3 in delta_eff (Eq 5-2, weighted by k_s/k_t, see orthotropic_tension)
+  /// with the traction of Eq 5-9, 5-10: T = sigma/delta_eff (delta_n, w delta_s).
   inline Traction tension_branch(const CfmLawParameters &p,
                                  const double            delta_n,
                                  const double            delta_s,
@@ -99,7 +109,8 @@ namespace cfm::laws
   {
     if (h.broken)
       return Traction{0.0, 0.0};
-    const double delta_eff = std::sqrt(delta_n * delta_n + delta_s * delta_s);
+    const double w         = p.shear_weight;
+    const double delta_eff = std::sqrt(delta_n * delta_n + w * delta_s * delta_s);
     if (delta_eff > h.max_opening)
       h.max_opening = delta_eff;
     double secant; // sigma / delta_eff
@@ -118,7 +129,7 @@ namespace cfm::laws
         // inside it is the secant unload/reload stiffness k_red (Fig 5-1a).
         secant = p.tensile_strength * (1.0 - d) / h.max_opening;
       }
-    return Traction{secant * delta_n, secant * delta_s};
+    return Traction{secant * delta_n, secant * w * delta_s};
   }
 
   /// Evaluates the law for the jump (delta_n, delta_s) and advances the history.
