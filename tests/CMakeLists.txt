@@ -12,3 +12,8 @@ foreach(name wave vibration interface_energy time_step)
   target_link_libraries(verify_${name} PRIVATE cfm_core GTest::gtest_main)
   gtest_discover_tests(verify_${name} PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Scene-level checks through the executable.
+add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inputs.sh $<TARGET_FILE:cfm-solver>)
+add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_scene.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
+set_tests_properties(bad_inputs default_scene PROPERTIES LABELS verification)

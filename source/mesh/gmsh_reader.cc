@@ -281,8 +281,8 @@ namespace cfm::mesh
         const double scale = std::max({std::abs(b[0] - a[0]), std::abs(b[1] - a[1]),
                                        std::abs(d[0] - a[0]), std::abs(d[1] - a[1])});
         if (!(std::abs(signed_area[c]) > 1e-12 * scale * scale))
-          throw MeshError("mesh file '" + filename + "': triangle " + std::to_string(c + 1) +
-                          " near (" + std::to_string(a[0] / length_unit) + ", " +
+          throw MeshError("mesh file '" + filename + "': triangle #" + std::to_string(c + 1) +
+                          " (in file order) near (" + std::to_string(a[0] / length_unit) + ", " +
                           std::to_string(a[1] / length_unit) + ") has zero area");
         auto &o = orientation[cell_entity[c]];
         (signed_area[c] > 0 ? o.first : o.second)++;
@@ -294,8 +294,8 @@ namespace cfm::mesh
         if ((signed_area[c] > 0) != ccw_wins)
           {
             const auto &a = mesh.vertices[mesh.triangles[c][0]];
-            throw MeshError("mesh file '" + filename + "': triangle " + std::to_string(c + 1) +
-                            " near (" + std::to_string(a[0] / length_unit) + ", " +
+            throw MeshError("mesh file '" + filename + "': triangle #" + std::to_string(c + 1) +
+                            " (in file order) near (" + std::to_string(a[0] / length_unit) + ", " +
                             std::to_string(a[1] / length_unit) +
                             ") is inverted (its orientation disagrees with the rest of its surface)");
           }
