@@ -15,6 +15,9 @@ find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # defines the imported deal.ii target
 find_package(GTest REQUIRED)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_path(EIGEN_INCLUDE_DIR Eigen/Sparse PATH_SUFFIXES eigen3 REQUIRED)
 
 # The core: no deal.II header in these sources (fast to compile, hot loop inside).
 add_library(cfm_core STATIC
@@ -22,11 +25,16 @@ add_library(cfm_core STATIC
   source/laws/micro_parameters.cc
   source/mesh/gmsh_reader.cc
   source/model/model.cc
+  source/model/fields.cc
+  source/dynamics/static_solver.cc
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
   source/io/output.cc)
 target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY})
+target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
+# Eigen's AVX-512 paths trip a false positive of GCC 12.
+set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY})
 
 # The parameter file, through deal.II's ParameterHandler (one deal.II unit).
 add_library(cfm_input STATIC source/io/scene.cc)

@@ -4,6 +4,7 @@
 // stress -> nodal forces; (3) nodes: gather interface forces, add loads, update.
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/laws/interface_kinematics.h>
+#include <cfm/model/fields.h>
 
 #include <algorithm>
 #include <cmath>
@@ -325,41 +326,16 @@ namespace cfm::dynamics
 
   void ExplicitSolver::cell_fields(std::vector<double> &strain, std::vector<double> &stress) const
   {
-    strain.resize(3 * m.n_cells);
-    stress.resize(3 * m.n_cells);
-    for (std::size_t c = 0; c < m.n_cells; ++c)
-      {
-        const unsigned *n = &m.cell_nodes[3 * c];
-        const double   *g = &m.cell_gradients[6 * c];
-        double          e[3] = {0, 0, 0};
-        for (int j = 0; j < 3; ++j)
-          {
-            e[0] += g[j] * u[2 * n[j]];
-            e[1] += g[3 + j] * u[2 * n[j] + 1];
-            e[2] += g[3 + j] * u[2 * n[j]] + g[j] * u[2 * n[j] + 1];
-          }
-        const double *C = &m.cell_elasticity[3 * c];
-        strain[3 * c]     = e[0];
-        strain[3 * c + 1] = e[1];
-        strain[3 * c + 2] = e[2];
-        stress[3 * c]     = C[0] * e[0] + C[1] * e[1];
-        stress[3 * c + 1] = C[1] * e[0] + C[0] * e[1];
-        stress[3 * c + 2] = C[2] * e[2];
-      }
+    model::cell_strain_stress(m, u, strain, stress);
   }
 
   void ExplicitSolver::interface_fields(std::vector<double> &jump,
                                         std::vector<double> &traction) const
   {
-    jump.resize(2 * m.n_interface_points);
+    model::interface_jumps(m, u, jump);
     traction.resize(2 * m.n_interface_points);
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
       {
-        const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
-        const double   jx = u[2 * b] - u[2 * a], jy = u[2 * b + 1] - u[2 * a + 1];
-        const double   nx = m.point_normal[2 * p], ny = m.point_normal[2 * p + 1];
-        jump[2 * p]       = jx * nx + jy * ny;
-        jump[2 * p + 1]   = -jx * ny + jy * nx;
         // Evaluated on a copy of the history: the traction the next step will see.
         auto       h  = hist[p];
         const auto tr = laws::evaluate(m.laws[m.point_law[p]], jump[2 * p], jump[2 * p + 1], h);

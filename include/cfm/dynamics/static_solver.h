@@ -1,0 +1,36 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Implicit linear static solve K u = f on the model's initial state: bulk CSTs and
+// every intact interface point as springs k_t (normal) and k_s (shear); broken
+// points carry nothing. For static linear problems (R1, patch tests) and for
+// pre-stressed starts of dynamic runs, where thousands of damped explicit steps
+// would be needed with k_t h/E ~ 1e3.
+#pragma once
+
+#include <cfm/model/model.h>
+
+#include <utility>
+#include <vector>
+
+namespace cfm::dynamics
+{
+  struct StaticSolution
+  {
+    std::vector<double> displacement; ///< 2 per node [m]
+    std::vector<double> reaction;     ///< 2 per node: support force at constrained dofs [N]
+    std::size_t         free_dofs = 0;
+    std::size_t         nonzeros  = 0;
+    double              residual  = 0; ///< |K u - f| / |f| on the free dofs
+    double              seconds   = 0;
+  };
+
+  /// `load` holds 2 nodal forces per node [N]; `constraints` (dof, value [m]).
+  /// Throws std::runtime_error if the reduced stiffness is singular (the
+  /// constraints leave a rigid-body motion free).
+  StaticSolution solve_linear_static(const model::Model                          &model,
+                                     const std::vector<double>                   &load,
+                                     const std::vector<std::pair<unsigned, double>> &constraints);
+
+  /// Nodal forces of a uniform traction (tx, ty) [Pa] on a named boundary's edges.
+  void add_boundary_traction(const model::Model &model, const std::string &boundary,
+                             double tx, double ty, std::vector<double> &load);
+} // namespace cfm::dynamics

@@ -1,0 +1,18 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Derived fields of a displacement vector: cell strain and stress, interface jumps.
+#pragma once
+
+#include <cfm/model/model.h>
+
+#include <vector>
+
+namespace cfm::model
+{
+  /// Per cell: strain (xx, yy, gamma_xy) and stress (xx, yy, xy) of the CST.
+  void cell_strain_stress(const Model &model, const std::vector<double> &u,
+                          std::vector<double> &strain, std::vector<double> &stress);
+
+  /// Per interface point: jump in the local frame (delta_n, delta_s).
+  void interface_jumps(const Model &model, const std::vector<double> &u,
+                       std::vector<double> &jump);
+} // namespace cfm::model

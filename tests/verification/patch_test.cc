@@ -1,0 +1,104 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Verification (c): patch test on an unstructured breakable mesh. Uniform stress
+// sigma_xx = sigma (traction on the right, rollers left and bottom). Interfaces of
+// finite stiffness add a compliance E/(k_t h) to the continuum: the deviation of
+// the cell stresses from uniform and of the apparent modulus from E must fall in
+// proportion to E/(k_t h).
+#include <cfm/dynamics/static_solver.h>
+#include <cfm/mesh/mesh.h>
+#include <cfm/model/fields.h>
+
+#include "../support/run_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace cfm;
+
+namespace
+{
+  struct PatchResult
+  {
+    double alpha, stress_deviation, modulus_deviation, residual;
+  };
+
+  PatchResult patch(const mesh::Mesh &mesh, const double alpha)
+  {
+    constexpr double E = 20e9, nu = 0.25, sigma = 1e6;
+    const auto       stats = mesh::statistics(mesh);
+    model::ModelSpec spec;
+    spec.regions = {test::region("body", model::RegionType::breakable, E, nu, 2500)};
+    const double k_t = alpha * E / stats.edge_mean;
+    // k_s/k_t = G/E as Eq 5-12.
+    spec.interface_materials = {{"body", "body", test::springs(k_t, k_t / (2 * (1 + nu)))}};
+    const auto model = model::build_model(mesh, spec);
+
+    std::vector<double> load(2 * model.n_nodes, 0.0);
+    dynamics::add_boundary_traction(model, "right", sigma, 0, load);
+    std::vector<std::pair<unsigned, double>> constraints;
+    for (const unsigned n : model.boundary("left").nodes)
+      constraints.emplace_back(2 * n, 0.0);
+    for (const unsigned n : model.boundary("bottom").nodes)
+      constraints.emplace_back(2 * n + 1, 0.0);
+    std::sort(constraints.begin(), constraints.end());
+    constraints.erase(std::unique(constraints.begin(), constraints.end()), constraints.end());
+    const auto solution = dynamics::solve_linear_static(model, load, constraints);
+
+    std::vector<double> strain, stress;
+    model::cell_strain_stress(model, solution.displacement, strain, stress);
+    double deviation = 0;
+    for (std::size_t c = 0; c < model.n_cells; ++c)
+      deviation = std::max({deviation, std::abs(stress[3 * c] - sigma) / sigma,
+                            std::abs(stress[3 * c + 1]) / sigma, std::abs(stress[3 * c + 2]) / sigma});
+    const auto &right = model.boundary("right").nodes;
+    double      u_right = 0;
+    for (const unsigned n : right)
+      u_right += solution.displacement[2 * n] / right.size();
+    const double apparent_modulus = sigma / u_right; // L = 1 m
+    return {alpha, deviation, std::abs(apparent_modulus - E) / E, solution.residual};
+  }
+} // namespace
+
+TEST(PatchTest, DeviationFromUniformFallsAsTheInterfacesStiffen)
+{
+  const std::string geo   = std::string(CFM_TEST_DATA) + "/patch_square.geo";
+  const std::string cache = (std::filesystem::temp_directory_path() / "cfm-test-meshes").string();
+  const auto mesh = mesh::read_gmsh(mesh::mesh_geo_file(geo, cache), 1.0);
+  const auto stats = mesh::statistics(mesh);
+  test::report("patch test: %zu cells, edge mean %.3g m, smallest angle %.1f deg", stats.cells,
+               stats.edge_mean, stats.smallest_angle_deg);
+  test::report("  %10s %18s %18s %12s", "k_t h/E", "stress deviation", "modulus deviation",
+               "residual");
+  std::vector<PatchResult> results;
+  for (const double alpha : {1e2, 1e3, 1e4})
+    {
+      results.push_back(patch(mesh, alpha));
+      const auto &r = results.back();
+      test::report("  %10.0e %18.4e %18.4e %12.2e", r.alpha, r.stress_deviation,
+                   r.modulus_deviation, r.residual);
+      EXPECT_LT(r.residual, 1e-8); // the direct solve itself is exact to rounding
+    }
+  // Least-squares slope of log(deviation) against log(E/(k_t h)).
+  auto slope = [&](auto get) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto &r : results)
+      {
+        const double x = std::log(1 / r.alpha), y = std::log(get(r));
+        sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+    const double n = results.size();
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  };
+  const double s_stress  = slope([](const PatchResult &r) { return r.stress_deviation; });
+  const double s_modulus = slope([](const PatchResult &r) { return r.modulus_deviation; });
+  test::report("  fitted slopes: stress %.3f, modulus %.3f (1 = proportional to E/(k_t h))",
+               s_stress, s_modulus);
+  // Proportionality: slope 1 within 0.1 (first-order compliance perturbation).
+  EXPECT_NEAR(s_stress, 1.0, 0.1);
+  EXPECT_NEAR(s_modulus, 1.0, 0.1);
+  // Issue's bound at k_t h/E = 1e4.
+  EXPECT_LT(results.back().stress_deviation, 1e-3);
+  EXPECT_LT(results.back().modulus_deviation, 1e-3);
+}
