@@ -29,7 +29,10 @@ add_library(cfm_core STATIC
   source/dynamics/static_solver.cc
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
-  source/io/output.cc)
+  source/io/output.cc
+  source/mesh/packing.cc
+  source/scenes/report.cc
+  source/scenes/r1_mode_one_plate.cc)
 target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.

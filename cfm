@@ -3,6 +3,7 @@
 #   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet]   run a scene
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
+#   ./cfm reproduce R1 [--quick]                              a thesis reference case
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
 # On first use it installs the Debian packages it needs, configures (Release) and
 # builds into build/; later calls rebuild only what changed.
@@ -63,6 +64,10 @@ case "$command" in
     fi
     exec "$build/cfm-solver" run "${args[@]}"
     ;;
+  reproduce)
+    ensure_build
+    exec "$build/cfm-solver" reproduce "$@"
+    ;;
   mesh-stats)
     ensure_build
     exec "$build/cfm-solver" mesh-stats "$@"
@@ -76,7 +81,7 @@ case "$command" in
     ensure_build
     ;;
   help|-h|--help)
-    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     echo "cfm: unknown command '$command' (run, test, mesh-stats, build, help)" >&2

@@ -18,3 +18,7 @@ endforeach()
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inputs.sh $<TARGET_FILE:cfm-solver>)
 add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_scene.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
 set_tests_properties(bad_inputs default_scene PROPERTIES LABELS verification)
+
+# Reference cases of the thesis, small versions (label reference).
+add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R1)
+set_tests_properties(reproduce_R1_quick PROPERTIES LABELS reference)

@@ -9,6 +9,7 @@
 #include <cfm/io/scene.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
+#include <cfm/scenes/reproduce.h>
 
 #include <unistd.h>
 
@@ -28,7 +29,8 @@ namespace
   {
     std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet]\n"
                  "       cfm run --help-parameters\n"
-                 "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n";
+                 "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n"
+                 "       cfm reproduce R1 [--quick] [--output DIR]\n";
     return 2;
   }
 
@@ -301,6 +303,27 @@ int main(int argc, char **argv)
       if (prm.empty())
         return usage();
       return run(prm, output, quiet);
+    }
+  if (command == "reproduce" && args.size() >= 2)
+    {
+      bool        quick = false;
+      std::string output;
+      for (std::size_t i = 2; i < args.size(); ++i)
+        if (args[i] == "--quick")
+          quick = true;
+        else if (args[i] == "--output" && i + 1 < args.size())
+          output = args[++i];
+      if (args[1] != "R1")
+        {
+          std::cerr << "cfm reproduce: unknown case '" << args[1] << "' (available: R1)\n";
+          return 2;
+        }
+      const auto report = cfm::scenes::reproduce_r1(quick);
+      const auto dir    = output.empty() ? "output/reproduce/" + args[1] : output;
+      report.write(dir);
+      std::ifstream md(dir + "/report.md");
+      std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
+      return report.all_pass() ? 0 : 1;
     }
   if (command == "mesh-stats" && args.size() >= 2)
     return mesh_stats(args[1], args.size() >= 4 && args[2] == "--unit" ? args[3] : "m");

@@ -1,0 +1,33 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Reproductions of the thesis's reference cases (shared/spec/reference-cases.md):
+// each writes report.json and report.md with one row per quantity.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cfm::scenes
+{
+  struct ReportRow
+  {
+    std::string quantity;
+    double      thesis;    ///< the thesis's number (or the formula it compares with)
+    double      cfm;
+    double      tolerance; ///< relative; < 0: reported only, not judged
+    std::string note;
+    double rel_diff() const;
+    bool   pass() const;
+  };
+
+  struct Report
+  {
+    std::string            case_name, title;
+    std::vector<ReportRow> rows;
+    std::vector<std::string> notes; ///< inputs chosen where the thesis is silent, etc.
+    void write(const std::string &directory) const;
+    bool all_pass() const;
+  };
+
+  /// R1: Mode-I plate, crack-tip interface forces against LEFM (thesis §6.1.1).
+  Report reproduce_r1(bool quick);
+} // namespace cfm::scenes

@@ -1,0 +1,164 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// R1 (thesis §6.1.1, Fig 6-2): a centre crack of half-width a in a plate of
+// equilateral triangles of side d_p, interfaces unbreakable except the crack (zero
+// strength), remote tension sigma_f normal to the crack. The interface force per
+// ligament edge m (counted from the tip) against LEFM:
+//   Eq 6-4  F_p(m) = sigma_f sqrt(2 a d_p) (sqrt(m) - sqrt(m-1)) C(a/w)
+//   Eq 6-2  C(a/w) = sqrt(sec(pi a/2w)) (1 - 0.025 (a/w)^2 + 0.06 (a/w)^4)
+//   Eq 6-6  F_p/F_p,max = sqrt(m) - sqrt(m-1)
+// It is a static linear problem: one implicit solve.
+#include <cfm/dynamics/static_solver.h>
+#include <cfm/mesh/packing.h>
+#include <cfm/model/fields.h>
+#include <cfm/scenes/reproduce.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace cfm::scenes
+{
+  Report reproduce_r1(const bool quick)
+  {
+    // Thesis inputs: E 18 GPa, nu 0.26, k_t = k_s = 1e8 MPa/mm, d_p 0.4 mm, 61
+    // particles along the crack (a = 12.2 mm), boundaries 4a above, 3a in front.
+    constexpr double E = 18e9, nu = 0.26, k = 1e8 * 1e9, a = 12.2e-3, sigma_f = 1e6;
+    const unsigned   crack_edges = quick ? 31 : 61;
+    const double     d  = 2 * a / crack_edges;
+    const double     hr = d * std::sqrt(3.0) / 2;
+    const unsigned   ligament_edges = unsigned(std::lround(3 * a / d));
+    const double     w  = a + ligament_edges * d; // half-width: crack tip to side 3a
+    // y = 0 must be an even row line (vertices at x0 + i d, so that the crack tips
+    // are vertices): an even number of rows below it.
+    const unsigned   half_rows = 2 * unsigned(std::ceil(2 * a / hr));
+    const unsigned   rows      = 2 * half_rows;
+
+    auto mesh = mesh::equilateral_packing(-w, -(half_rows * hr), unsigned(std::lround(2 * w / d)),
+                                          rows, d);
+    mesh::mark_horizontal_edges(mesh, "crack", 0.0, -a, a);
+
+    model::ModelSpec spec;
+    spec.plane_strain = false; // not given; plane stress (C(a/w) is the same)
+    spec.thickness    = 1.0;
+    spec.regions      = {{"body", model::RegionType::breakable, {E, nu, 2650}}};
+    laws::CfmLawParameters springs{};
+    springs.normal_stiffness = springs.shear_stiffness = k;
+    springs.unbreakable                                 = true;
+    springs.finalize();
+    spec.interface_materials = {{"body", "body", springs}};
+    spec.precracked_curves   = {"crack"};
+    const auto model = model::build_model(mesh, spec);
+
+    // Remote stress sigma_f as a traction on top and bottom; three dofs pinned at
+    // the centres of the bottom and top edges remove the rigid-body motion of the
+    // self-equilibrated plate (their reactions vanish).
+    std::vector<double> load(2 * model.n_nodes, 0.0);
+    dynamics::add_boundary_traction(model, "top", 0, sigma_f, load);
+    dynamics::add_boundary_traction(model, "bottom", 0, -sigma_f, load);
+    auto node_nearest = [&](double x, double y) {
+      unsigned best = 0;
+      double   dist = 1e300;
+      for (unsigned n = 0; n < model.n_nodes; ++n)
+        {
+          const double dd = std::hypot(model.reference_position[2 * n] - x,
+                                       model.reference_position[2 * n + 1] - y);
+          if (dd < dist)
+            dist = dd, best = n;
+        }
+      return best;
+    };
+    const unsigned bottom = node_nearest(0, -(half_rows * hr)), top = node_nearest(0, half_rows * hr);
+    const auto solution = dynamics::solve_linear_static(
+      model, load, {{2 * bottom, 0.0}, {2 * bottom + 1, 0.0}, {2 * top, 0.0}});
+
+    // Force per ligament edge: both of its interface points (nodal integration).
+    std::vector<double> jump;
+    model::interface_jumps(model, solution.displacement, jump);
+    const unsigned      n_report = 10;
+    std::vector<double> force(n_report + 1, 0.0);
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      {
+        const unsigned na = model.point_nodes[2 * p];
+        const double   xa = model.reference_position[2 * na], ya = model.reference_position[2 * na + 1];
+        if (std::abs(ya) > 1e-3 * d || std::abs(std::abs(model.point_normal[2 * p + 1]) - 1) > 1e-9)
+          continue; // not on the crack line
+        // The edge this point belongs to: points 2e, 2e+1 share an edge (model.cc).
+        const std::size_t q  = p ^ 1;
+        const double xm = 0.5 * (xa + model.reference_position[2 * model.point_nodes[2 * q]]);
+        const double r  = std::abs(xm) - a; // distance of the edge centre from the tip
+        if (r <= 0)
+          continue;
+        const int m = int(std::floor(r / d)) + 1;
+        if (m > int(n_report))
+          continue;
+        // Both tips, averaged; T_n = k_t delta_n on the tributary area.
+        force[m] += 0.5 * k * jump[2 * p] * model.point_area[p] / spec.thickness;
+      }
+
+    const double ratio = a / w;
+    const double C = std::sqrt(1 / std::cos(M_PI * a / (2 * w))) *
+                     (1 - 0.025 * ratio * ratio + 0.06 * std::pow(ratio, 4)); // Eq 6-2
+    const double F_max = sigma_f * std::sqrt(2 * a * d) * C;                      // Eq 6-5
+    Report       report;
+    report.case_name = "R1";
+    report.title     = "Mode-I plate, crack-tip interface forces (thesis §6.1.1, Fig 6-2)";
+    for (unsigned m = 1; m <= n_report; ++m)
+      {
+        const double lefm = std::sqrt(double(m)) - std::sqrt(m - 1.0);
+        char         name[64];
+        std::snprintf(name, sizeof name, "F_p(m=%u) vs Eq 6-4 [N/m]", m);
+        // Eq 6-4 keeps only the near-tip term of the field, valid for r << a. It is
+        // judged (10 %, the bound) where the whole edge lies within
+        // r <= 0.15 a; beyond, the exact field itself exceeds it by > 10 %, and m = 1
+        // straddles the singularity that nodal integration lumps onto the tip node.
+        const bool judged = m >= 2 && m * d <= 0.15 * a;
+        report.rows.push_back({name, F_max * lefm, force[m], judged ? 0.10 : -1.0,
+                               judged ? "near-tip field, r <= 0.15 a" :
+                                        (m == 1 ? "first edge: singularity" :
+                                                  "r > 0.15 a: near-tip form no longer holds")});
+      }
+    for (unsigned m = 2; m <= n_report; ++m)
+      {
+        // The exact field of a centre crack in an infinite plate (Westergaard),
+        // sigma_yy = sigma_f x / sqrt(x^2 - a^2), integrated over the edge and scaled
+        // by C(a/w): an independent reference that holds at every r. 5 %: one edge
+        // is d_p long (discretisation) and C corrects K, not the whole field.
+        const double x1 = a + (m - 1) * d, x2 = a + m * d;
+        const double westergaard =
+          sigma_f * (std::sqrt(x2 * x2 - a * a) - std::sqrt(x1 * x1 - a * a)) * C;
+        char name[64];
+        std::snprintf(name, sizeof name, "F_p(m=%u) vs exact field [N/m]", m);
+        report.rows.push_back({name, westergaard, force[m], 0.05,
+                               "Westergaard x C(a/w), independent of the thesis"});
+      }
+    for (unsigned m = 1; m <= n_report; ++m)
+      {
+        char name[64];
+        std::snprintf(name, sizeof name, "F_p/F_p,max (m=%u)", m);
+        report.rows.push_back({name, std::sqrt(double(m)) - std::sqrt(m - 1.0),
+                               force[m] / force[1], -1.0, "Eq 6-6, normalised by cfm's own m=1"});
+      }
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "mesh: %zu equilateral triangles of side d_p = %.4g mm (%u along the crack), "
+                  "plate %.4g x %.4g mm, a/w = %.4f, C(a/w) = %.5f; %zu interface points; "
+                  "k_t d_p/E = %.0f",
+                  model.n_cells, d * 1e3, crack_edges, 2 * w * 1e3, 2 * half_rows * hr * 1e3, ratio,
+                  C, model.n_interface_points, k * d / E);
+    report.notes.push_back(buf);
+    std::snprintf(buf, sizeof buf,
+                  "implicit solve: %zu free dofs, %zu nonzeros, relative residual %.2e, %.2f s",
+                  solution.free_dofs, solution.nonzeros, solution.residual, solution.seconds);
+    report.notes.push_back(buf);
+    report.notes.push_back(
+      "not given by the thesis: plane stress, sigma_f applied as a uniform traction on the "
+      "top and bottom edges (remote stress), the plate's half-width w = a + 3a rounded to "
+      "whole edges, the height 2 x 4a rounded to whole rows");
+    report.notes.push_back(
+      "F_p(m) is the interface force per unit thickness on ligament edge m (both of its "
+      "interface points), averaged over the two crack tips");
+    report.notes.push_back(
+      "Eq 6-3/6-4 integrate the near-tip field over edge m = [(m-1) d_p, m d_p] from the "
+      "tip (the thesis's r = (2m-1) d_p is a typo for the centre (2m-1) d_p/2)");
+    return report;
+  }
+} // namespace cfm::scenes
