@@ -4,6 +4,7 @@
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
 #   ./cfm reproduce R1 [--quick]                              a thesis reference case
+#   ./cfm bench [--quick]                                     throughput -> output/bench/
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
 # On first use it installs the Debian packages it needs, configures (Release) and
 # builds into build/; later calls rebuild only what changed.
@@ -64,6 +65,11 @@ case "$command" in
     fi
     exec "$build/cfm-solver" run "${args[@]}"
     ;;
+  bench)
+    ensure_build
+    cd "$root"
+    exec "$build/cfm-solver" bench "$@"
+    ;;
   reproduce)
     ensure_build
     exec "$build/cfm-solver" reproduce "$@"
@@ -81,7 +87,7 @@ case "$command" in
     ensure_build
     ;;
   help|-h|--help)
-    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     echo "cfm: unknown command '$command' (run, test, mesh-stats, build, help)" >&2

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,11 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+
+namespace cfm::app
+{
+  int bench(bool quick, const std::string &output);
+}
 
 namespace
 {
@@ -30,7 +36,8 @@ namespace
     std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet]\n"
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n"
-                 "       cfm reproduce R1 [--quick] [--output DIR]\n";
+                 "       cfm reproduce R1 [--quick] [--output DIR]\n"
+                 "       cfm bench [--quick]\n";
     return 2;
   }
 
@@ -303,6 +310,11 @@ int main(int argc, char **argv)
       if (prm.empty())
         return usage();
       return run(prm, output, quiet);
+    }
+  if (command == "bench")
+    {
+      const bool quick = std::find(args.begin(), args.end(), "--quick") != args.end();
+      return cfm::app::bench(quick, "output/bench");
     }
   if (command == "reproduce" && args.size() >= 2)
     {

@@ -159,12 +159,68 @@ namespace cfm::dynamics
           interface_energy += area[p] * laws::stored_energy(lp, delta_n, delta_s, hist[p]);
       }
 
-    // (2) Cells: constant-strain triangles, small strain.
-    std::fill(force.begin(), force.end(), 0.0);
-    const unsigned *cn = m.cell_nodes.data();
+    // (2+3) Cells and nodes, fused. A breakable cell owns its three nodes, so once
+    // its CST force is known each node gathers its interface forces, adds its loads
+    // and advances at once: no force array round trip. Nodes shared by elastic
+    // cells are scattered to `force` and advanced afterwards. The first step is a
+    // half step so that v holds v(t + dt/2) from an initial v(0).
+    const bool   first     = step_count == 0;
+    const double dt_v      = first ? 0.5 * dt : dt;
+    const bool   tractions = !traction_edges.empty();
+    if (tractions)
+      apply_tractions(t);
+    const double    alpha = settings.local_damping;
+    double          power = 0, damping_power = 0, kinetic = 0;
+    const unsigned *off   = m.node_point_offset.data();
+    const int      *ps    = m.node_point_signed.data();
+    const double   *pf    = point_force.data();
+    auto advance_node = [&](const std::size_t n, double fx, double fy) {
+      for (unsigned k = off[n]; k < off[n + 1]; ++k)
+        {
+          const int      s = ps[k];
+          const unsigned p = unsigned(std::abs(s) - 1);
+          const double   sign = s > 0 ? 1.0 : -1.0;
+          fx += sign * pf[2 * p];
+          fy += sign * pf[2 * p + 1];
+        }
+      const double mass = m.mass[n], inv_mass = m.inverse_mass[n];
+      double       f[2] = {fx, fy};
+      for (int d = 0; d < 2; ++d)
+        {
+          const std::size_t dof  = 2 * n + d;
+          double            load = 0;
+          if (tractions)
+            load += external[dof];
+          if (has_body_force)
+            load += mass * settings.body_force[d];
+          f[d] += load;
+          if (constrained[dof])
+            {
+              force[dof] = f[d]; // the unbalanced force, for the support reaction
+              continue;
+            }
+          const double v_old = v[dof];
+          double       damp  = 0;
+          if (alpha > 0 && v_old != 0)
+            damp = -alpha * std::abs(f[d]) * (v_old > 0 ? 1.0 : -1.0); // Eq 4-23
+          const double v_new = v_old + dt_v * (f[d] + damp) * inv_mass;
+          const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
+          power += load * v_mid;
+          damping_power += damp * v_mid;
+          if constexpr (measure)
+            kinetic += 0.5 * mass * v_mid * v_mid;
+          v[dof] = v_new;
+          u[dof] += dt * v_new;
+        }
+    };
+
+    for (const unsigned n : m.shared_nodes)
+      force[2 * n] = force[2 * n + 1] = 0.0;
+    const unsigned *cn   = m.cell_nodes.data();
     const double   *grad = m.cell_gradients.data();
     const double   *vol  = m.cell_volume.data();
     const double   *el   = m.cell_elasticity.data();
+    const auto     *priv = m.cell_private_nodes.data();
     for (std::size_t c = 0; c < m.n_cells; ++c)
       {
         const unsigned n0 = cn[3 * c], n1 = cn[3 * c + 1], n2 = cn[3 * c + 2];
@@ -180,64 +236,24 @@ namespace cfm::dynamics
         const double  sxy = V * C[2] * gxy;
         if constexpr (measure)
           bulk_energy += 0.5 * (sxx * exx + syy * eyy + sxy * gxy);
-        force[2 * n0] -= g[0] * sxx + g[3] * sxy;
-        force[2 * n1] -= g[1] * sxx + g[4] * sxy;
-        force[2 * n2] -= g[2] * sxx + g[5] * sxy;
-        force[2 * n0 + 1] -= g[3] * syy + g[0] * sxy;
-        force[2 * n1 + 1] -= g[4] * syy + g[1] * sxy;
-        force[2 * n2 + 1] -= g[5] * syy + g[2] * sxy;
-      }
-
-    // (3) Nodes: gather, load, integrate. The first step is a half step so that
-    // v holds v(t + dt/2) from an initial v(0).
-    const bool   first   = step_count == 0;
-    const double dt_v    = first ? 0.5 * dt : dt;
-    const bool   tractions = !traction_edges.empty();
-    if (tractions)
-      apply_tractions(t);
-    const double alpha  = settings.local_damping;
-    double       power  = 0, damping_power = 0, kinetic = 0;
-    const unsigned *off = m.node_point_offset.data();
-    const int      *ps  = m.node_point_signed.data();
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
-      {
-        double f[2] = {force[2 * n], force[2 * n + 1]};
-        for (unsigned k = off[n]; k < off[n + 1]; ++k)
+        const double f[6] = {-(g[0] * sxx + g[3] * sxy), -(g[3] * syy + g[0] * sxy),
+                             -(g[1] * sxx + g[4] * sxy), -(g[4] * syy + g[1] * sxy),
+                             -(g[2] * sxx + g[5] * sxy), -(g[5] * syy + g[2] * sxy)};
+        if (priv[c])
           {
-            const int      s = ps[k];
-            const unsigned p = unsigned(std::abs(s) - 1);
-            if (s > 0)
-              f[0] += point_force[2 * p], f[1] += point_force[2 * p + 1];
-            else
-              f[0] -= point_force[2 * p], f[1] -= point_force[2 * p + 1];
+            advance_node(n0, f[0], f[1]);
+            advance_node(n1, f[2], f[3]);
+            advance_node(n2, f[4], f[5]);
           }
-        const double mass = m.mass[n];
-        for (int d = 0; d < 2; ++d)
+        else
           {
-            const std::size_t dof = 2 * n + d;
-            double            load = 0;
-            if (tractions)
-              load += external[dof];
-            if (has_body_force)
-              load += mass * settings.body_force[d];
-            f[d] += load;
-            force[dof] = f[d]; // the unbalanced force, used for reactions
-            if (constrained[dof])
-              continue;
-            const double v_old = v[dof];
-            double       damp  = 0;
-            if (alpha > 0 && v_old != 0)
-              damp = -alpha * std::abs(f[d]) * (v_old > 0 ? 1.0 : -1.0); // Eq 4-23
-            const double v_new = v_old + dt_v * (f[d] + damp) / mass;
-            const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
-            power += load * v_mid;
-            damping_power += damp * v_mid;
-            if constexpr (measure)
-              kinetic += 0.5 * mass * v_mid * v_mid;
-            v[dof] = v_new;
-            u[dof] += dt * v_new;
+            force[2 * n0] += f[0], force[2 * n0 + 1] += f[1];
+            force[2 * n1] += f[2], force[2 * n1 + 1] += f[3];
+            force[2 * n2] += f[4], force[2 * n2 + 1] += f[5];
           }
       }
+    for (const unsigned n : m.shared_nodes)
+      advance_node(n, force[2 * n], force[2 * n + 1]);
 
     // Prescribed dofs: the support supplies whatever force realises the motion.
     for (auto &r : reaction)

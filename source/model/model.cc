@@ -139,6 +139,14 @@ namespace cfm::model
             model.cell_nodes[3 * c + j] = node;
           }
       }
+    model.cell_private_nodes.resize(n_triangles);
+    for (unsigned c = 0; c < n_triangles; ++c)
+      model.cell_private_nodes[c] =
+        spec.regions[model.cell_region[c]].type == RegionType::breakable ? 1 : 0;
+    for (unsigned v = 0; v < elastic_node.size(); ++v)
+      if (elastic_node[v] != mesh::invalid)
+        model.shared_nodes.push_back(elastic_node[v]);
+    std::sort(model.shared_nodes.begin(), model.shared_nodes.end());
     model.reference_position.resize(2 * model.n_nodes);
     model.node_vertex.resize(model.n_nodes);
     model.mass.assign(model.n_nodes, 0.0);
@@ -172,6 +180,10 @@ namespace cfm::model
         for (int j = 0; j < 3; ++j)
           model.mass[model.cell_nodes[3 * c + j]] += material.density * model.cell_volume[c] / 3;
       }
+
+    model.inverse_mass.resize(model.n_nodes);
+    for (std::size_t n = 0; n < model.n_nodes; ++n)
+      model.inverse_mass[n] = 1.0 / model.mass[n];
 
     // Interface materials by unordered region pair.
     auto pair_key = [](int a, int b) { return std::min(a, b) * 65536 + std::max(a, b); };

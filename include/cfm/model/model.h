@@ -57,6 +57,7 @@ namespace cfm::model
     std::size_t         n_nodes = 0;
     std::vector<double> reference_position; ///< 2 per node [m]
     std::vector<double> mass;               ///< lumped, per node [kg]
+    std::vector<double> inverse_mass;       ///< 1/mass, for the update
     std::vector<unsigned> node_vertex;      ///< mesh vertex of each node
 
     // Cells (CST): nodes, constant shape gradients, volume, elasticity.
@@ -67,6 +68,10 @@ namespace cfm::model
     std::vector<double>   cell_elasticity;///< 3 per cell: C11, C12, C33 [Pa] (C22 = C11)
     std::vector<int>      cell_region;    ///< index into spec.regions
     std::vector<unsigned> cell_mesh_index;///< the mesh triangle of each cell
+    /// 1 if the cell owns its three nodes (breakable region), 0 if they are shared
+    /// with other cells (elastic region).
+    std::vector<unsigned char> cell_private_nodes;
+    std::vector<unsigned>      shared_nodes; ///< nodes of elastic cells, ascending
 
     // Interface points (nodal integration, weight L/2 * thickness).
     std::size_t           n_interface_points = 0;

@@ -1,0 +1,153 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// ./cfm bench: throughput of the explicit loop against the machine's bandwidth.
+#include <cfm/dynamics/explicit_solver.h>
+#include <cfm/io/output.h>
+#include <cfm/laws/cfm_law.h>
+#include <cfm/mesh/mesh.h>
+#include <cfm/model/model.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+namespace cfm::app
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+
+    double stream_triad_GBps()
+    {
+      const std::size_t   n = std::size_t(1) << 25; // 3 x 256 MiB, far beyond cache
+      std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+      double              best = 0;
+      for (int r = 0; r < 5; ++r)
+        {
+          const auto   t0 = Clock::now();
+          const double s  = 1.0 + r * 1e-3;
+          for (std::size_t i = 0; i < n; ++i)
+            a[i] = b[i] + s * c[i];
+          const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+          best           = std::max(best, 3.0 * 8.0 * n / t / 1e9); // STREAM counts 24 B
+        }
+      volatile double sink = a[n / 2];
+      (void)sink;
+      return best;
+    }
+
+    std::string square_geo(const std::string &dir, const double h)
+    {
+      std::filesystem::create_directories(dir);
+      char name[256];
+      std::snprintf(name, sizeof name, "%s/bench_square_h%.6g.geo", dir.c_str(), h);
+      std::ofstream geo(name);
+      geo << "h = " << h << ";\n"
+          << "Point(1) = {0, 0, 0, h}; Point(2) = {1, 0, 0, h}; Point(3) = {1, 1, 0, h};"
+             " Point(4) = {0, 1, 0, h};\n"
+             "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
+             "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+             "Mesh.Algorithm = 5; Mesh.RandomSeed = 1;\n"
+             "Physical Surface(\"rock\") = {1};\n"
+             "Physical Curve(\"bottom\") = {1}; Physical Curve(\"right\") = {2};\n"
+             "Physical Curve(\"top\") = {3}; Physical Curve(\"left\") = {4};\n";
+      return name;
+    }
+
+    // What the loop streams per step, from the array sizes (model.h). Interface
+    // pass: point nodes, normal, area, law id, history (read and written), the
+    // point force (written), and u of both nodes. Fused cell/node pass: cell nodes,
+    // gradients, volume, elasticity, u read; for each node the CSR offsets and
+    // entries, the point forces it gathers, mass and 1/mass, the constrained flags,
+    // u and v read and written. Shared (elastic) nodes add a force round trip.
+    double bytes_per_cell_step(const model::Model &m)
+    {
+      const double points = m.n_interface_points, cells = m.n_cells, nodes = m.n_nodes;
+      const double history        = sizeof(laws::InterfaceHistory);
+      const double interface_pass = points * (2 * 4 + 2 * 8 + 8 + 4 + 2 * history + 2 * 8 + 2 * 16);
+      const double cell_pass      = cells * (3 * 4 + 6 * 8 + 8 + 3 * 8 + 3 * 16);
+      const double node_pass      = nodes * (4 + 2 * 8 + 2 * 1 + 2 * 16 + 2 * 16) +
+                               double(m.node_point_signed.size()) * (4 + 16) +
+                               double(m.shared_nodes.size()) * (4 + 3 * 16);
+      return (interface_pass + cell_pass + node_pass) / cells;
+    }
+  } // namespace
+
+  int bench(const bool quick, const std::string &output)
+  {
+    const double triad = stream_triad_GBps();
+    std::printf("STREAM triad (1 core): %.2f GB/s\n", triad);
+    const std::string cache = "output/.mesh-cache";
+    std::vector<double> sizes = {0.0152, 0.0048};
+    if (!quick)
+      sizes.push_back(0.00152);
+    std::string runs = "[";
+    for (std::size_t s = 0; s < sizes.size(); ++s)
+      {
+        const auto mesh = mesh::read_gmsh(mesh::mesh_geo_file(square_geo(cache, sizes[s]), cache), 1.0);
+        model::ModelSpec spec;
+        spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
+        laws::CfmLawParameters law{};
+        law.normal_stiffness = 1.95e15;
+        law.shear_stiffness  = 1.98e14;
+        law.tensile_strength = 24.15e6;
+        law.cohesion         = 74.57e6;
+        law.friction_angle   = 48.76 * M_PI / 180;
+        law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+        law.finalize();
+        spec.interface_materials = {{"rock", "rock", law}};
+        const auto model = model::build_model(mesh, spec);
+        // About 4e7 cell-steps per timing (a few seconds).
+        const std::size_t steps   = std::max<std::size_t>(50, std::size_t(4e7 / model.n_cells));
+        const int         repeats = 3;
+        std::vector<double> rates;
+        for (int r = 0; r < repeats; ++r)
+          {
+            dynamics::SolverSettings settings;
+            settings.end_time = 1;
+            // A small smooth initial velocity: every interface point sees a jump.
+            settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
+            settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
+            settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}});
+            dynamics::ExplicitSolver solver(model, std::move(settings));
+            const auto t0 = Clock::now();
+            for (std::size_t k = 0; k < steps; ++k)
+              solver.step(false);
+            const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+            rates.push_back(double(model.n_cells) * steps / t);
+          }
+        std::sort(rates.begin(), rates.end());
+        const double median = rates[rates.size() / 2];
+        const double bytes  = bytes_per_cell_step(model);
+        const double fraction = median * bytes / (triad * 1e9);
+        std::printf("cells %8zu  interface points %8zu  ranks 1  %.3g cell-steps/s (median of %d)  "
+                    "%.0f B/cell-step  %.0f %% of triad\n",
+                    model.n_cells, model.n_interface_points, median, repeats, bytes, 100 * fraction);
+        io::JsonObject o;
+        o.add("cells", (long long)model.n_cells)
+          .add("ranks", 1LL)
+          .add("interface_points", (long long)model.n_interface_points)
+          .add("steps", (long long)steps)
+          .add("repeats", (long long)repeats)
+          .add("cell_steps_per_s", median)
+          .add("cell_steps_per_s_min", rates.front())
+          .add("cell_steps_per_s_max", rates.back())
+          .add("bytes_per_cell_step", bytes)
+          .add("bandwidth_fraction", fraction);
+        runs += (s ? ",\n  " : "\n  ") + o.str();
+      }
+    runs += "\n]";
+    io::JsonObject result;
+    result.add("stream_triad_GBps", triad)
+      .add_raw("runs", runs)
+      .add("note", std::string("runs on 2 ranks are missing: MPI is not implemented yet"));
+    std::filesystem::create_directories(output);
+    std::ofstream(output + "/bench.json") << result.str() << '\n';
+    std::printf("written: %s/bench.json\n", output.c_str());
+    return 0;
+  }
+} // namespace cfm::app
