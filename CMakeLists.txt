@@ -14,6 +14,7 @@ add_compile_options(-Wall -Wextra)
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # defines the imported deal.ii target
 find_package(GTest REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -27,6 +28,7 @@ add_library(cfm_core STATIC
   source/model/model.cc
   source/model/fields.cc
   source/dynamics/static_solver.cc
+  source/dynamics/parallel.cc
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
   source/io/output.cc
@@ -37,7 +39,7 @@ target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.
 set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY})
+target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} MPI::MPI_CXX)
 
 # The parameter file, through deal.II's ParameterHandler (one deal.II unit).
 add_library(cfm_input STATIC source/io/scene.cc)

@@ -57,18 +57,19 @@ case "$command" in
         *) args+=("$1"); shift ;;
       esac
     done
+    case "$ranks" in
+      ''|*[!0-9]*|0) echo "cfm: error: -n '$ranks': the number of ranks must be a positive integer" >&2; exit 2 ;;
+    esac
     ensure_build
-    if [ "$ranks" != 1 ]; then
-      echo "cfm: error: -n $ranks: runs on more than one rank are not available yet" \
-           "(see the open issue 'MPI'); run without -n" >&2
-      exit 2
+    if [ "$ranks" = 1 ]; then
+      exec "$build/cfm-solver" run "${args[@]}"
     fi
-    exec "$build/cfm-solver" run "${args[@]}"
+    exec mpirun -np "$ranks" --oversubscribe "$build/cfm-solver" run "${args[@]}"
     ;;
   bench)
     ensure_build
     cd "$root"
-    exec "$build/cfm-solver" bench "$@"
+    exec mpirun -np 2 --oversubscribe "$build/cfm-solver" bench "$@"
     ;;
   reproduce)
     ensure_build

@@ -22,3 +22,14 @@ set_tests_properties(bad_inputs default_scene PROPERTIES LABELS verification)
 # Reference cases of the thesis, small versions (label reference).
 add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R1)
 set_tests_properties(reproduce_R1_quick PROPERTIES LABELS reference)
+
+# The same answers on 2 MPI ranks as on 1 (label mpi).
+foreach(scene wave vibration interface_pull)
+  add_test(NAME mpi_${scene} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+           $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/${scene}.prm)
+endforeach()
+add_test(NAME mpi_default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
+set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene PROPERTIES
+  LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

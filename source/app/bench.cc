@@ -1,10 +1,13 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // ./cfm bench: throughput of the explicit loop against the machine's bandwidth.
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/parallel.h>
 #include <cfm/io/output.h>
 #include <cfm/laws/cfm_law.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
+
+#include <mpi.h>
 
 #include <algorithm>
 #include <chrono>
@@ -77,18 +80,36 @@ namespace cfm::app
     }
   } // namespace
 
+  // Under mpirun -np 2 (as ./cfm bench launches it) every mesh is timed on rank 0
+  // alone and then on both ranks, in the same run.
   int bench(const bool quick, const std::string &output)
   {
-    const double triad = stream_triad_GBps();
-    std::printf("STREAM triad (1 core): %.2f GB/s\n", triad);
-    const std::string cache = "output/.mesh-cache";
+    int world_rank = 0, world_size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &world_size);
+    const bool root  = world_rank == 0;
+    double     triad = 0;
+    if (root)
+      {
+        triad = stream_triad_GBps();
+        std::printf("STREAM triad (1 core): %.2f GB/s\n", triad);
+      }
+    MPI_Barrier(MPI_COMM_WORLD);
+    const std::string   cache = "output/.mesh-cache";
     std::vector<double> sizes = {0.0152, 0.0048};
     if (!quick)
       sizes.push_back(0.00152);
-    std::string runs = "[";
-    for (std::size_t s = 0; s < sizes.size(); ++s)
+    std::string runs  = "[";
+    bool        first = true;
+    for (const double h : sizes)
       {
-        const auto mesh = mesh::read_gmsh(mesh::mesh_geo_file(square_geo(cache, sizes[s]), cache), 1.0);
+        std::string msh;
+        if (root)
+          msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
+        MPI_Barrier(MPI_COMM_WORLD);
+        if (!root)
+          msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
+        const auto       mesh = mesh::read_gmsh(msh, 1.0);
         model::ModelSpec spec;
         spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
         laws::CfmLawParameters law{};
@@ -104,50 +125,73 @@ namespace cfm::app
         // About 4e7 cell-steps per timing (a few seconds).
         const std::size_t steps   = std::max<std::size_t>(50, std::size_t(4e7 / model.n_cells));
         const int         repeats = 3;
-        std::vector<double> rates;
-        for (int r = 0; r < repeats; ++r)
+        const double      bytes   = bytes_per_cell_step(model);
+
+        for (const int ranks : {1, 2})
           {
-            dynamics::SolverSettings settings;
-            settings.end_time = 1;
-            // A small smooth initial velocity: every interface point sees a jump.
-            settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
-            settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
-            settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}});
-            dynamics::ExplicitSolver solver(model, std::move(settings));
-            const auto t0 = Clock::now();
-            for (std::size_t k = 0; k < steps; ++k)
-              solver.step(false);
-            const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-            rates.push_back(double(model.n_cells) * steps / t);
+            if (ranks > world_size)
+              continue;
+            const bool takes_part = world_rank < ranks;
+            dynamics::restrict_to_this_rank(ranks == 1);
+            std::vector<double> rates;
+            if (takes_part)
+              for (int r = 0; r < repeats; ++r)
+                {
+                  dynamics::SolverSettings settings;
+                  settings.end_time = 1;
+                  // A small smooth initial velocity: every interface point sees a jump.
+                  settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
+                  settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
+                  settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}});
+                  dynamics::ExplicitSolver solver(model, std::move(settings));
+                  if (ranks > 1)
+                    MPI_Barrier(MPI_COMM_WORLD);
+                  const auto t0 = Clock::now();
+                  for (std::size_t k = 0; k < steps; ++k)
+                    solver.step(false);
+                  if (ranks > 1)
+                    MPI_Barrier(MPI_COMM_WORLD);
+                  const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+                  rates.push_back(double(model.n_cells) * steps / t);
+                }
+            dynamics::restrict_to_this_rank(false);
+            MPI_Barrier(MPI_COMM_WORLD);
+            if (!root)
+              continue;
+            std::sort(rates.begin(), rates.end());
+            const double median   = rates[rates.size() / 2];
+            const double fraction = median * bytes / (ranks * triad * 1e9);
+            std::printf("cells %8zu  interface points %8zu  ranks %d  %.3g cell-steps/s (median of "
+                        "%d)  %.0f B/cell-step  %.0f %% of %d x triad\n",
+                        model.n_cells, model.n_interface_points, ranks, median, repeats, bytes,
+                        100 * fraction, ranks);
+            io::JsonObject o;
+            o.add("cells", (long long)model.n_cells)
+              .add("ranks", (long long)ranks)
+              .add("interface_points", (long long)model.n_interface_points)
+              .add("steps", (long long)steps)
+              .add("repeats", (long long)repeats)
+              .add("cell_steps_per_s", median)
+              .add("cell_steps_per_s_min", rates.front())
+              .add("cell_steps_per_s_max", rates.back())
+              .add("bytes_per_cell_step", bytes)
+              .add("bandwidth_fraction", fraction);
+            runs += (first ? "\n  " : ",\n  ") + o.str();
+            first = false;
           }
-        std::sort(rates.begin(), rates.end());
-        const double median = rates[rates.size() / 2];
-        const double bytes  = bytes_per_cell_step(model);
-        const double fraction = median * bytes / (triad * 1e9);
-        std::printf("cells %8zu  interface points %8zu  ranks 1  %.3g cell-steps/s (median of %d)  "
-                    "%.0f B/cell-step  %.0f %% of triad\n",
-                    model.n_cells, model.n_interface_points, median, repeats, bytes, 100 * fraction);
-        io::JsonObject o;
-        o.add("cells", (long long)model.n_cells)
-          .add("ranks", 1LL)
-          .add("interface_points", (long long)model.n_interface_points)
-          .add("steps", (long long)steps)
-          .add("repeats", (long long)repeats)
-          .add("cell_steps_per_s", median)
-          .add("cell_steps_per_s_min", rates.front())
-          .add("cell_steps_per_s_max", rates.back())
-          .add("bytes_per_cell_step", bytes)
-          .add("bandwidth_fraction", fraction);
-        runs += (s ? ",\n  " : "\n  ") + o.str();
       }
     runs += "\n]";
-    io::JsonObject result;
-    result.add("stream_triad_GBps", triad)
-      .add_raw("runs", runs)
-      .add("note", std::string("runs on 2 ranks are missing: MPI is not implemented yet"));
-    std::filesystem::create_directories(output);
-    std::ofstream(output + "/bench.json") << result.str() << '\n';
-    std::printf("written: %s/bench.json\n", output.c_str());
+    if (root)
+      {
+        io::JsonObject result;
+        result.add("stream_triad_GBps", triad)
+          .add_raw("runs", runs)
+          .add("note", std::string("bandwidth_fraction is relative to ranks x the one-core "
+                                   "triad; cell_steps_per_s is the median of the repeats"));
+        std::filesystem::create_directories(output);
+        std::ofstream(output + "/bench.json") << result.str() << '\n';
+        std::printf("written: %s/bench.json\n", output.c_str());
+      }
     return 0;
   }
 } // namespace cfm::app

@@ -5,12 +5,14 @@
 //   cfm-solver mesh-stats MESH.msh|.geo [--unit mm]
 // Exit codes: 0 success, 2 bad input (nothing written), 3 the run went unstable.
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/parallel.h>
 #include <cfm/io/output.h>
 #include <cfm/io/scene.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
 #include <cfm/scenes/reproduce.h>
 
+#include <mpi.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -74,9 +76,13 @@ namespace
     return file;
   }
 
-  int run(const std::string &prm_file, const std::string &output_override, const bool quiet)
+  int run(const std::string &prm_file, const std::string &output_override, bool quiet)
   {
     using namespace cfm;
+    const int  rank  = dynamics::mpi_rank();
+    const int  ranks = dynamics::mpi_size();
+    const bool root  = rank == 0;
+    quiet            = quiet || !root; // one voice: rank 0 prints and writes
     io::Scene                                 scene;
     mesh::Mesh                                mesh;
     std::unique_ptr<model::Model>             model;
@@ -88,32 +94,45 @@ namespace
         scene = io::read_scene(prm_file, output_override);
         const auto cache =
           (std::filesystem::path(scene.output.directory).parent_path() / ".mesh-cache").string();
-        mesh   = mesh::read_gmsh(resolve_mesh(scene.mesh_file, cache), scene.length_unit);
+        // Rank 0 meshes a .geo first; the others then find it in the cache.
+        std::string mesh_file;
+        if (root)
+          mesh_file = resolve_mesh(scene.mesh_file, cache);
+        MPI_Barrier(MPI_COMM_WORLD);
+        if (!root)
+          mesh_file = resolve_mesh(scene.mesh_file, cache);
+        mesh   = mesh::read_gmsh(mesh_file, scene.length_unit);
         model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
         end_time = scene.solver.end_time;
         solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
       }
     catch (const io::InputError &e)
       {
-        std::cerr << "cfm: error: " << e.what() << '\n';
+        if (root)
+          std::cerr << "cfm: error: " << e.what() << '\n';
         return 2;
       }
     catch (const std::exception &e) // mesh, model and solver errors
       {
-        std::cerr << "cfm: error: '" << prm_file << "': " << e.what() << '\n';
+        if (root)
+          std::cerr << "cfm: error: '" << prm_file << "': " << e.what() << '\n';
         return 2;
       }
 
     const std::string dir = scene.output.directory;
-    std::filesystem::create_directories(dir);
-    std::filesystem::remove_all(dir + "/fields");
-    std::ofstream(dir + "/used.prm") << scene.used_parameters;
+    if (root)
+      {
+        std::filesystem::create_directories(dir);
+        std::filesystem::remove_all(dir + "/fields");
+        std::ofstream(dir + "/used.prm") << scene.used_parameters;
+      }
 
     const auto stats = mesh::statistics(mesh);
     std::ostream &log = std::cout;
     if (!quiet)
       {
-        log << "cfm: " << prm_file << (scene.title.empty() ? "" : " — " + scene.title) << '\n';
+        log << "cfm: " << prm_file << (scene.title.empty() ? "" : " — " + scene.title)
+            << (ranks > 1 ? " (" + std::to_string(ranks) + " ranks)" : "") << '\n';
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
         char buf[256];
         std::snprintf(buf, sizeof buf, "time step %.4g s (stable bound %.4g s), %.0f steps\n",
@@ -124,9 +143,11 @@ namespace
     const double dt       = solver->time_step();
     const auto   n_steps  = std::size_t(std::ceil(end_time / dt - 1e-9));
 
-    io::TimeSeriesWriter                series(dir + "/time_series.csv", *model);
-    std::unique_ptr<io::FieldWriter>    fields;
-    if (scene.output.write_fields)
+    std::unique_ptr<io::TimeSeriesWriter> series;
+    std::unique_ptr<io::FieldWriter>      fields;
+    if (root)
+      series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", *model);
+    if (root && scene.output.write_fields)
       fields = std::make_unique<io::FieldWriter>(dir, *model);
 
     const bool   terminal = isatty(STDOUT_FILENO) && !quiet;
@@ -144,12 +165,14 @@ namespace
         if (measure)
           {
             last = solver->measurements();
-            series.write(last);
+            if (series)
+              series->write(last);
             next_series += scene.output.series_interval;
             if (!std::isfinite(last.energy_error) || !std::isfinite(last.kinetic))
               {
                 unstable = true;
-                std::cerr << "\ncfm: error: the solution became non-finite at step " << n
+                if (root)
+                  std::cerr << "\ncfm: error: the solution became non-finite at step " << n
                           << " (t = " << t << " s); the time series up to here is in " << dir
                           << '\n';
                 break;
@@ -159,7 +182,8 @@ namespace
             if (last.energy_error > 0.05 && !warned && n > 10)
               {
                 warned = true;
-                std::cerr << "\ncfm: warning: energy balance error " << last.energy_error
+                if (root)
+                  std::cerr << "\ncfm: warning: energy balance error " << last.energy_error
                           << " at t = " << t << " s exceeds 5 %\n";
               }
             for (std::size_t b = 0; b < peak_force.size(); ++b)
@@ -167,9 +191,11 @@ namespace
                 if (std::abs(last.boundary_force[b][d]) > std::abs(peak_force[b][d]))
                   peak_force[b][d] = last.boundary_force[b][d];
           }
-        if (fields && (t >= next_field - 0.5 * dt || n == n_steps))
+        if (scene.output.write_fields && (t >= next_field - 0.5 * dt || n == n_steps))
           {
-            fields->write(*solver, solver->time());
+            solver->gather_state(); // collective
+            if (fields)
+              fields->write(*solver, solver->time());
             next_field += scene.output.field_interval;
           }
         const auto   now     = Clock::now();
@@ -192,6 +218,8 @@ namespace
     if (terminal)
       log << '\n';
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!root)
+      return unstable ? 3 : 0;
 
     io::JsonObject interfaces;
     interfaces.add("total", (long long)model->n_interface_points)
@@ -235,7 +263,7 @@ namespace
       .add("cell_steps_per_s", double(model->n_cells) * double(solver->steps_done()) / wall)
       .add("energy_balance_error", last.energy_error)
       .add("energy_balance_error_max", max_energy_error)
-      .add("ranks", 1LL)
+      .add("ranks", (long long)ranks)
       .add_raw("energy", energy.str())
       .add_raw("interfaces", interfaces.str())
       .add_raw("mesh", mesh_json.str())
@@ -277,7 +305,18 @@ namespace
   }
 } // namespace
 
+int main_without_mpi(int argc, char **argv);
+
 int main(int argc, char **argv)
+{
+  // Every command runs under MPI (a lone process is a world of one rank).
+  MPI_Init(&argc, &argv);
+  const int code = main_without_mpi(argc, argv);
+  MPI_Finalize();
+  return code;
+}
+
+int main_without_mpi(int argc, char **argv)
 {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty())

@@ -33,6 +33,7 @@ namespace cfm::dynamics
     else
       dt = settings.safety_factor * dt_bound;
 
+    partition = make_partition(m);
     const std::size_t n_dofs = 2 * m.n_nodes;
     u.assign(n_dofs, 0.0);
     v.assign(n_dofs, 0.0);
@@ -97,6 +98,8 @@ namespace cfm::dynamics
                   value = &*bc.component[d];
                 }
               const unsigned dof = 2 * node + d;
+              if (!partition.nodes.contains(node))
+                continue; // another rank advances this node
               if (constrained[dof])
                 continue; // a corner shared by two constrained boundaries: first wins
               constrained[dof] = 1;
@@ -147,7 +150,7 @@ namespace cfm::dynamics
     const double   *nrm = m.point_normal.data();
     const double   *area = m.point_area.data();
     const unsigned *law  = m.point_law.data();
-    for (std::size_t p = 0; p < m.n_interface_points; ++p)
+    for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
       {
         const unsigned a = pn[2 * p], b = pn[2 * p + 1];
         const auto    &lp = m.laws[law[p]];
@@ -158,6 +161,8 @@ namespace cfm::dynamics
         if constexpr (measure)
           interface_energy += area[p] * laws::stored_energy(lp, delta_n, delta_s, hist[p]);
       }
+
+    partition.point_force.run(point_force, false); // forces my nodes gather from others
 
     // (2+3) Cells and nodes, fused. A breakable cell owns its three nodes, so once
     // its CST force is known each node gathers its interface forces, adds its loads
@@ -221,7 +226,7 @@ namespace cfm::dynamics
     const double   *vol  = m.cell_volume.data();
     const double   *el   = m.cell_elasticity.data();
     const auto     *priv = m.cell_private_nodes.data();
-    for (std::size_t c = 0; c < m.n_cells; ++c)
+    for (std::size_t c = partition.cells.begin; c < partition.cells.end; ++c)
       {
         const unsigned n0 = cn[3 * c], n1 = cn[3 * c + 1], n2 = cn[3 * c + 2];
         const double  *g  = grad + 6 * c;
@@ -252,8 +257,10 @@ namespace cfm::dynamics
             force[2 * n2] += f[4], force[2 * n2 + 1] += f[5];
           }
       }
+    partition.shared_force.run(force, true); // parts of my shared nodes from others
     for (const unsigned n : m.shared_nodes)
-      advance_node(n, force[2 * n], force[2 * n + 1]);
+      if (partition.nodes.contains(n))
+        advance_node(n, force[2 * n], force[2 * n + 1]);
 
     // Prescribed dofs: the support supplies whatever force realises the motion.
     for (auto &r : reaction)
@@ -276,7 +283,10 @@ namespace cfm::dynamics
         u[c.dof] += dt * v_new;
       }
 
-    // Trapezoidal work of loads, supports and damping over [t - dt, t].
+    partition.displacement.run(u, false); // ghosts of my neighbours' interfaces and cells
+
+    // Trapezoidal work of loads, supports and damping over [t - dt, t]; each rank
+    // integrates its own dofs' power, the sum over ranks is the total.
     if (!first)
       {
         external_work += 0.5 * dt * (power_previous + power);
@@ -287,31 +297,49 @@ namespace cfm::dynamics
 
     if constexpr (measure)
       {
-        Measurements &r        = last;
-        r.step                 = step_count;
-        r.time                 = t;
-        r.kinetic              = kinetic;
-        if (first)
-          r.initial_energy = kinetic;
-        r.bulk_elastic         = bulk_energy;
-        r.interface_elastic    = interface_energy;
-        r.external_work        = external_work;
-        r.damping_dissipated   = -damping_work;
-        double dissipated      = 0;
-        std::size_t damaged = 0, broken = 0;
-        for (std::size_t p = 0; p < m.n_interface_points; ++p)
+        // Sums over this rank's cells, points and nodes, then over ranks in one call.
+        const std::size_t nb = m.boundaries.size();
+        std::vector<double> sums(8 + 5 * nb, 0.0);
+        sums[0] = kinetic, sums[1] = bulk_energy, sums[2] = interface_energy;
+        sums[3] = external_work, sums[4] = -damping_work;
+        for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
           {
             const auto &lp = m.laws[m.point_law[p]];
             const auto &h  = hist[p];
-            dissipated += m.point_area[p] * (laws::tensile_dissipated_energy(lp, h) + h.shear_dissipated);
+            sums[5] += m.point_area[p] * (laws::tensile_dissipated_energy(lp, h) + h.shear_dissipated);
             if (h.broken)
-              ++broken;
+              sums[7] += 1;
             else if (!lp.unbreakable && h.max_opening > lp.critical_opening)
-              ++damaged;
+              sums[6] += 1;
           }
-        r.interface_dissipated = dissipated - initial_dissipated;
-        r.damaged              = damaged;
-        r.broken               = broken;
+        for (std::size_t b = 0; b < nb; ++b)
+          {
+            for (int d = 0; d < 2; ++d)
+              sums[8 + 5 * b + d] = reaction[b][d];
+            for (const unsigned n : m.boundaries[b].nodes)
+              if (partition.nodes.contains(n))
+                {
+                  // u has advanced to t + dt; report the mean displacement at t.
+                  for (int d = 0; d < 2; ++d)
+                    sums[8 + 5 * b + 2 + d] += u[2 * n + d] - dt * v[2 * n + d];
+                  sums[8 + 5 * b + 4] += 1;
+                }
+          }
+        sum_over_ranks(sums.data(), sums.size(), partition);
+
+        Measurements &r = last;
+        r.step          = step_count;
+        r.time          = t;
+        r.kinetic       = sums[0];
+        if (first)
+          r.initial_energy = sums[0];
+        r.bulk_elastic         = sums[1];
+        r.interface_elastic    = sums[2];
+        r.external_work        = sums[3];
+        r.damping_dissipated   = sums[4];
+        r.interface_dissipated = sums[5] - initial_dissipated;
+        r.damaged              = std::size_t(sums[6] + 0.5);
+        r.broken               = std::size_t(sums[7] + 0.5);
         const double input  = r.initial_energy + r.external_work;
         const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic;
         const double lost   = r.interface_dissipated + r.damping_dissipated;
@@ -319,25 +347,29 @@ namespace cfm::dynamics
         r.energy_error      = std::abs(input - stored - lost) / scale;
         if (!(stored == stored) || !(input == input))
           r.energy_error = std::numeric_limits<double>::quiet_NaN();
-
-        for (std::size_t b = 0; b < m.boundaries.size(); ++b)
+        for (std::size_t b = 0; b < nb; ++b)
           {
-            const auto &nodes = m.boundaries[b].nodes;
-            double      sum[2] = {0, 0};
-            // u has advanced to t + dt; report the mean displacement at t.
-            for (const unsigned n : nodes)
-              for (int d = 0; d < 2; ++d)
-                sum[d] += u[2 * n + d] - dt * v[2 * n + d];
+            const double count = sums[8 + 5 * b + 4];
             for (int d = 0; d < 2; ++d)
-              r.boundary_displacement[b][d] = nodes.empty() ? 0 : sum[d] / nodes.size();
-            r.boundary_force[b] = reaction[b];
+              {
+                r.boundary_force[b][d]        = sums[8 + 5 * b + d];
+                r.boundary_displacement[b][d] = count > 0 ? sums[8 + 5 * b + 2 + d] / count : 0;
+              }
           }
-        for (const auto &e : traction_edges)
+        for (const auto &e : traction_edges) // replicated on every rank: added once
           for (int d = 0; d < 2; ++d)
-            r.boundary_force[e.boundary][d] +=
-              e.force[d];
+            r.boundary_force[e.boundary][d] += e.force[d];
       }
     ++step_count;
+  }
+
+  void ExplicitSolver::gather_state()
+  {
+    if (!partition.parallel())
+      return;
+    gather_segments(u, 2, partition.node_begin, partition);
+    gather_segments(v, 2, partition.node_begin, partition);
+    gather_bytes(hist.data(), sizeof(laws::InterfaceHistory), partition.point_begin, partition);
   }
 
   void ExplicitSolver::cell_fields(std::vector<double> &strain, std::vector<double> &stress) const

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfm/dynamics/expression.h>
+#include <cfm/dynamics/parallel.h>
 #include <cfm/model/model.h>
 
 #include <array>
@@ -75,6 +76,11 @@ namespace cfm::dynamics
     void step(bool measure);
     const Measurements &measurements() const { return last; }
 
+    /// Collective: makes u, v and the history complete on every rank (each rank
+    /// advances only its own nodes and points). Call before reading the state.
+    void gather_state();
+    const Partition &distribution() const { return partition; }
+
     // State for output: displacement and velocity (2 per node), per-point history.
     const std::vector<double> &displacement() const { return u; }
     const std::vector<double> &velocity() const { return v; }
@@ -91,6 +97,7 @@ namespace cfm::dynamics
 
     const model::Model &m;
     SolverSettings      settings;
+    Partition           partition;
     double              dt = 0, dt_bound = 0;
     std::size_t         step_count = 0;
 

@@ -1,0 +1,216 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+#include <cfm/dynamics/parallel.h>
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace cfm::dynamics
+{
+  namespace
+  {
+    MPI_Comm communicator = MPI_COMM_WORLD;
+
+    bool mpi_active()
+    {
+      int initialised = 0, finalised = 0;
+      MPI_Initialized(&initialised);
+      MPI_Finalized(&finalised);
+      return initialised && !finalised;
+    }
+
+    int owner_of(const std::vector<std::size_t> &begin, std::size_t i)
+    {
+      return int(std::upper_bound(begin.begin(), begin.end(), i) - begin.begin()) - 1;
+    }
+
+    // From what each rank needs (per owner), build who sends what to whom.
+    Exchange build(const std::map<int, std::set<unsigned>> &needs, const Partition &p)
+    {
+      Exchange e;
+      std::vector<int> send_counts(p.size, 0), receive_counts(p.size, 0);
+      for (const auto &[owner, indices] : needs)
+        receive_counts[owner] = int(indices.size());
+      MPI_Alltoall(receive_counts.data(), 1, MPI_INT, send_counts.data(), 1, MPI_INT, communicator);
+      std::vector<MPI_Request> requests;
+      std::vector<std::vector<unsigned>> send(p.size), receive(p.size);
+      for (const auto &[owner, indices] : needs)
+        {
+          receive[owner].assign(indices.begin(), indices.end());
+          requests.emplace_back();
+          MPI_Isend(receive[owner].data(), int(receive[owner].size()), MPI_UNSIGNED, owner, 7,
+                    communicator, &requests.back());
+        }
+      for (int r = 0; r < p.size; ++r)
+        if (send_counts[r] > 0)
+          {
+            send[r].resize(send_counts[r]);
+            MPI_Recv(send[r].data(), send_counts[r], MPI_UNSIGNED, r, 7, communicator,
+                     MPI_STATUS_IGNORE);
+          }
+      MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+      for (int r = 0; r < p.size; ++r)
+        if (!send[r].empty() || !receive[r].empty())
+          {
+            e.peers.push_back(r);
+            e.send.push_back(std::move(send[r]));
+            e.receive.push_back(std::move(receive[r]));
+          }
+      return e;
+    }
+  } // namespace
+
+  void restrict_to_this_rank(const bool on) { communicator = on ? MPI_COMM_SELF : MPI_COMM_WORLD; }
+
+  int mpi_rank()
+  {
+    int r = 0;
+    if (mpi_active())
+      MPI_Comm_rank(communicator, &r);
+    return r;
+  }
+
+  int mpi_size()
+  {
+    int s = 1;
+    if (mpi_active())
+      MPI_Comm_size(communicator, &s);
+    return s;
+  }
+
+  void Exchange::run(std::vector<double> &data, const bool add) const
+  {
+    if (peers.empty())
+      return;
+    std::vector<std::vector<double>> out(peers.size()), in(peers.size());
+    std::vector<MPI_Request>         requests(2 * peers.size());
+    for (std::size_t k = 0; k < peers.size(); ++k)
+      {
+        in[k].resize(2 * receive[k].size());
+        MPI_Irecv(in[k].data(), int(in[k].size()), MPI_DOUBLE, peers[k], 11, communicator,
+                  &requests[2 * k]);
+        out[k].resize(2 * send[k].size());
+        for (std::size_t i = 0; i < send[k].size(); ++i)
+          {
+            out[k][2 * i]     = data[2 * send[k][i]];
+            out[k][2 * i + 1] = data[2 * send[k][i] + 1];
+          }
+        MPI_Isend(out[k].data(), int(out[k].size()), MPI_DOUBLE, peers[k], 11, communicator,
+                  &requests[2 * k + 1]);
+      }
+    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    for (std::size_t k = 0; k < peers.size(); ++k)
+      for (std::size_t i = 0; i < receive[k].size(); ++i)
+        for (int d = 0; d < 2; ++d)
+          {
+            double &target = data[2 * receive[k][i] + d];
+            target         = add ? target + in[k][2 * i + d] : in[k][2 * i + d];
+          }
+  }
+
+  Partition make_partition(const model::Model &m)
+  {
+    Partition p;
+    p.rank = mpi_rank();
+    p.size = mpi_size();
+    std::vector<std::size_t> cell_begin(p.size + 1);
+    for (int r = 0; r <= p.size; ++r)
+      cell_begin[r] = m.n_cells * std::size_t(r) / std::size_t(p.size);
+    p.cells = {cell_begin[p.rank], cell_begin[p.rank + 1]};
+
+    // A node belongs to the rank of its first cell; nodes are numbered in cell
+    // order, so each rank's nodes form one range. Likewise interface points, which
+    // are ordered by the smaller of their two cells.
+    std::vector<std::size_t> first_cell(m.n_nodes, m.n_cells);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      for (int j = 0; j < 3; ++j)
+        first_cell[m.cell_nodes[3 * c + j]] = std::min(first_cell[m.cell_nodes[3 * c + j]], c);
+    p.node_begin.assign(p.size + 1, m.n_nodes);
+    p.point_begin.assign(p.size + 1, m.n_interface_points);
+    for (std::size_t n = m.n_nodes; n-- > 0;)
+      p.node_begin[owner_of(cell_begin, first_cell[n])] = n;
+    auto point_cell = [&](std::size_t q) {
+      return std::min(first_cell[m.point_nodes[2 * q]], first_cell[m.point_nodes[2 * q + 1]]);
+    };
+    for (std::size_t q = m.n_interface_points; q-- > 0;)
+      p.point_begin[owner_of(cell_begin, point_cell(q))] = q;
+    for (int r = p.size - 1; r >= 0; --r) // ranks that own nothing
+      {
+        p.node_begin[r]  = std::min(p.node_begin[r], p.node_begin[r + 1]);
+        p.point_begin[r] = std::min(p.point_begin[r], p.point_begin[r + 1]);
+      }
+    p.nodes  = {p.node_begin[p.rank], p.node_begin[p.rank + 1]};
+    p.points = {p.point_begin[p.rank], p.point_begin[p.rank + 1]};
+    if (p.size == 1)
+      return p;
+
+    // Check the ranges really are what the owners are (numbering in cell order).
+    for (std::size_t n = 0; n < m.n_nodes; ++n)
+      if (owner_of(p.node_begin, n) != owner_of(cell_begin, first_cell[n]))
+        throw std::logic_error("partition: nodes are not numbered in cell order");
+
+    std::map<int, std::set<unsigned>> need_u, need_force, need_shared;
+    for (std::size_t q = p.points.begin; q < p.points.end; ++q)
+      for (int side = 0; side < 2; ++side)
+        {
+          const unsigned n = m.point_nodes[2 * q + side];
+          if (!p.nodes.contains(n))
+            need_u[owner_of(p.node_begin, n)].insert(n);
+        }
+    for (std::size_t c = p.cells.begin; c < p.cells.end; ++c)
+      if (!m.cell_private_nodes[c])
+        for (int j = 0; j < 3; ++j)
+          {
+            const unsigned n = m.cell_nodes[3 * c + j];
+            if (!p.nodes.contains(n))
+              {
+                need_u[owner_of(p.node_begin, n)].insert(n);
+                // This rank's cells add to n; its owner must receive that part.
+                need_shared[owner_of(p.node_begin, n)].insert(n);
+              }
+          }
+    for (std::size_t n = p.nodes.begin; n < p.nodes.end; ++n)
+      for (unsigned k = m.node_point_offset[n]; k < m.node_point_offset[n + 1]; ++k)
+        {
+          const unsigned q = unsigned(std::abs(m.node_point_signed[k]) - 1);
+          if (!p.points.contains(q))
+            need_force[owner_of(p.point_begin, q)].insert(q);
+        }
+    p.displacement = build(need_u, p);
+    p.point_force  = build(need_force, p);
+    // Shared forces flow the other way: what I "need" to send is what the owner
+    // receives. Build as if the owner needed it, then swap the directions.
+    p.shared_force = build(need_shared, p);
+    std::swap(p.shared_force.send, p.shared_force.receive);
+    return p;
+  }
+
+  void sum_over_ranks(double *values, const std::size_t count, const Partition &p)
+  {
+    if (p.size > 1)
+      MPI_Allreduce(MPI_IN_PLACE, values, int(count), MPI_DOUBLE, MPI_SUM, communicator);
+  }
+
+  void gather_bytes(void *data, const std::size_t item_bytes, const std::vector<std::size_t> &begin,
+                    const Partition &p)
+  {
+    if (p.size == 1)
+      return;
+    std::vector<int> counts(p.size), displs(p.size);
+    for (int r = 0; r < p.size; ++r)
+      {
+        counts[r] = int((begin[r + 1] - begin[r]) * item_bytes);
+        displs[r] = int(begin[r] * item_bytes);
+      }
+    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts.data(), displs.data(), MPI_BYTE,
+                   communicator);
+  }
+
+  void gather_segments(std::vector<double> &data, const std::size_t per_item,
+                       const std::vector<std::size_t> &begin, const Partition &p)
+  {
+    gather_bytes(data.data(), per_item * sizeof(double), begin, p);
+  }
+} // namespace cfm::dynamics
