@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # -fno-math-errno lets sqrt/exp in the law vectorise; no -ffast-math (NaN checks stay valid).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -DNDEBUG -g")
 add_compile_options(-Wall -Wextra)
 
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
