@@ -179,7 +179,9 @@ namespace
               }
             if (n > 0)
               max_energy_error = std::max(max_energy_error, last.energy_error);
-            if (last.energy_error > 0.05 && !warned && n > 10)
+            // Early on the energies are tiny and a step load's first increments dominate:
+            // judge the balance once 5 % of the run is done.
+            if (last.energy_error > 0.05 && !warned && n > 10 && t > 0.05 * end_time)
               {
                 warned = true;
                 if (root)

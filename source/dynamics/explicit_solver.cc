@@ -16,7 +16,11 @@ namespace cfm::dynamics
   ExplicitSolver::ExplicitSolver(const model::Model &model, SolverSettings s)
     : m(model), settings(std::move(s))
   {
-    dt_bound = model::stable_time_step(m);
+    // Local damping (Eq 4-23) amplifies the force by (1 + alpha) whenever it opposes
+    // the velocity: in those phases the stiffness is effectively (1 + alpha) K, so
+    // the bound shrinks by sqrt(1 + alpha) (without it, alpha = 0.8 at 0.8 x the
+    // undamped bound diverges: tests/verification/loads_test.cc).
+    dt_bound = model::stable_time_step(m) / std::sqrt(1.0 + settings.local_damping);
     if (settings.time_step > 0)
       {
         if (settings.time_step > dt_bound && !settings.force_time_step)
@@ -24,7 +28,9 @@ namespace cfm::dynamics
             std::ostringstream msg;
             msg << "the time step " << settings.time_step
                 << " s exceeds the stable bound " << dt_bound
-                << " s (Gershgorin bound of M^-1 K incl. interface stiffness); use at most "
+                << " s (Gershgorin bound of M^-1 K incl. interface stiffness"
+                << (settings.local_damping > 0 ? ", divided by sqrt(1 + local damping)" : "")
+                << "); use at most "
                 << dt_bound << " s, or 0 for " << settings.safety_factor << " x the bound";
             throw std::invalid_argument(msg.str());
           }
