@@ -7,6 +7,7 @@
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/io/output.h>
+#include <cfm/io/picture.h>
 #include <cfm/io/scene.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
@@ -220,8 +221,11 @@ namespace
     if (terminal)
       log << '\n';
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    solver->gather_state(); // collective
     if (!root)
       return unstable ? 3 : 0;
+    if (model->n_interface_points > 0)
+      io::write_crack_picture(dir + "/crack.png", *model, *solver);
 
     io::JsonObject interfaces;
     interfaces.add("total", (long long)model->n_interface_points)

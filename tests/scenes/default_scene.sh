@@ -6,7 +6,7 @@ solver="$1" scene="$2"
 out="$(mktemp -d)/run"
 trap 'rm -rf "$(dirname "$out")"' EXIT
 "$solver" run "$scene" --output "$out" --quiet
-for f in used.prm time_series.csv summary.json bulk.pvd interfaces.pvd; do
+for f in used.prm time_series.csv summary.json bulk.pvd interfaces.pvd crack.png; do
   [ -s "$out/$f" ] || { echo "FAIL: $f missing"; exit 1; }
 done
 value() { grep -o "\"$1\": [^,}]*" "$out/summary.json" | head -1 | sed 's/.*: //'; }
