@@ -49,21 +49,14 @@ namespace cfm::dynamics
         rhs[fi] -= k * prescribed[j];
     };
     // Bulk: K_e = V B^T C B.
+    double Ke[6][6];
     for (std::size_t c = 0; c < m.n_cells; ++c)
       {
-        const double *g = &m.cell_gradients[6 * c];
-        const double *C = &m.cell_elasticity[3 * c];
-        const double  V = m.cell_volume[c];
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            {
-              const double   gix = g[i], giy = g[3 + i], gjx = g[j], gjy = g[3 + j];
-              const unsigned ni = m.cell_nodes[3 * c + i], nj = m.cell_nodes[3 * c + j];
-              add(2 * ni, 2 * nj, V * (C[0] * gix * gjx + C[2] * giy * gjy));
-              add(2 * ni + 1, 2 * nj + 1, V * (C[0] * giy * gjy + C[2] * gix * gjx));
-              add(2 * ni, 2 * nj + 1, V * (C[1] * gix * gjy + C[2] * giy * gjx));
-              add(2 * ni + 1, 2 * nj, V * (C[1] * giy * gjx + C[2] * gix * gjy));
-            }
+        model::cell_stiffness(m, c, Ke);
+        for (int r = 0; r < 6; ++r)
+          for (int q = 0; q < 6; ++q)
+            add(2 * m.cell_nodes[3 * c + r / 2] + r % 2, 2 * m.cell_nodes[3 * c + q / 2] + q % 2,
+                Ke[r][q]);
       }
     // Interfaces: K = a (k_t n n^T + k_s s s^T) on [u_B - u_A].
     for (std::size_t p = 0; p < m.n_interface_points; ++p)

@@ -341,36 +341,37 @@ namespace cfm::model
     return model;
   }
 
+  void cell_stiffness(const Model &model, const std::size_t c, double K[6][6])
+  {
+    // B rows (dN/dx, 0), (0, dN/dy), (dN/dy, dN/dx); C = [C11 C12 0; C12 C11 0; 0 0 C33].
+    const double *g = &model.cell_gradients[6 * c];
+    const double *C = &model.cell_elasticity[3 * c];
+    const double  V = model.cell_volume[c];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        {
+          const double gix = g[i], giy = g[3 + i], gjx = g[j], gjy = g[3 + j];
+          K[2 * i][2 * j]         = V * (C[0] * gix * gjx + C[2] * giy * gjy);
+          K[2 * i + 1][2 * j + 1] = V * (C[0] * giy * gjy + C[2] * gix * gjx);
+          K[2 * i][2 * j + 1]     = V * (C[1] * gix * gjy + C[2] * giy * gjx);
+          K[2 * i + 1][2 * j]     = V * (C[1] * giy * gjx + C[2] * gix * gjy);
+        }
+  }
+
   double stable_time_step(const Model &model)
   {
     std::vector<double> row_sum(2 * model.n_nodes, 0.0);
+    double              K[6][6];
     for (std::size_t c = 0; c < model.n_cells; ++c)
       {
-        // K_e = V B^T C B with B rows (dN/dx,0), (0,dN/dy), (dN/dy,dN/dx).
-        const double *g = &model.cell_gradients[6 * c];
-        const double *C = &model.cell_elasticity[3 * c];
-        const double  V = model.cell_volume[c];
-        for (int i = 0; i < 3; ++i)
-          for (int di = 0; di < 2; ++di)
-            {
-              double sum = 0;
-              for (int j = 0; j < 3; ++j)
-                for (int dj = 0; dj < 2; ++dj)
-                  {
-                    const double gix = g[i], giy = g[3 + i], gjx = g[j], gjy = g[3 + j];
-                    double       k;
-                    if (di == 0 && dj == 0)
-                      k = C[0] * gix * gjx + C[2] * giy * gjy;
-                    else if (di == 1 && dj == 1)
-                      k = C[0] * giy * gjy + C[2] * gix * gjx;
-                    else if (di == 0)
-                      k = C[1] * gix * gjy + C[2] * giy * gjx;
-                    else
-                      k = C[1] * giy * gjx + C[2] * gix * gjy;
-                    sum += std::abs(V * k);
-                  }
-              row_sum[2 * model.cell_nodes[3 * c + i] + di] += sum;
-            }
+        cell_stiffness(model, c, K);
+        for (int r = 0; r < 6; ++r)
+          {
+            double sum = 0;
+            for (int q = 0; q < 6; ++q)
+              sum += std::abs(K[r][q]);
+            row_sum[2 * model.cell_nodes[3 * c + r / 2] + r % 2] += sum;
+          }
       }
     for (std::size_t p = 0; p < model.n_interface_points; ++p)
       {

@@ -107,6 +107,9 @@ namespace cfm::model
   /// are near in memory, then nodes numbered in cell order.
   Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec);
 
+  /// Stiffness of cell c, K_e = V B^T C B, dofs ordered (x0, y0, x1, y1, x2, y2).
+  void cell_stiffness(const Model &model, std::size_t c, double K[6][6]);
+
   /// Rigorous stable step for central differences: dt = 2/sqrt(lambda_max(M^-1 K))
   /// with lambda_max bounded by Gershgorin row sums of M^-1 K, where K holds the
   /// bulk stiffness and, per interface point, max(k_t, k_s) on both dofs (which
