@@ -119,6 +119,7 @@ namespace cfm::app
         law.cohesion         = 74.57e6;
         law.friction_angle   = 48.76 * M_PI / 180;
         law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+        law.orthotropic_tension = true; // an energy-consistent run (doc/model-notes.md)
         law.finalize();
         spec.interface_materials = {{"rock", "rock", law}};
         const auto model = model::build_model(mesh, spec);

@@ -128,6 +128,9 @@ namespace
         std::ofstream(dir + "/used.prm") << scene.used_parameters;
       }
 
+    if (root)
+      for (const auto &w : scene.warnings)
+        std::cerr << "cfm: warning: " << w << '\n';
     const auto stats = mesh::statistics(mesh);
     std::ostream &log = std::cout;
     if (!quiet)
@@ -182,6 +185,19 @@ namespace
               max_energy_error = std::max(max_energy_error, last.energy_error);
             // Early on the energies are tiny and a step load's first increments dominate:
             // judge the balance once 5 % of the run is done.
+            if (last.energy_error > 0.5 && n > 10 && t > 0.05 * end_time)
+              {
+                // Half the energy unaccounted for: the answer is meaningless.
+                unstable = true;
+                if (root)
+                  std::cerr << "\ncfm: error: energy balance error " << last.energy_error
+                            << " at t = " << t << " s: the run creates energy. If interfaces "
+                               "have k_s != k_t, an undamped run with 'Open shear stiffness = "
+                               "k_t' gains energy at every closure with slip "
+                               "(doc/model-notes.md); use k_s, or damping. Stopped; the time "
+                               "series up to here is in " << dir << '\n';
+                break;
+              }
             if (last.energy_error > 0.05 && !warned && n > 10 && t > 0.05 * end_time)
               {
                 warned = true;

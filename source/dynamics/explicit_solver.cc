@@ -114,6 +114,10 @@ namespace cfm::dynamics
                                      m.reference_position[2 * node + 1]});
             }
       }
+    // A supported dof starts at its prescribed velocity (zero when fixed or held):
+    // an initial velocity field must not put energy into supports at t = 0.
+    for (const auto &c : constraints)
+      v[c.dof] = c.value && c.is_velocity ? (*c.value)(c.x, c.y, 0.0) : 0.0;
     std::sort(traction_dofs.begin(), traction_dofs.end());
     traction_dofs.erase(std::unique(traction_dofs.begin(), traction_dofs.end()),
                         traction_dofs.end());

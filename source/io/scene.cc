@@ -406,6 +406,13 @@ namespace cfm::io
           {
             throw fail(where, x.what());
           }
+        if (!law.unbreakable && !law.orthotropic_tension &&
+            std::abs(law.shear_stiffness - law.normal_stiffness) > 1e-6 * law.normal_stiffness &&
+            e.local_damping == 0)
+          scene.warnings.push_back(
+            "'" + prm_file + "', " + where + ": k_s != k_t with 'Open shear stiffness = k_t' "
+            "and no damping: closing at non-zero slip creates energy in an undamped run "
+            "(doc/model-notes.md); watch the energy balance, or use 'Open shear stiffness = k_s'");
         scene.model.interface_materials.push_back({a, b, law});
       }
 

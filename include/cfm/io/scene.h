@@ -36,6 +36,7 @@ namespace cfm::io
     dynamics::SolverSettings  solver;
     OutputSettings            output;
     std::string               used_parameters; ///< the full parameter file as used
+    std::vector<std::string>  warnings;        ///< legal but doubtful choices, printed
   };
 
   /// Reads and validates a scene; throws InputError.
