@@ -1,7 +1,8 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
-// The hot loop: three passes over flat arrays per step, no allocation, no virtual
+// The hot loop: two passes over flat arrays per step, no allocation, no virtual
 // call. (1) interface points: jump -> law -> force per point; (2) cells: CST
-// stress -> nodal forces; (3) nodes: gather interface forces, add loads, update.
+// stress -> nodal forces, and each node of a breakable cell at once gathers its
+// interface forces, adds its loads and is advanced (doc/design.md).
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/laws/interface_kinematics.h>
 #include <cfm/model/fields.h>

@@ -96,7 +96,6 @@ namespace cfm::dynamics
     s.displacement.assign(n_dofs, 0.0);
     for (std::size_t d = 0; d < n_dofs; ++d)
       s.displacement[d] = free_index[d] >= 0 ? x[free_index[d]] : prescribed[d];
-    s.reaction.assign(n_dofs, 0.0);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return s;
   }

@@ -16,7 +16,6 @@ namespace cfm::dynamics
   struct StaticSolution
   {
     std::vector<double> displacement; ///< 2 per node [m]
-    std::vector<double> reaction;     ///< 2 per node: support force at constrained dofs [N]
     std::size_t         free_dofs = 0;
     std::size_t         nonzeros  = 0;
     double              residual  = 0; ///< |K u - f| / |f| on the free dofs
