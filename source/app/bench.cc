@@ -100,6 +100,7 @@ namespace cfm::app
     if (!quick)
       sizes.push_back(0.00152);
     std::string runs  = "[";
+    std::string order_json = "null";
     bool        first = true;
     for (const double h : sizes)
       {
@@ -127,6 +128,51 @@ namespace cfm::app
         const std::size_t steps   = std::max<std::size_t>(50, std::size_t(4e7 / model.n_cells));
         const int         repeats = 3;
         const double      bytes   = bytes_per_cell_step(model);
+
+        // What locality is worth: the same mesh with its cells shuffled, 1 rank,
+        // timed against the Morton order in the same run (middle mesh only).
+        if (h == sizes[1])
+          {
+            auto shuffled_spec              = spec;
+            shuffled_spec.random_cell_order = true;
+            const auto shuffled = model::build_model(mesh, shuffled_spec);
+            double     rate[2]  = {0, 0};
+            if (root)
+              {
+                dynamics::restrict_to_this_rank(true);
+                const model::Model *models[2] = {&model, &shuffled};
+                for (int which = 0; which < 2; ++which)
+                  {
+                    std::vector<double> r;
+                    for (int k = 0; k < 3; ++k)
+                      {
+                        dynamics::SolverSettings settings;
+                        settings.end_time = 1;
+                        settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
+                        settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
+                        dynamics::ExplicitSolver solver(*models[which], std::move(settings));
+                        const auto t0 = Clock::now();
+                        for (std::size_t s2 = 0; s2 < steps; ++s2)
+                          solver.step(false);
+                        r.push_back(double(model.n_cells) * steps /
+                                    std::chrono::duration<double>(Clock::now() - t0).count());
+                      }
+                    std::sort(r.begin(), r.end());
+                    rate[which] = r[1];
+                  }
+                dynamics::restrict_to_this_rank(false);
+                std::printf("cells %8zu  ranks 1  Morton order %.3g, shuffled %.3g cell-steps/s: "
+                            "shuffling costs %.2fx\n",
+                            model.n_cells, rate[0], rate[1], rate[0] / rate[1]);
+                order_json = io::JsonObject()
+                               .add("cells", (long long)model.n_cells)
+                               .add("morton_cell_steps_per_s", rate[0])
+                               .add("shuffled_cell_steps_per_s", rate[1])
+                               .add("slowdown", rate[0] / rate[1])
+                               .str();
+              }
+            MPI_Barrier(MPI_COMM_WORLD);
+          }
 
         for (const int ranks : {1, 2})
           {
@@ -187,6 +233,7 @@ namespace cfm::app
         io::JsonObject result;
         result.add("stream_triad_GBps", triad)
           .add_raw("runs", runs)
+          .add_raw("cell_order", order_json)
           .add("note", std::string("bandwidth_fraction is relative to ranks x the one-core "
                                    "triad; cell_steps_per_s is the median of the repeats"));
         std::filesystem::create_directories(output);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -107,6 +108,8 @@ namespace cfm::model
         keyed[c] = {morton_key((centroid[0] - lo[0]) / extent, (centroid[1] - lo[1]) / extent), c};
       }
     std::sort(keyed.begin(), keyed.end());
+    if (spec.random_cell_order)
+      std::shuffle(keyed.begin(), keyed.end(), std::mt19937(12345));
     std::vector<unsigned> cell_of_triangle(n_triangles);
     model.n_cells = n_triangles;
     model.cell_mesh_index.resize(n_triangles);

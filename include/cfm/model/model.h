@@ -43,6 +43,9 @@ namespace cfm::model
     std::vector<std::string>           precracked_curves; ///< interfaces on them start broken
     bool                               plane_strain = false;
     double                             thickness    = 1; ///< [m]
+    /// Cell order in memory: along a Morton curve (default), or shuffled with a
+    /// fixed seed (benchmarks only: shows what locality is worth).
+    bool                               random_cell_order = false;
   };
 
   /// Thrown for a model that cannot be built; the message names what is wrong.
