@@ -154,15 +154,22 @@ namespace cfm::io
         {
           prm.enter_subsection("Interface " + i.name);
           prm.add_parameter("Normal stiffness [MPa/mm]", i.normal_stiffness_MPa_per_mm,
-                            "k_t (Eq 5-30/5-31).", Patterns::Double(0, max_double), true);
+                            "k_t: initial normal stiffness (Eq 5-3); from the rock by Eq 5-30 "
+                            "(plane stress) or 5-31 (plane strain).",
+                            Patterns::Double(0, max_double), true);
           prm.add_parameter("Shear stiffness [MPa/mm]", i.shear_stiffness_MPa_per_mm,
-                            "k_s (Eq 5-30/5-31).", Patterns::Double(0, max_double), true);
-          prm.add_parameter("Tensile strength [MPa]", i.tensile_strength_MPa, "t_c.",
+                            "k_s: initial shear stiffness (Eq 5-6); Eq 5-30/5-31.",
+                            Patterns::Double(0, max_double), true);
+          prm.add_parameter("Tensile strength [MPa]", i.tensile_strength_MPa, "t_c: peak normal traction, reached at delta_ct = e t_c/k_t "
+                            "(Eq 5-3, 5-4).",
                             Patterns::Double(0, max_double));
-          prm.add_parameter("Cohesion [MPa]", i.cohesion_MPa, "c_c.",
+          prm.add_parameter("Cohesion [MPa]", i.cohesion_MPa, "c_c: peak shear traction of an intact closed interface, at "
+                            "delta_cs = e c_c/k_s (Eq 5-6, 5-7).",
                             Patterns::Double(0, max_double));
           prm.add_parameter("Friction angle [deg]", i.friction_angle_deg,
-                            "phi_c, residual friction.", Patterns::Double(0, 89.999));
+                            "phi_c: residual Coulomb friction once the bond is broken "
+                            "(Eq 5-6, 5-8).",
+                            Patterns::Double(0, 89.999));
           prm.add_parameter("Fracture energy [J/m^2]", i.fracture_energy,
                             "G_f; gives delta_ut by Eq 5-11. Give this or Ultimate opening.",
                             Patterns::Double(0, max_double));
