@@ -78,6 +78,17 @@ namespace cfm::app
                                double(m.shared_nodes.size()) * (4 + 3 * 16);
       return (interface_pass + cell_pass + node_pass) / cells;
     }
+    // The benchmark's load: a small smooth initial velocity (every interface point
+    // sees a jump) with the left side held.
+    dynamics::SolverSettings bench_settings()
+    {
+      dynamics::SolverSettings settings;
+      settings.end_time = 1;
+      settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
+      settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
+      settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}});
+      return settings;
+    }
   } // namespace
 
   // Under mpirun -np 2 (as ./cfm bench launches it) every mesh is timed on rank 0
@@ -146,11 +157,7 @@ namespace cfm::app
                     std::vector<double> r;
                     for (int k = 0; k < 3; ++k)
                       {
-                        dynamics::SolverSettings settings;
-                        settings.end_time = 1;
-                        settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
-                        settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
-                        dynamics::ExplicitSolver solver(*models[which], std::move(settings));
+                        dynamics::ExplicitSolver solver(*models[which], bench_settings());
                         const auto t0 = Clock::now();
                         for (std::size_t s2 = 0; s2 < steps; ++s2)
                           solver.step(false);
@@ -184,13 +191,7 @@ namespace cfm::app
             if (takes_part)
               for (int r = 0; r < repeats; ++r)
                 {
-                  dynamics::SolverSettings settings;
-                  settings.end_time = 1;
-                  // A small smooth initial velocity: every interface point sees a jump.
-                  settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
-                  settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
-                  settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}});
-                  dynamics::ExplicitSolver solver(model, std::move(settings));
+                  dynamics::ExplicitSolver solver(model, bench_settings());
                   if (ranks > 1)
                     MPI_Barrier(MPI_COMM_WORLD);
                   const auto t0 = Clock::now();

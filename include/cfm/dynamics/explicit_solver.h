@@ -79,7 +79,6 @@ namespace cfm::dynamics
     /// Collective: makes u, v and the history complete on every rank (each rank
     /// advances only its own nodes and points). Call before reading the state.
     void gather_state();
-    const Partition &distribution() const { return partition; }
 
     // State for output: displacement and velocity (2 per node), per-point history.
     const std::vector<double> &displacement() const { return u; }
