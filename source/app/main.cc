@@ -95,11 +95,22 @@ namespace
         scene = io::read_scene(prm_file, output_override);
         const auto cache =
           (std::filesystem::path(scene.output.directory).parent_path() / ".mesh-cache").string();
-        // Rank 0 meshes a .geo first; the others then find it in the cache.
-        std::string mesh_file;
+        // Rank 0 meshes a .geo first; the others then find it in the cache. A
+        // failure on rank 0 is shared, so that no rank waits for it forever.
+        std::string mesh_file, failure;
         if (root)
-          mesh_file = resolve_mesh(scene.mesh_file, cache);
-        MPI_Barrier(MPI_COMM_WORLD);
+          try
+            {
+              mesh_file = resolve_mesh(scene.mesh_file, cache);
+            }
+          catch (const std::exception &e)
+            {
+              failure = e.what();
+            }
+        int failed = failure.empty() ? 0 : 1;
+        MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        if (failed)
+          throw mesh::MeshError(root ? failure : "meshing failed on rank 0");
         if (!root)
           mesh_file = resolve_mesh(scene.mesh_file, cache);
         mesh   = mesh::read_gmsh(mesh_file, scene.length_unit);
