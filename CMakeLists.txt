@@ -7,9 +7,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -fno-math-errno lets sqrt/exp in the law vectorise; no -ffast-math (NaN checks stay valid).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -DNDEBUG -g")
-add_compile_options(-Wall -Wextra)
+# -fno-math-errno lets sqrt in the law vectorise, -fno-trapping-math lets GCC
+# if-convert the law's comparisons (cfm never enables floating-point traps; results
+# are unchanged). No -ffast-math: IEEE semantics and the NaN checks stay valid.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -fno-trapping-math -DNDEBUG -g")
+# -fopenmp-simd: the "#pragma omp simd" of the hot loops, without an OpenMP runtime.
+add_compile_options(-Wall -Wextra -fopenmp-simd)
 
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # defines the imported deal.ii target

@@ -93,7 +93,7 @@ namespace cfm::app
 
   // Under mpirun -np 2 (as ./cfm bench launches it) every mesh is timed on rank 0
   // alone and then on both ranks, in the same run.
-  int bench(const bool quick, const std::string &output)
+  int bench(const bool quick, const int only_mesh, const std::string &output)
   {
     int world_rank = 0, world_size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
@@ -108,8 +108,10 @@ namespace cfm::app
     MPI_Barrier(MPI_COMM_WORLD);
     const std::string   cache = "output/.mesh-cache";
     std::vector<double> sizes = {0.0152, 0.0048};
-    if (!quick)
+    if (!quick || only_mesh == 2)
       sizes.push_back(0.00152);
+    if (only_mesh >= 0 && only_mesh < int(sizes.size()))
+      sizes = {sizes[only_mesh]};
     std::string runs  = "[";
     std::string order_json = "null";
     bool        first = true;
@@ -142,7 +144,7 @@ namespace cfm::app
 
         // What locality is worth: the same mesh with its cells shuffled, 1 rank,
         // timed against the Morton order in the same run (middle mesh only).
-        if (h == sizes[1])
+        if (sizes.size() > 1 && h == sizes[1])
           {
             auto shuffled_spec              = spec;
             shuffled_spec.random_cell_order = true;

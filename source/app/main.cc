@@ -27,7 +27,7 @@
 
 namespace cfm::app
 {
-  int bench(bool quick, const std::string &output);
+  int bench(bool quick, int only_mesh, const std::string &output);
 }
 
 namespace
@@ -386,7 +386,12 @@ int main_without_mpi(int argc, char **argv)
   if (command == "bench")
     {
       const bool quick = std::find(args.begin(), args.end(), "--quick") != args.end();
-      return cfm::app::bench(quick, "output/bench");
+      // --mesh K (development): time only the K-th mesh (0, 1, 2), no order study.
+      int        only  = -1;
+      const auto mesh  = std::find(args.begin(), args.end(), "--mesh");
+      if (mesh != args.end() && mesh + 1 != args.end())
+        only = std::atoi((mesh + 1)->c_str());
+      return cfm::app::bench(quick, only, "output/bench");
     }
   if (command == "reproduce" && args.size() >= 2)
     {

@@ -5,6 +5,7 @@
 // interface forces, adds its loads and is advanced (doc/design.md).
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/laws/interface_kinematics.h>
+#include <cfm/laws/vector_exp.h>
 #include <cfm/model/fields.h>
 
 #include <algorithm>
@@ -46,15 +47,23 @@ namespace cfm::dynamics
     v.assign(n_dofs, 0.0);
     force.assign(n_dofs, 0.0);
     external.assign(n_dofs, 0.0);
-    point_force.assign(2 * m.n_interface_points, 0.0);
-    hist         = m.initial_history;
+    point_force.assign(2 * (m.n_interface_points + 1), 0.0);
+    state = InterfaceState(m.initial_history);
     constrained.assign(n_dofs, 0);
     has_body_force = settings.body_force[0] != 0 || settings.body_force[1] != 0;
     reaction.assign(m.boundaries.size(), {0, 0});
     // Pre-cracked points start with D = 1 but have dissipated nothing in this run.
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
       initial_dissipated += m.point_area[p] * laws::tensile_dissipated_energy(
-                                                m.laws[m.point_law[p]], hist[p]);
+                                                m.laws[m.point_law[p]], state.get(p));
+    for (const auto &law : m.laws)
+      {
+        const bool common = !law.unbreakable && law.cohesion > 0 && law.critical_opening > 0 &&
+                            law.critical_slip > 0;
+        kernel_laws.push_back({law.normal_stiffness, law.shear_stiffness, law.shear_weight,
+                               common ? law.critical_opening : -1.0, law.inv_critical_opening,
+                               law.critical_slip, common ? 1 / law.critical_slip : 0.0});
+      }
 
     for (std::size_t n = 0; n < m.n_nodes; ++n)
       for (int d = 0; d < 2; ++d)
@@ -124,6 +133,238 @@ namespace cfm::dynamics
                         traction_dofs.end());
     last.boundary_force.assign(m.boundaries.size(), {0, 0});
     last.boundary_displacement.assign(m.boundaries.size(), {0, 0});
+
+    const int zero_point = int(m.n_interface_points) + 1;
+    gather_slot.assign(2 * m.n_nodes, zero_point);
+    std::vector<unsigned char> cell_plain(m.n_cells, 0);
+    std::vector<unsigned char> loaded(2 * m.n_nodes, 0);
+    for (const unsigned dof : traction_dofs)
+      loaded[dof] = 1;
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        if (!m.cell_private_nodes[c])
+          continue;
+        bool plain = true;
+        for (int j = 0; j < 3; ++j)
+          {
+            const unsigned n = m.cell_nodes[3 * c + j];
+            const unsigned begin = m.node_point_offset[n], count = m.node_point_offset[n + 1] - begin;
+            if (count > 2) // two edges of its cell meet at a private node
+              throw std::logic_error("model: a breakable node on more than two interface points");
+            for (unsigned k = 0; k < count; ++k)
+              gather_slot[2 * n + k] = m.node_point_signed[begin + k];
+            for (int d = 0; d < 2; ++d)
+              plain = plain && !constrained[2 * n + d] && !loaded[2 * n + d];
+          }
+        cell_plain[c] = plain;
+      }
+    // This rank's cells in blocks; in each block, runs of plain cells with
+    // consecutive nodes for the vector kernel. A plain cell that gathers a point of
+    // another rank goes to the runs that wait for the exchange.
+    std::vector<unsigned char> waits(m.n_cells, 0);
+    for (std::size_t c = partition.cells.begin; c < partition.cells.end; ++c)
+      if (cell_plain[c])
+        for (int j = 0; j < 3; ++j)
+          for (int k = 0; k < 2; ++k)
+            {
+              const int s = gather_slot[2 * m.cell_nodes[3 * c + j] + k];
+              const std::size_t q = std::size_t(std::abs(s) - 1);
+              if (q < m.n_interface_points && !partition.points.contains(q))
+                waits[c] = 1;
+            }
+    auto add_to_runs = [&](std::vector<Range> &runs, const std::size_t first_run,
+                           const std::size_t c) {
+      const unsigned *n = &m.cell_nodes[3 * c];
+      if (runs.size() > first_run && runs.back().end == c && m.cell_nodes[3 * (c - 1)] + 3 == n[0])
+        runs.back().end = c + 1;
+      else
+        runs.push_back({c, c + 1});
+    };
+    for (std::size_t begin = partition.cells.begin; begin < partition.cells.end;
+         begin += cells_per_block)
+      {
+        const std::size_t end = std::min(begin + cells_per_block, partition.cells.end);
+        Block block;
+        block.points     = {m.cell_point_begin[begin], m.cell_point_begin[end]};
+        block.runs.begin = plain_runs.size();
+        for (std::size_t c = begin; c < end; ++c)
+          {
+            const unsigned *n = &m.cell_nodes[3 * c];
+            if (!cell_plain[c] || n[1] != n[0] + 1 || n[2] != n[0] + 2)
+              irregular_cells.push_back(unsigned(c));
+            else if (waits[c])
+              add_to_runs(waiting_runs, 0, c);
+            else
+              add_to_runs(plain_runs, block.runs.begin, c);
+          }
+        block.runs.end = plain_runs.size();
+        blocks.push_back(block);
+      }
+  }
+
+  void ExplicitSolver::interface_point(const std::size_t p, double &delta_n, double &delta_s)
+  {
+    const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
+    auto           h = state.get(p);
+    laws::interface_force(m.laws[m.point_law[p]], m.point_normal[2 * p], m.point_normal[2 * p + 1],
+                          u[2 * b] - u[2 * a], u[2 * b + 1] - u[2 * a + 1], m.point_area[p], h,
+                          point_force[2 * p], point_force[2 * p + 1], delta_n, delta_s);
+    state.set(p, h);
+  }
+
+  namespace
+  {
+    constexpr std::size_t kernel_block = 512;
+
+    /// The common path of the law (spec §3, the branches of laws::evaluate for an
+    /// intact point with delta_max <= delta_ct): tension hardening T = k_t
+    /// exp(-delta_eff/delta_ct) (delta_n, w delta_s) (Eq 5-3, 5-9, 5-10), or, closed,
+    /// the penalty k_t delta_n and shear hardening k_s delta_s exp(-|delta_s|/delta_cs)
+    /// (Eq 5-6). Evaluated for every point of [begin, end) without a branch so that
+    /// the loop vectorises (no conditional store either: GCC does not vectorise
+    /// those here). Forces go to pf, the new history to the block arrays next_*,
+    /// the caller copies it back; a point off the common path is flagged in
+    /// `other`, for the full law, which then overwrites its force and next_*.
+    template <bool one_law, typename Law>
+    unsigned common_path(const std::size_t begin, const std::size_t end,
+                         const Law *__restrict law_table, const unsigned *__restrict point_law,
+                         const unsigned *__restrict pn, const double *__restrict nrm,
+                         const double *__restrict area, const double *__restrict u,
+                         const double *__restrict max_opening,
+                         const unsigned char *__restrict broken, double *__restrict pf,
+                         double *__restrict next_max_opening,
+                         double *__restrict next_shear_traction,
+                         double *__restrict next_previous_slip, unsigned char *__restrict other)
+    {
+      unsigned n_other = 0;
+#pragma omp simd reduction(+ : n_other)
+      for (std::size_t p = begin; p < end; ++p)
+        {
+          const Law     &L = law_table[one_law ? 0 : point_law[p]];
+          const unsigned a = pn[2 * p], b = pn[2 * p + 1];
+          const double   jx = u[2 * b] - u[2 * a], jy = u[2 * b + 1] - u[2 * a + 1];
+          const double   nx = nrm[2 * p], ny = nrm[2 * p + 1];
+          const double   dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
+          const double   w = L.shear_weight, kt = L.normal_stiffness;
+          const double   deff    = std::sqrt(dn * dn + w * ds * ds);
+          const double   abs_ds  = std::fabs(ds);
+          const bool     tension = dn >= 0.0;
+          const double   e = laws::exp_vectorizable(tension ? -deff * L.inv_critical_opening :
+                                                              -abs_ds * L.inv_critical_slip);
+          const double   tn = tension ? kt * e * dn : kt * dn;
+          const double   ts = tension ? kt * e * w * ds : L.shear_stiffness * ds * e;
+          const double   hm = max_opening[p];
+          // common_limit < 0 for a law without a common path: never true.
+          const bool common = (broken[p] == 0) & (hm <= L.common_limit) &
+                              (tension ? deff <= L.common_limit : abs_ds <= L.critical_slip);
+          const double      A = area[p];
+          const std::size_t i = p - begin;
+          pf[2 * p]              = -A * (tn * nx - ts * ny);
+          pf[2 * p + 1]          = -A * (tn * ny + ts * nx);
+          next_max_opening[i]    = tension & (deff > hm) ? deff : hm;
+          next_shear_traction[i] = tension ? 0.0 : ts;
+          next_previous_slip[i]  = ds;
+          other[i]               = !common;
+          n_other += !common;
+        }
+      return n_other;
+    }
+
+    /// One run of plain cells (breakable, nodes 3 per cell in cell order, none
+    /// supported or loaded by a traction): the CST force, the gathered interface
+    /// forces of each node, body force, local damping (Eq 4-23) and the
+    /// central-difference update -- what advance_node does, without branches so
+    /// that the loop vectorises. The
+    /// arrays start at the run's first cell (g, vol, C) and first node (u, v,
+    /// mass, inv_mass, slot); pf is indexed by point.
+    void plain_cells(const std::size_t count, const double *__restrict g,
+                     const double *__restrict vol, const double *__restrict C,
+                     double *__restrict u, double *__restrict v, const double *__restrict mass,
+                     const double *__restrict inv_mass, const int *__restrict slot,
+                     const double *__restrict pf, const double body[2], const double dt,
+                     const double dt_v, const bool first, const double alpha, double &power,
+                     double &damping_power)
+    {
+      const double bx = body[0], by = body[1];
+      double       pw = 0, dpw = 0;
+#pragma omp simd reduction(+ : pw, dpw)
+      for (std::size_t c = 0; c < count; ++c)
+        {
+          const double *gc = g + 6 * c;
+          double       *uc = u + 6 * c;
+          double       *vc = v + 6 * c;
+          const double  exx = gc[0] * uc[0] + gc[1] * uc[2] + gc[2] * uc[4];
+          const double  eyy = gc[3] * uc[1] + gc[4] * uc[3] + gc[5] * uc[5];
+          const double  gxy = gc[3] * uc[0] + gc[4] * uc[2] + gc[5] * uc[4] + gc[0] * uc[1] +
+                             gc[1] * uc[3] + gc[2] * uc[5];
+          const double *Cc  = C + 3 * c;
+          const double  V   = vol[c];
+          const double  sxx = V * (Cc[0] * exx + Cc[1] * eyy);
+          const double  syy = V * (Cc[1] * exx + Cc[0] * eyy);
+          const double  sxy = V * Cc[2] * gxy;
+          double f[6] = {-(gc[0] * sxx + gc[3] * sxy), -(gc[3] * syy + gc[0] * sxy),
+                         -(gc[1] * sxx + gc[4] * sxy), -(gc[4] * syy + gc[1] * sxy),
+                         -(gc[2] * sxx + gc[5] * sxy), -(gc[5] * syy + gc[2] * sxy)};
+          for (int k = 0; k < 3; ++k)
+            {
+              const int    s0 = slot[6 * c + 2 * k], s1 = slot[6 * c + 2 * k + 1];
+              const int    p0 = (s0 > 0 ? s0 : -s0) - 1, p1 = (s1 > 0 ? s1 : -s1) - 1;
+              const double sign0 = s0 > 0 ? 1.0 : -1.0, sign1 = s1 > 0 ? 1.0 : -1.0;
+              const double mk = mass[3 * c + k], inv_mk = inv_mass[3 * c + k];
+              for (int d = 0; d < 2; ++d)
+                {
+                  const double load  = mk * (d == 0 ? bx : by);
+                  const double fd    = f[2 * k + d] + sign0 * pf[2 * p0 + d] +
+                                    sign1 * pf[2 * p1 + d] + load;
+                  const double v_old = vc[2 * k + d];
+                  const double sgn   = v_old > 0 ? 1.0 : (v_old < 0 ? -1.0 : 0.0);
+                  const double damp  = -alpha * std::fabs(fd) * sgn; // Eq 4-23
+                  const double v_new = v_old + dt_v * (fd + damp) * inv_mk;
+                  const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
+                  pw += load * v_mid;
+                  dpw += damp * v_mid;
+                  vc[2 * k + d] = v_new;
+                  uc[2 * k + d] += dt * v_new;
+                }
+            }
+        }
+      power += pw;
+      damping_power += dpw;
+    }
+  } // namespace
+
+  void ExplicitSolver::interface_pass_fast(const Range points)
+  {
+    constexpr std::size_t block = kernel_block;
+    double                next_max_opening[block], next_shear_traction[block], next_slip[block];
+    unsigned char         other[block];
+    const bool            one_law = kernel_laws.size() == 1;
+    for (std::size_t begin = points.begin; begin < points.end; begin += block)
+      {
+        const std::size_t end = std::min(begin + block, points.end), n = end - begin;
+        const auto kernel = one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
+        const unsigned n_other =
+          kernel(begin, end, kernel_laws.data(), m.point_law.data(), m.point_nodes.data(),
+                 m.point_normal.data(), m.point_area.data(), u.data(), state.max_opening.data(),
+                 state.broken.data(), point_force.data(), next_max_opening, next_shear_traction,
+                 next_slip, other);
+        if (n_other > 0)
+          for (std::size_t i = 0; i < n; ++i)
+            if (other[i])
+              {
+                // The full law on the untouched history; its result goes where the
+                // copy below takes it from.
+                const std::size_t p = begin + i;
+                double            delta_n, delta_s;
+                interface_point(p, delta_n, delta_s);
+                next_max_opening[i]    = state.max_opening[p];
+                next_shear_traction[i] = state.shear_traction[p];
+                next_slip[i]           = state.previous_slip[p];
+              }
+        std::copy_n(next_max_opening, n, state.max_opening.data() + begin);
+        std::copy_n(next_shear_traction, n, state.shear_traction.data() + begin);
+        std::copy_n(next_slip, n, state.previous_slip.data() + begin);
+      }
   }
 
   void ExplicitSolver::apply_tractions(const double t)
@@ -156,24 +397,19 @@ namespace cfm::dynamics
     const double t = step_count * dt;
     double       interface_energy = 0, bulk_energy = 0;
 
-    // (1) Interface points.
-    const unsigned *pn = m.point_nodes.data();
-    const double   *nrm = m.point_normal.data();
-    const double   *area = m.point_area.data();
-    const unsigned *law  = m.point_law.data();
-    for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
+    // (1) Interface points. On a measured step all of them first, with their
+    // stored energy; otherwise block by block with the cells below.
+    if constexpr (measure)
       {
-        const unsigned a = pn[2 * p], b = pn[2 * p + 1];
-        const auto    &lp = m.laws[law[p]];
-        double         delta_n, delta_s;
-        laws::interface_force(lp, nrm[2 * p], nrm[2 * p + 1], u[2 * b] - u[2 * a],
-                              u[2 * b + 1] - u[2 * a + 1], area[p], hist[p],
-                              point_force[2 * p], point_force[2 * p + 1], delta_n, delta_s);
-        if constexpr (measure)
-          interface_energy += area[p] * laws::stored_energy(lp, delta_n, delta_s, hist[p]);
+        for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
+          {
+            double delta_n, delta_s;
+            interface_point(p, delta_n, delta_s);
+            interface_energy += m.point_area[p] * laws::stored_energy(m.laws[m.point_law[p]],
+                                                                      delta_n, delta_s, state.get(p));
+          }
+        partition.point_force.run(point_force, false); // forces my nodes gather from others
       }
-
-    partition.point_force.run(point_force, false); // forces my nodes gather from others
 
     // (2+3) Cells and nodes, fused. A breakable cell owns its three nodes, so once
     // its CST force is known each node gathers its interface forces, adds its loads
@@ -237,8 +473,7 @@ namespace cfm::dynamics
     const double   *vol  = m.cell_volume.data();
     const double   *el   = m.cell_elasticity.data();
     const auto     *priv = m.cell_private_nodes.data();
-    for (std::size_t c = partition.cells.begin; c < partition.cells.end; ++c)
-      {
+    auto cell = [&](const std::size_t c) {
         const unsigned n0 = cn[3 * c], n1 = cn[3 * c + 1], n2 = cn[3 * c + 2];
         const double  *g  = grad + 6 * c;
         const double   exx = g[0] * u[2 * n0] + g[1] * u[2 * n1] + g[2] * u[2 * n2];
@@ -267,6 +502,38 @@ namespace cfm::dynamics
             force[2 * n1] += f[2], force[2 * n1 + 1] += f[3];
             force[2 * n2] += f[4], force[2 * n2 + 1] += f[5];
           }
+      };
+    if constexpr (measure)
+      for (std::size_t c = partition.cells.begin; c < partition.cells.end; ++c)
+        cell(c);
+    else
+      {
+        // Block by block, so that the block's point forces and displacements are
+        // still in cache when its cells gather them: first the points of the block's
+        // cells (ordered by first cell, they read only nodes of this block and later
+        // ones, none advanced yet), then its runs of plain cells in the vector
+        // kernel. The other cells (supported, loaded, elastic, or gathering a point
+        // of another rank) follow once the other ranks' point forces are in.
+        const double body[2] = {has_body_force ? settings.body_force[0] : 0.0,
+                                has_body_force ? settings.body_force[1] : 0.0};
+        auto run = [&](const Range &r) {
+          const std::size_t node = m.cell_nodes[3 * r.begin];
+          plain_cells(r.end - r.begin, grad + 6 * r.begin, vol + r.begin, el + 3 * r.begin,
+                      u.data() + 2 * node, v.data() + 2 * node, m.mass.data() + node,
+                      m.inverse_mass.data() + node, gather_slot.data() + 2 * node,
+                      point_force.data(), body, dt, dt_v, first, alpha, power, damping_power);
+        };
+        for (const auto &block : blocks)
+          {
+            interface_pass_fast(block.points);
+            for (std::size_t k = block.runs.begin; k < block.runs.end; ++k)
+              run(plain_runs[k]);
+          }
+        partition.point_force.run(point_force, false);
+        for (const auto &r : waiting_runs)
+          run(r);
+        for (const unsigned c : irregular_cells)
+          cell(c);
       }
     partition.shared_force.run(force, true); // parts of my shared nodes from others
     for (const unsigned n : m.shared_nodes)
@@ -316,7 +583,7 @@ namespace cfm::dynamics
         for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
           {
             const auto &lp = m.laws[m.point_law[p]];
-            const auto &h  = hist[p];
+            const auto  h  = state.get(p);
             sums[5] += m.point_area[p] * (laws::tensile_dissipated_energy(lp, h) + h.shear_dissipated);
             if (h.broken)
               sums[7] += 1;
@@ -380,7 +647,11 @@ namespace cfm::dynamics
       return;
     gather_segments(u, 2, partition.node_begin, partition);
     gather_segments(v, 2, partition.node_begin, partition);
-    gather_bytes(hist.data(), sizeof(laws::InterfaceHistory), partition.point_begin, partition);
+    gather_segments(state.max_opening, 1, partition.point_begin, partition);
+    gather_segments(state.shear_traction, 1, partition.point_begin, partition);
+    gather_segments(state.previous_slip, 1, partition.point_begin, partition);
+    gather_segments(state.shear_dissipated, 1, partition.point_begin, partition);
+    gather_bytes(state.broken.data(), 1, partition.point_begin, partition);
   }
 
   void ExplicitSolver::cell_fields(std::vector<double> &strain, std::vector<double> &stress) const
@@ -396,7 +667,7 @@ namespace cfm::dynamics
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
       {
         // Evaluated on a copy of the history: the traction the next step will see.
-        auto       h  = hist[p];
+        auto       h  = state.get(p);
         const auto tr = laws::evaluate(m.laws[m.point_law[p]], jump[2 * p], jump[2 * p + 1], h);
         traction[2 * p]     = tr.normal;
         traction[2 * p + 1] = tr.shear;

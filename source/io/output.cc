@@ -158,7 +158,6 @@ namespace cfm::io
         std::vector<double> jump, traction;
         solver.interface_fields(jump, traction);
         const auto        &u = solver.displacement();
-        const auto        &h = solver.history();
         std::vector<float> points(3 * np), disp(3 * np), opening(np), slip(np), tn(np), ts(np),
           damage(np), broken(np);
         for (std::size_t p = 0; p < np; ++p)
@@ -173,8 +172,8 @@ namespace cfm::io
             slip[p]    = float(jump[2 * p + 1]);
             tn[p]      = float(traction[2 * p]);
             ts[p]      = float(traction[2 * p + 1]);
-            damage[p]  = float(laws::damage(m.laws[m.point_law[p]], h[p]));
-            broken[p]  = float(h[p].broken ? 1 : 0);
+            damage[p]  = float(laws::damage(m.laws[m.point_law[p]], solver.history(p)));
+            broken[p]  = float(solver.history(p).broken ? 1 : 0);
           }
         std::vector<std::int32_t> conn(np);
         for (std::size_t p = 0; p < np; ++p)
@@ -209,7 +208,7 @@ namespace cfm::io
     for (const auto &b : model.boundaries)
       out << ",force_x_N[" << b.name << "],force_y_N[" << b.name << "],disp_x_m[" << b.name
           << "],disp_y_m[" << b.name << "]";
-    out << '\n' << std::setprecision(10);
+    out << '\n' << std::setprecision(15);
   }
 
   void TimeSeriesWriter::write(const dynamics::Measurements &r)

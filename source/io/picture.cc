@@ -109,14 +109,14 @@ namespace cfm::io
         for (int j = 0; j < 3; ++j)
           line(&m.reference_position[2 * m.cell_nodes[3 * c + j]],
                &m.reference_position[2 * m.cell_nodes[3 * c + (j + 1) % 3]], {215, 215, 215}, 1);
-    const auto &h = solver.history();
     for (int pass = 0; pass < 2; ++pass) // damaged first, broken on top
       for (std::size_t p = 0; p + 1 < m.n_interface_points; p += 2)
         {
-          const bool broken  = h[p].broken || h[p + 1].broken;
+          const auto h0 = solver.history(p), h1 = solver.history(p + 1);
+          const bool broken  = h0.broken || h1.broken;
           const auto &law    = m.laws[m.point_law[p]];
-          const bool damaged = !law.unbreakable && (h[p].max_opening > law.critical_opening ||
-                                                    h[p + 1].max_opening > law.critical_opening);
+          const bool damaged = !law.unbreakable && (h0.max_opening > law.critical_opening ||
+                                                    h1.max_opening > law.critical_opening);
           if (pass == 0 && damaged && !broken)
             line(&m.reference_position[2 * m.point_nodes[2 * p]],
                  &m.reference_position[2 * m.point_nodes[2 * (p + 1)]], {240, 150, 30}, 2);

@@ -241,8 +241,10 @@ namespace cfm::model
           {std::min(cell_of_triangle[edge.cell[0]], cell_of_triangle[edge.cell[1]]), e});
       }
     std::sort(ordered_edges.begin(), ordered_edges.end());
+    model.cell_point_begin.assign(n_triangles + 1, 0);
     for (const auto &[first, e] : ordered_edges)
       {
+        model.cell_point_begin[first + 1] += 2;
         const auto    &edge = all_edges[e];
         const unsigned ca = cell_of_triangle[edge.cell[0]], cb = cell_of_triangle[edge.cell[1]];
         const int      ra = model.cell_region[ca], rb = model.cell_region[cb];
@@ -284,6 +286,8 @@ namespace cfm::model
           }
       }
     model.n_interface_points = model.point_area.size();
+    std::partial_sum(model.cell_point_begin.begin(), model.cell_point_begin.end(),
+                     model.cell_point_begin.begin());
 
     // node -> points (CSR), for the gather in the node pass.
     model.node_point_offset.assign(model.n_nodes + 1, 0);

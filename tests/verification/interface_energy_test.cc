@@ -49,8 +49,8 @@ TEST(InterfaceEnergy, PullingAnInterfaceApartDissipatesTheFractureEnergy)
     {
       const auto &law = model.laws[model.point_law[p]];
       if (model.law_names[model.point_law[p]] == "a-b")
-        broken_ab += solver.history()[p].broken ? 1 : 0;
-      else if (solver.history()[p].max_opening > law.critical_opening)
+        broken_ab += solver.history(p).broken ? 1 : 0;
+      else if (solver.history(p).max_opening > law.critical_opening)
         ++damaged_diagonal;
     }
   const double expected = G_f * h * thickness; // G_f x interface area

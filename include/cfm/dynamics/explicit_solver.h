@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfm/dynamics/expression.h>
+#include <cfm/dynamics/interface_state.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/model/model.h>
 
@@ -83,7 +84,7 @@ namespace cfm::dynamics
     // State for output: displacement and velocity (2 per node), per-point history.
     const std::vector<double> &displacement() const { return u; }
     const std::vector<double> &velocity() const { return v; }
-    const std::vector<laws::InterfaceHistory> &history() const { return hist; }
+    laws::InterfaceHistory history(std::size_t point) const { return state.get(point); }
     /// Cell strain (xx, yy, gamma_xy) and stress (xx, yy, xy) of the current u.
     void cell_fields(std::vector<double> &strain, std::vector<double> &stress) const;
     /// Per interface point: opening, slip (local frame), tractions of the current u.
@@ -93,6 +94,11 @@ namespace cfm::dynamics
     template <bool measure>
     void advance();
     void apply_tractions(double t);
+    /// The interface pass of an ordinary step: the vector kernel for points on the
+    /// common path (intact, hardening), the full law for the others.
+    void interface_pass_fast(Range points);
+    /// The general law for point p (any branch), advancing its history.
+    void interface_point(std::size_t p, double &delta_n, double &delta_s);
 
     const model::Model &m;
     SolverSettings      settings;
@@ -100,8 +106,41 @@ namespace cfm::dynamics
     double              dt = 0, dt_bound = 0;
     std::size_t         step_count = 0;
 
+    /// point_force holds one extra, always zero, point: the target of unused
+    /// gather slots.
     std::vector<double> u, v, force, external, point_force;
-    std::vector<laws::InterfaceHistory> hist;
+    InterfaceState      state;
+
+    /// The law in the form the vector kernel reads (common path only: intact
+    /// point, hardening in tension or in compression-shear, spec §3).
+    struct KernelLaw
+    {
+      double normal_stiffness, shear_stiffness, shear_weight;
+      /// delta_ct, or -1 for a law without a common path (unbreakable, no cohesion):
+      /// then every point takes the full law. (A double, not a bool flag: GCC does
+      /// not vectorise the kernel with a bool member in it.)
+      double common_limit;
+      double inv_critical_opening, critical_slip, inv_critical_slip;
+    };
+    std::vector<KernelLaw> kernel_laws;
+    /// Per node of a breakable cell, the (at most two) interface points it
+    /// gathers: (point + 1) * sign, sign +1 on face B; unused slots point to the
+    /// zero point. Shared nodes use the model's CSR.
+    std::vector<int> gather_slot;
+    /// This rank's cells in runs of plain cells (private consecutive nodes, none
+    /// constrained or loaded by a traction) for the vector kernel, and the others.
+    std::vector<Range>    plain_runs;
+    std::vector<Range>    waiting_runs; ///< plain, but gathering another rank's points
+    std::vector<unsigned> irregular_cells;
+    /// The cell pass of an ordinary step goes block by block (cache reuse of the
+    /// block's point forces and displacements): its points, then its plain runs.
+    struct Block
+    {
+      Range points; ///< the points whose first cell is in the block
+      Range runs;   ///< indices into plain_runs
+    };
+    std::vector<Block>           blocks;
+    static constexpr std::size_t cells_per_block = 512;
 
     struct Constraint
     {

@@ -86,6 +86,10 @@ namespace cfm::model
     std::vector<std::string>            law_names;
     std::vector<laws::InterfaceHistory> initial_history;
 
+    /// Points are ordered by their first (lower) cell: those of cells [c0, c1) are
+    /// [cell_point_begin[c0], cell_point_begin[c1]). n_cells + 1 entries.
+    std::vector<std::size_t> cell_point_begin;
+
     /// node -> interface points it belongs to (CSR); sign +1 on face B, -1 on face A.
     std::vector<unsigned> node_point_offset;
     std::vector<int>      node_point_signed; ///< (point+1) * sign
