@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,6 +44,9 @@ namespace cfm::dynamics
 
     partition = make_partition(m);
     const std::size_t n_dofs = 2 * m.n_nodes;
+    if (n_dofs > std::size_t(std::numeric_limits<int>::max()))
+      throw std::invalid_argument("the model has " + std::to_string(n_dofs) +
+                                  " dofs; the kernels index dofs with int (at most 2^31 - 1)");
     u.assign(n_dofs, 0.0);
     v.assign(n_dofs, 0.0);
     force.assign(n_dofs, 0.0);
@@ -158,6 +162,51 @@ namespace cfm::dynamics
           }
         cell_plain[c] = plain;
       }
+    // What the kernels read in compact form: per cell the nodal mass of breakable
+    // cells (a third of the cell's), one elasticity if all cells share it, per edge
+    // the normal and area of its two points.
+    for (auto &g : kernel_gradient)
+      g.resize(m.n_cells);
+    for (auto &k : kernel_slot)
+      k.resize(m.n_cells);
+    cell_first_dof.resize(m.n_cells);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        for (int k = 0; k < 6; ++k)
+          kernel_gradient[k][c] = m.cell_gradients[6 * c + k];
+        cell_first_dof[c] = int(2 * m.cell_nodes[3 * c]);
+        for (int j = 0; j < 3; ++j)
+          for (int k = 0; k < 2; ++k)
+            kernel_slot[2 * j + k][c] = gather_slot[2 * m.cell_nodes[3 * c + j] + k];
+      }
+    cell_mass.assign(m.n_cells, 0.0);
+    cell_inverse_mass.assign(m.n_cells, 0.0);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      if (m.cell_private_nodes[c])
+        {
+          cell_mass[c]         = m.mass[m.cell_nodes[3 * c]];
+          cell_inverse_mass[c] = m.inverse_mass[m.cell_nodes[3 * c]];
+        }
+    one_material = true;
+    for (std::size_t c = 1; c < m.n_cells && one_material; ++c)
+      for (int k = 0; k < 3; ++k)
+        one_material = one_material && m.cell_elasticity[3 * c + k] == m.cell_elasticity[k];
+    point_dof.resize(2 * m.n_interface_points);
+    for (std::size_t k = 0; k < 2 * m.n_interface_points; ++k)
+      point_dof[k] = int(2 * m.point_nodes[k]);
+    edge_normal.resize(m.n_interface_points);
+    edge_area.resize(m.n_interface_points / 2);
+    for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
+      {
+        for (int d = 0; d < 2; ++d)
+          edge_normal[2 * e + d] = m.point_normal[4 * e + d];
+        edge_area[e] = m.point_area[2 * e];
+        if (m.point_normal[4 * e] != m.point_normal[4 * e + 2] ||
+            m.point_normal[4 * e + 1] != m.point_normal[4 * e + 3] ||
+            m.point_area[2 * e] != m.point_area[2 * e + 1])
+          throw std::logic_error("model: interface points 2e and 2e+1 are not on one edge");
+      }
+
     // This rank's cells in blocks; in each block, runs of plain cells with
     // consecutive nodes for the vector kernel. A plain cell that gathers a point of
     // another rank goes to the runs that wait for the exchange.
@@ -228,8 +277,8 @@ namespace cfm::dynamics
     template <bool one_law, typename Law>
     unsigned common_path(const std::size_t begin, const std::size_t end,
                          const Law *__restrict law_table, const unsigned *__restrict point_law,
-                         const unsigned *__restrict pn, const double *__restrict nrm,
-                         const double *__restrict area, const double *__restrict u,
+                         const int *__restrict point_dof, const double *__restrict nrm /*per edge*/,
+                         const double *__restrict area /*per edge*/, const double *__restrict u,
                          const double *__restrict max_opening,
                          const unsigned char *__restrict broken, double *__restrict pf,
                          double *__restrict next_max_opening,
@@ -241,9 +290,11 @@ namespace cfm::dynamics
       for (std::size_t p = begin; p < end; ++p)
         {
           const Law     &L = law_table[one_law ? 0 : point_law[p]];
-          const unsigned a = pn[2 * p], b = pn[2 * p + 1];
-          const double   jx = u[2 * b] - u[2 * a], jy = u[2 * b + 1] - u[2 * a + 1];
-          const double   nx = nrm[2 * p], ny = nrm[2 * p + 1];
+          // int dof indices: the gathers use them as they are (no widening).
+          const int      a = point_dof[2 * p], b = point_dof[2 * p + 1];
+          const double   jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
+          const std::size_t edge = p / 2; // points 2e and 2e + 1 share an edge
+          const double   nx = nrm[2 * edge], ny = nrm[2 * edge + 1];
           const double   dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
           const double   w = L.shear_weight, kt = L.normal_stiffness;
           const double   deff    = std::sqrt(dn * dn + w * ds * ds);
@@ -257,7 +308,7 @@ namespace cfm::dynamics
           // common_limit < 0 for a law without a common path: never true.
           const bool common = (broken[p] == 0) & (hm <= L.common_limit) &
                               (tension ? deff <= L.common_limit : abs_ds <= L.critical_slip);
-          const double      A = area[p];
+          const double      A = area[edge];
           const std::size_t i = p - begin;
           pf[2 * p]              = -A * (tn * nx - ts * ny);
           pf[2 * p + 1]          = -A * (tn * ny + ts * nx);
@@ -270,63 +321,102 @@ namespace cfm::dynamics
       return n_other;
     }
 
+    /// What plain_cells reads per cell, from the run's first cell.
+    struct PlainCellData
+    {
+      const double *g[6];
+      const double *volume, *mass, *inverse_mass;
+      const int    *first_dof;
+      const int    *slot[6]; ///< gather slots of node 0 (2), node 1 (2), node 2 (2)
+    };
+
+    /// One dof of the central-difference update with local damping (Eq 4-23).
+    /// u and v are the whole arrays and i the dof: GCC gathers and scatters
+    /// base[index], not a pointer offset by a constant.
+    inline void dof_update(const double f, const double inv_mass, double *__restrict v,
+                           double *__restrict u, const int i, const double load, const double dt,
+                           const double dt_v, const double alpha, double &power,
+                           double &damping_power)
+    {
+      const double v_old = v[i];
+      const double sgn   = v_old > 0 ? 1.0 : (v_old < 0 ? -1.0 : 0.0);
+      const double damp  = -alpha * std::fabs(f) * sgn;
+      const double v_new = v_old + dt_v * (f + damp) * inv_mass;
+      const double v_mid = 0.5 * (v_old + v_new);
+      power += load * v_mid;
+      damping_power += damp * v_mid;
+      v[i] = v_new;
+      u[i] += dt * v_new;
+    }
+
+    /// One node (x dof i) of a plain cell: its CST force (fx, fy), the interface
+    /// forces of its two gather slots (signed point + 1), the body load, then both
+    /// dofs.
+    inline void node_update(const double fx, const double fy, const int s0, const int s1,
+                            const double *__restrict pf, const double load_x,
+                            const double load_y, const double inv_mass, double *__restrict v,
+                            double *__restrict u, const int i, const double dt,
+                            const double dt_v, const double alpha, double &power,
+                            double &damping_power)
+    {
+      const int    p0 = 2 * ((s0 > 0 ? s0 : -s0) - 1), p1 = 2 * ((s1 > 0 ? s1 : -s1) - 1);
+      const double sign0 = s0 > 0 ? 1.0 : -1.0, sign1 = s1 > 0 ? 1.0 : -1.0;
+      dof_update(fx + sign0 * pf[p0] + sign1 * pf[p1] + load_x, inv_mass, v, u, i, load_x, dt,
+                 dt_v, alpha, power, damping_power);
+      dof_update(fy + sign0 * pf[p0 + 1] + sign1 * pf[p1 + 1] + load_y, inv_mass, v, u, i + 1,
+                 load_y, dt, dt_v, alpha, power, damping_power);
+    }
+
     /// One run of plain cells (breakable, nodes 3 per cell in cell order, none
     /// supported or loaded by a traction): the CST force, the gathered interface
     /// forces of each node, body force, local damping (Eq 4-23) and the
-    /// central-difference update -- what advance_node does, without branches so
-    /// that the loop vectorises. The
+    /// central-difference update -- what advance_node does after the first step,
+    /// without branches so that the loop vectorises. The
     /// arrays start at the run's first cell (g, vol, C) and first node (u, v,
     /// mass, inv_mass, slot); pf is indexed by point.
-    void plain_cells(const std::size_t count, const double *__restrict g,
-                     const double *__restrict vol, const double *__restrict C,
-                     double *__restrict u, double *__restrict v, const double *__restrict mass,
-                     const double *__restrict inv_mass, const int *__restrict slot,
-                     const double *__restrict pf, const double body[2], const double dt,
-                     const double dt_v, const bool first, const double alpha, double &power,
-                     double &damping_power)
+    template <bool one_material, bool body_force>
+    void plain_cells(const std::size_t count, const PlainCellData &d, const double *__restrict C,
+                     double *__restrict u, double *__restrict v, const double *__restrict pf,
+                     const double body[2], const double dt, const double dt_v,
+                     const double alpha, double &power, double &damping_power)
     {
+      // Separate restrict pointers per array: the layout GCC vectorises (gathers
+      // and scatters through the cell's first dof; a stride-6 group it does not).
+      const double *__restrict g0 = d.g[0], *__restrict g1 = d.g[1], *__restrict g2 = d.g[2];
+      const double *__restrict g3 = d.g[3], *__restrict g4 = d.g[4], *__restrict g5 = d.g[5];
+      const double *__restrict vol = d.volume, *__restrict mass = d.mass;
+      const double *__restrict inv_mass = d.inverse_mass;
+      const int *__restrict dof0 = d.first_dof;
+      const int *__restrict s0 = d.slot[0], *__restrict s1 = d.slot[1], *__restrict s2 = d.slot[2];
+      const int *__restrict s3 = d.slot[3], *__restrict s4 = d.slot[4], *__restrict s5 = d.slot[5];
       const double bx = body[0], by = body[1];
       double       pw = 0, dpw = 0;
 #pragma omp simd reduction(+ : pw, dpw)
       for (std::size_t c = 0; c < count; ++c)
         {
-          const double *gc = g + 6 * c;
-          double       *uc = u + 6 * c;
-          double       *vc = v + 6 * c;
-          const double  exx = gc[0] * uc[0] + gc[1] * uc[2] + gc[2] * uc[4];
-          const double  eyy = gc[3] * uc[1] + gc[4] * uc[3] + gc[5] * uc[5];
-          const double  gxy = gc[3] * uc[0] + gc[4] * uc[2] + gc[5] * uc[4] + gc[0] * uc[1] +
-                             gc[1] * uc[3] + gc[2] * uc[5];
-          const double *Cc  = C + 3 * c;
+          const int     k  = dof0[c]; // x dof of node 0; nodes 1, 2 follow
+          const double  exx = g0[c] * u[k] + g1[c] * u[k + 2] + g2[c] * u[k + 4];
+          const double  eyy = g3[c] * u[k + 1] + g4[c] * u[k + 3] + g5[c] * u[k + 5];
+          const double  gxy = g3[c] * u[k] + g4[c] * u[k + 2] + g5[c] * u[k + 4] +
+                             g0[c] * u[k + 1] + g1[c] * u[k + 3] + g2[c] * u[k + 5];
+          const double *Cc  = one_material ? C : C + 3 * c;
           const double  V   = vol[c];
           const double  sxx = V * (Cc[0] * exx + Cc[1] * eyy);
           const double  syy = V * (Cc[1] * exx + Cc[0] * eyy);
           const double  sxy = V * Cc[2] * gxy;
-          double f[6] = {-(gc[0] * sxx + gc[3] * sxy), -(gc[3] * syy + gc[0] * sxy),
-                         -(gc[1] * sxx + gc[4] * sxy), -(gc[4] * syy + gc[1] * sxy),
-                         -(gc[2] * sxx + gc[5] * sxy), -(gc[5] * syy + gc[2] * sxy)};
-          for (int k = 0; k < 3; ++k)
-            {
-              const int    s0 = slot[6 * c + 2 * k], s1 = slot[6 * c + 2 * k + 1];
-              const int    p0 = (s0 > 0 ? s0 : -s0) - 1, p1 = (s1 > 0 ? s1 : -s1) - 1;
-              const double sign0 = s0 > 0 ? 1.0 : -1.0, sign1 = s1 > 0 ? 1.0 : -1.0;
-              const double mk = mass[3 * c + k], inv_mk = inv_mass[3 * c + k];
-              for (int d = 0; d < 2; ++d)
-                {
-                  const double load  = mk * (d == 0 ? bx : by);
-                  const double fd    = f[2 * k + d] + sign0 * pf[2 * p0 + d] +
-                                    sign1 * pf[2 * p1 + d] + load;
-                  const double v_old = vc[2 * k + d];
-                  const double sgn   = v_old > 0 ? 1.0 : (v_old < 0 ? -1.0 : 0.0);
-                  const double damp  = -alpha * std::fabs(fd) * sgn; // Eq 4-23
-                  const double v_new = v_old + dt_v * (fd + damp) * inv_mk;
-                  const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
-                  pw += load * v_mid;
-                  dpw += damp * v_mid;
-                  vc[2 * k + d] = v_new;
-                  uc[2 * k + d] += dt * v_new;
-                }
-            }
+          const double f0 = -(g0[c] * sxx + g3[c] * sxy), f1 = -(g3[c] * syy + g0[c] * sxy);
+          const double f2 = -(g1[c] * sxx + g4[c] * sxy), f3 = -(g4[c] * syy + g1[c] * sxy);
+          const double f4 = -(g2[c] * sxx + g5[c] * sxy), f5 = -(g5[c] * syy + g2[c] * sxy);
+          // Written out per node and dof (no local arrays, no inner loops: GCC
+          // vectorises only the straight-line form).
+          const double mk = body_force ? mass[c] : 0.0, inv_mk = inv_mass[c];
+          const double load_x = body_force ? mk * bx : 0.0, load_y = body_force ? mk * by : 0.0;
+          node_update(f0, f1, s0[c], s1[c], pf, load_x, load_y, inv_mk, v, u, k, dt, dt_v, alpha,
+                      pw, dpw);
+          node_update(f2, f3, s2[c], s3[c], pf, load_x, load_y, inv_mk, v, u, k + 2, dt, dt_v,
+                      alpha, pw, dpw);
+          node_update(f4, f5, s4[c], s5[c], pf, load_x, load_y, inv_mk, v, u, k + 4, dt, dt_v,
+                      alpha, pw, dpw);
         }
       power += pw;
       damping_power += dpw;
@@ -344,8 +434,8 @@ namespace cfm::dynamics
         const std::size_t end = std::min(begin + block, points.end), n = end - begin;
         const auto kernel = one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
         const unsigned n_other =
-          kernel(begin, end, kernel_laws.data(), m.point_law.data(), m.point_nodes.data(),
-                 m.point_normal.data(), m.point_area.data(), u.data(), state.max_opening.data(),
+          kernel(begin, end, kernel_laws.data(), m.point_law.data(), point_dof.data(),
+                 edge_normal.data(), edge_area.data(), u.data(), state.max_opening.data(),
                  state.broken.data(), point_force.data(), next_max_opening, next_shear_traction,
                  next_slip, other);
         if (n_other > 0)
@@ -516,12 +606,32 @@ namespace cfm::dynamics
         // of another rank) follow once the other ranks' point forces are in.
         const double body[2] = {has_body_force ? settings.body_force[0] : 0.0,
                                 has_body_force ? settings.body_force[1] : 0.0};
-        auto run = [&](const Range &r) {
-          const std::size_t node = m.cell_nodes[3 * r.begin];
-          plain_cells(r.end - r.begin, grad + 6 * r.begin, vol + r.begin, el + 3 * r.begin,
-                      u.data() + 2 * node, v.data() + 2 * node, m.mass.data() + node,
-                      m.inverse_mass.data() + node, gather_slot.data() + 2 * node,
-                      point_force.data(), body, dt, dt_v, first, alpha, power, damping_power);
+        const auto kernel = one_material ? (has_body_force ? plain_cells<true, true> :
+                                                             plain_cells<true, false>) :
+                                           (has_body_force ? plain_cells<false, true> :
+                                                             plain_cells<false, false>);
+        auto       run    = [&](const Range &r) {
+          if (first) // the half step (v_mid = v_old) in the general code
+            {
+              for (std::size_t c = r.begin; c < r.end; ++c)
+                cell(c);
+              return;
+            }
+          const PlainCellData d{{kernel_gradient[0].data() + r.begin,
+                                 kernel_gradient[1].data() + r.begin,
+                                 kernel_gradient[2].data() + r.begin,
+                                 kernel_gradient[3].data() + r.begin,
+                                 kernel_gradient[4].data() + r.begin,
+                                 kernel_gradient[5].data() + r.begin},
+                                vol + r.begin,
+                                cell_mass.data() + r.begin,
+                                cell_inverse_mass.data() + r.begin,
+                                cell_first_dof.data() + r.begin,
+                                {kernel_slot[0].data() + r.begin, kernel_slot[1].data() + r.begin,
+                                 kernel_slot[2].data() + r.begin, kernel_slot[3].data() + r.begin,
+                                 kernel_slot[4].data() + r.begin, kernel_slot[5].data() + r.begin}};
+          kernel(r.end - r.begin, d, one_material ? el : el + 3 * r.begin, u.data(), v.data(),
+                 point_force.data(), body, dt, dt_v, alpha, power, damping_power);
         };
         for (const auto &block : blocks)
           {

@@ -131,6 +131,13 @@ namespace cfm::dynamics
     /// constrained or loaded by a traction) for the vector kernel, and the others.
     std::vector<Range>    plain_runs;
     std::vector<Range>    waiting_runs; ///< plain, but gathering another rank's points
+    std::vector<double>   cell_mass, cell_inverse_mass; ///< of each node of a breakable cell
+    std::array<std::vector<double>, 6> kernel_gradient; ///< cell_gradients, one array per entry
+    std::vector<int>      cell_first_dof; ///< 2 x the cell's first node
+    std::array<std::vector<int>, 6> kernel_slot; ///< gather_slot of the cell's nodes, per cell
+    bool                  one_material = false; ///< all cells have the same elasticity
+    std::vector<double>   edge_normal, edge_area;  ///< per edge (points 2e, 2e + 1)
+    std::vector<int>      point_dof; ///< 2 per point: x dof of the node on face A, on B
     std::vector<unsigned> irregular_cells;
     /// The cell pass of an ordinary step goes block by block (cache reuse of the
     /// block's point forces and displacements): its points, then its plain runs.
