@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <vector>
 
@@ -61,22 +62,25 @@ namespace cfm::app
       return name;
     }
 
-    // What the loop streams per step, from the array sizes (model.h). Interface
-    // pass: point nodes, normal, area, law id, history (read and written), the
-    // point force (written), and u of both nodes. Fused cell/node pass: cell nodes,
-    // gradients, volume, elasticity, u read; for each node the CSR offsets and
-    // entries, the point forces it gathers, mass and 1/mass, the constrained flags,
-    // u and v read and written. Shared (elastic) nodes add a force round trip.
+    // What the loop reads and writes per step, from the arrays the kernels touch
+    // (explicit_solver.cc; write-allocate traffic not counted, as in STREAM).
+    // Interface pass, per point: 2 dof indices, half an edge's normal and area,
+    // delta_max and the state byte read, the force written, delta_max, friction
+    // memory and previous slip written back. Cell pass, per plain cell: 6
+    // gradients, volume, first dof, 6 gather slots, 1/mass, u and v of 3 nodes
+    // read and written, the 6 point forces gathered (and the elasticity when
+    // cells differ). Cells that are not plain and shared nodes are few; counted
+    // as plain.
     double bytes_per_cell_step(const model::Model &m)
     {
-      const double points = m.n_interface_points, cells = m.n_cells, nodes = m.n_nodes;
-      const double history        = sizeof(laws::InterfaceHistory);
-      const double interface_pass = points * (2 * 4 + 2 * 8 + 8 + 4 + 2 * history + 2 * 8 + 2 * 16);
-      const double cell_pass      = cells * (3 * 4 + 6 * 8 + 8 + 3 * 8 + 3 * 16);
-      const double node_pass      = nodes * (4 + 2 * 8 + 2 * 1 + 2 * 16 + 2 * 16) +
-                               double(m.node_point_signed.size()) * (4 + 16) +
-                               double(m.shared_nodes.size()) * (4 + 3 * 16);
-      return (interface_pass + cell_pass + node_pass) / cells;
+      const double points = m.n_interface_points, cells = m.n_cells;
+      const bool   one_material =
+        std::adjacent_find(m.cell_region.begin(), m.cell_region.end(),
+                           std::not_equal_to<int>()) == m.cell_region.end();
+      const double interface_pass = points * (2 * 4 + 8 + 4 + 8 + 1 + 16 + 3 * 8);
+      const double cell_pass =
+        cells * (6 * 8 + 8 + 4 + 6 * 4 + 8 + 2 * 48 + 2 * 48 + 6 * 16 + (one_material ? 0 : 24));
+      return (interface_pass + cell_pass) / cells;
     }
     // The benchmark's load: a small smooth initial velocity (every interface point
     // sees a jump) with the left side held.

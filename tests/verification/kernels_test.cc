@@ -1,0 +1,133 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The vector kernels of an ordinary step (common path of the law, plain cells)
+// against the general scalar code that a measured step runs (laws::evaluate, the
+// per-node update): the same run, stepped with step(false) and with step(true),
+// must stay together to round-off while every branch of the law is visited.
+#include "../support/run_helpers.h"
+#include "../support/test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace cfm;
+
+namespace
+{
+  struct Branches
+  {
+    unsigned damaged = 0, broken_tension = 0, broken_shear = 0, friction = 0;
+  };
+
+  Branches count_branches(const model::Model &model, const dynamics::ExplicitSolver &solver)
+  {
+    Branches b;
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      {
+        const auto h   = solver.history(p);
+        const auto law = model.laws[model.point_law[p]];
+        b.damaged += !h.broken && h.max_opening > law.critical_opening;
+        b.broken_tension += h.broken == 1;
+        b.broken_shear += h.broken == 2;
+        b.friction += h.broken && h.shear_traction != 0;
+      }
+    return b;
+  }
+
+  void compare(const bool body_force_and_damping, const bool two_materials = false)
+  {
+    constexpr double E = 10e9, rho = 2500, h = 0.01, thickness = 0.01;
+    // Two materials (a stiffer right half, its own laws): the kernels' per-cell
+    // elasticity and per-point law lookups instead of the single-material ones.
+    const auto mesh = test::rectangle(24, 12, 24 * h, 12 * h, true, [&](double x, double) {
+      return two_materials && x > 12 * h ? std::string("right") : std::string("body");
+    });
+    model::ModelSpec spec;
+    spec.thickness           = thickness;
+    spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.2, rho)};
+    const double k           = 100 * E / h;
+    spec.interface_materials = {{"body", "body", test::cfm_law(k, k / 4, 5e6, 5e6, 30, 50)}};
+    if (two_materials)
+      {
+        spec.regions.push_back(test::region("right", model::RegionType::breakable, 2 * E, 0.25, rho));
+        auto orthotropic = test::cfm_law(2 * k, k, 8e6, 6e6, 35, 80);
+        orthotropic.orthotropic_tension = true; // weighted delta_eff on the common path
+        orthotropic.finalize();
+        spec.interface_materials.push_back({"right", "right", orthotropic});
+        spec.interface_materials.push_back({"body", "right", test::cfm_law(k, k / 2, 4e6, 4e6, 25, 40)});
+      }
+    const auto model         = model::build_model(mesh, spec);
+
+    // An initial velocity of +-5 m/s (sigma ~ rho c v = 25 MPa >> t_c = 5 MPa) that
+    // opens, closes and shears the interfaces: every branch of the law is visited
+    // (checked below). The left side is held: supported cells take the general
+    // code in both runs, next to plain ones.
+    auto settings = [&] {
+      dynamics::SolverSettings s;
+      s.end_time = 1;
+      s.initial_velocity[0].emplace("5 * sin(26 * x) * cos(13 * y)");
+      s.initial_velocity[1].emplace("-5 * cos(20 * x + 3 * y)");
+      s.boundary_conditions.push_back(test::condition("left", dynamics::BoundaryKind::fixed));
+      if (body_force_and_damping)
+        {
+          s.body_force    = {3e3, -1e4};
+          s.local_damping = 0.05;
+        }
+      return s;
+    };
+    dynamics::ExplicitSolver kernels(model, settings()), general(model, settings());
+    // 150 steps: by then every branch has been visited (about 650 points damaged,
+    // 85 broken in tension, 200 in shear, 190 in friction), and the round-off
+    // differences have grown to ~1e-12. Fracture is chaotic -- a point that breaks
+    // one step earlier in one run changes its neighbourhood at O(1) -- so the
+    // two runs part after ~250 steps (1e-5 at 300), which is physics, not a bug.
+    constexpr int steps = 150;
+    for (int n = 0; n < steps; ++n)
+      {
+        kernels.step(false);
+        general.step(true);
+      }
+    const auto  &u1 = kernels.displacement(), &u2 = general.displacement();
+    const auto  &v1 = kernels.velocity(), &v2 = general.velocity();
+    double       du = 0, dv = 0, u_max = 0, v_max = 0;
+    for (std::size_t i = 0; i < u1.size(); ++i)
+      {
+        du    = std::max(du, std::abs(u1[i] - u2[i]));
+        dv    = std::max(dv, std::abs(v1[i] - v2[i]));
+        u_max = std::max(u_max, std::abs(u2[i]));
+        v_max = std::max(v_max, std::abs(v2[i]));
+      }
+    unsigned history_differs = 0;
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      {
+        const auto a = kernels.history(p), b = general.history(p);
+        history_differs += a.broken != b.broken ||
+                           std::abs(a.max_opening - b.max_opening) > 1e-9 * (b.max_opening + 1e-12);
+      }
+    const auto b = count_branches(model, general);
+    test::report("kernels vs general code, %d steps%s%s: max |du|/max|u| = %.2e, max |dv|/max|v| = "
+                 "%.2e, points whose history differs: %u; general run: %u damaged, %u broken in "
+                 "tension, %u in shear, %u in friction of %zu",
+                 steps, body_force_and_damping ? " (body force, damping 0.05)" : "",
+                 two_materials ? " (two materials, three laws)" : "", du / u_max,
+                 dv / v_max, history_differs, b.damaged, b.broken_tension, b.broken_shear, b.friction,
+                 model.n_interface_points);
+    // Every branch visited, or the comparison would prove nothing about it.
+    EXPECT_GT(b.damaged, 0u);
+    EXPECT_GT(b.broken_tension, 0u);
+    EXPECT_GT(b.broken_shear, 0u);
+    EXPECT_GT(b.friction, 0u);
+    // The two differ only by rounding: the kernel's exp (1.4 ulp, tested in
+    // unit/vector_exp) against glibc's, and the compiler's fused multiply-adds,
+    // amplified by the fracture to ~1e-12 here. 1e-9 keeps a margin of ~250 and still
+    // separates round-off from any wrong branch or missing term (O(1) differences).
+    EXPECT_LT(du / u_max, 1e-9);
+    EXPECT_LT(dv / v_max, 1e-9);
+    EXPECT_EQ(history_differs, 0u);
+  }
+} // namespace
+
+TEST(Kernels, EqualTheGeneralCode) { compare(false); }
+TEST(Kernels, EqualTheGeneralCodeWithBodyForceAndDamping) { compare(true); }
+TEST(Kernels, EqualTheGeneralCodeWithTwoMaterials) { compare(false, true); }
