@@ -19,6 +19,14 @@ endforeach()
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inputs.sh $<TARGET_FILE:cfm-solver>)
 add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_scene.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
 set_tests_properties(bad_inputs default_scene PROPERTIES LABELS verification)
+# The Quick-start scene's output opens in ParaView's readers, where ParaView is
+# installed (not a build dependency: apt-get install python3-paraview enables it).
+find_program(PVBATCH NAMES pvbatch pvbatch3.11)
+if(PVBATCH)
+  add_test(NAME paraview_open COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/paraview_open.sh
+           $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm ${PVBATCH})
+  set_tests_properties(paraview_open PROPERTIES LABELS verification)
+endif()
 
 # Reference cases of the thesis, small versions (label reference).
 add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R1)
