@@ -7,6 +7,7 @@
 #include <cfm/laws/interface_kinematics.h>
 #include <cfm/laws/vector_exp.h>
 #include <cfm/model/fields.h>
+#include <cfm/model/kinematics.h>
 
 #include <algorithm>
 #include <cmath>
@@ -191,16 +192,20 @@ namespace cfm::dynamics
     for (std::size_t c = 1; c < m.n_cells && one_material; ++c)
       for (int k = 0; k < 3; ++k)
         one_material = one_material && m.cell_elasticity[3 * c + k] == m.cell_elasticity[k];
+    corotational = settings.kinematics == Kinematics::corotational;
     point_dof.resize(2 * m.n_interface_points);
     for (std::size_t k = 0; k < 2 * m.n_interface_points; ++k)
       point_dof[k] = int(2 * m.point_nodes[k]);
+
     edge_normal.resize(m.n_interface_points);
     edge_area.resize(m.n_interface_points / 2);
+    edge_length.resize(m.n_interface_points / 2);
     for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
       {
         for (int d = 0; d < 2; ++d)
           edge_normal[2 * e + d] = m.point_normal[4 * e + d];
-        edge_area[e] = m.point_area[2 * e];
+        edge_area[e]   = m.point_area[2 * e];
+        edge_length[e] = 2 * m.point_area[2 * e] / m.thickness;
         if (m.point_normal[4 * e] != m.point_normal[4 * e + 2] ||
             m.point_normal[4 * e + 1] != m.point_normal[4 * e + 3] ||
             m.point_area[2 * e] != m.point_area[2 * e + 1])
@@ -251,13 +256,48 @@ namespace cfm::dynamics
       }
   }
 
+  void ExplicitSolver::current_normals(const std::size_t edge0, const std::size_t count,
+                                       double *__restrict normals) const
+  {
+    // The edge runs from v0 (its point 2e: dofs d[0] on A, d[1] on B) to v1 (point
+    // 2e + 1: d[2], d[3]). Mid-plane tangent T + (S(v1) - S(v0))/2, S = u_A + u_B.
+    const int *__restrict    d   = point_dof.data() + 4 * edge0;
+    const double *__restrict n0  = edge_normal.data() + 2 * edge0;
+    const double *__restrict len = edge_length.data() + edge0;
+    const double *__restrict x   = u.data();
+#pragma omp simd
+    for (std::size_t i = 0; i < count; ++i)
+      {
+        const int a0 = d[4 * i], b0 = d[4 * i + 1], a1 = d[4 * i + 2], b1 = d[4 * i + 3];
+        model::edge_normal<true>(n0[2 * i], n0[2 * i + 1], len[i],
+                                 (x[a1] + x[b1]) - (x[a0] + x[b0]),
+                                 (x[a1 + 1] + x[b1 + 1]) - (x[a0 + 1] + x[b0 + 1]),
+                                 normals[2 * i], normals[2 * i + 1]);
+      }
+  }
+
+  void ExplicitSolver::current_normal(const std::size_t p, double &nx, double &ny) const
+  {
+    const std::size_t e = p / 2;
+    if (!corotational)
+      {
+        nx = edge_normal[2 * e], ny = edge_normal[2 * e + 1];
+        return;
+      }
+    double n[2];
+    current_normals(e, 1, n);
+    nx = n[0], ny = n[1];
+  }
+
   void ExplicitSolver::interface_point(const std::size_t p, double &delta_n, double &delta_s)
   {
-    const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
-    auto           h = state.get(p);
-    laws::interface_force(m.laws[m.point_law[p]], m.point_normal[2 * p], m.point_normal[2 * p + 1],
-                          u[2 * b] - u[2 * a], u[2 * b + 1] - u[2 * a + 1], m.point_area[p], h,
-                          point_force[2 * p], point_force[2 * p + 1], delta_n, delta_s);
+    const int a = point_dof[2 * p], b = point_dof[2 * p + 1];
+    double    nx, ny;
+    current_normal(p, nx, ny);
+    auto h = state.get(p);
+    laws::interface_force(m.laws[m.point_law[p]], nx, ny, u[b] - u[a], u[b + 1] - u[a + 1],
+                          m.point_area[p], h, point_force[2 * p], point_force[2 * p + 1], delta_n,
+                          delta_s);
     state.set(p, h);
   }
 
@@ -269,7 +309,8 @@ namespace cfm::dynamics
     /// intact point with delta_max <= delta_ct): tension hardening T = k_t
     /// exp(-delta_eff/delta_ct) (delta_n, w delta_s) (Eq 5-3, 5-9, 5-10), or, closed,
     /// the penalty k_t delta_n and shear hardening k_s delta_s exp(-|delta_s|/delta_cs)
-    /// (Eq 5-6). Evaluated for every point of [begin, end) without a branch so that
+    /// (Eq 5-6), in the frame of the unit normal nrm[2 (e - edge0)] of the point's
+    /// edge e. Evaluated for every point of [begin, end) without a branch so that
     /// the loop vectorises (no conditional store either: GCC does not vectorise
     /// those here). Forces go to pf, the new history to the block arrays next_*,
     /// the caller copies it back; a point off the common path is flagged in
@@ -277,8 +318,9 @@ namespace cfm::dynamics
     template <bool one_law, typename Law>
     unsigned common_path(const std::size_t begin, const std::size_t end,
                          const Law *__restrict law_table, const unsigned *__restrict point_law,
-                         const int *__restrict point_dof, const double *__restrict nrm /*per edge*/,
-                         const double *__restrict area /*per edge*/, const double *__restrict u,
+                         const int *__restrict point_dof, const double *__restrict nrm,
+                         const std::size_t edge0, const double *__restrict area /*per edge*/,
+                         const double *__restrict u,
                          const double *__restrict max_opening,
                          const unsigned char *__restrict broken, double *__restrict pf,
                          double *__restrict next_max_opening,
@@ -294,7 +336,7 @@ namespace cfm::dynamics
           const int      a = point_dof[2 * p], b = point_dof[2 * p + 1];
           const double   jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
           const std::size_t edge = p / 2; // points 2e and 2e + 1 share an edge
-          const double   nx = nrm[2 * edge], ny = nrm[2 * edge + 1];
+          const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
           const double   dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
           const double   w = L.shear_weight, kt = L.normal_stiffness;
           const double   deff    = std::sqrt(dn * dn + w * ds * ds);
@@ -374,7 +416,7 @@ namespace cfm::dynamics
     /// without branches so that the loop vectorises. The
     /// arrays start at the run's first cell (g, vol, C) and first node (u, v,
     /// mass, inv_mass, slot); pf is indexed by point.
-    template <bool one_material, bool body_force>
+    template <bool one_material, bool body_force, bool corotational>
     void plain_cells(const std::size_t count, const PlainCellData &d, const double *__restrict C,
                      double *__restrict u, double *__restrict v, const double *__restrict pf,
                      const double body[2], const double dt, const double dt_v,
@@ -395,18 +437,13 @@ namespace cfm::dynamics
       for (std::size_t c = 0; c < count; ++c)
         {
           const int     k  = dof0[c]; // x dof of node 0; nodes 1, 2 follow
-          const double  exx = g0[c] * u[k] + g1[c] * u[k + 2] + g2[c] * u[k + 4];
-          const double  eyy = g3[c] * u[k + 1] + g4[c] * u[k + 3] + g5[c] * u[k + 5];
-          const double  gxy = g3[c] * u[k] + g4[c] * u[k + 2] + g5[c] * u[k + 4] +
-                             g0[c] * u[k + 1] + g1[c] * u[k + 3] + g2[c] * u[k + 5];
-          const double *Cc  = one_material ? C : C + 3 * c;
-          const double  V   = vol[c];
-          const double  sxx = V * (Cc[0] * exx + Cc[1] * eyy);
-          const double  syy = V * (Cc[1] * exx + Cc[0] * eyy);
-          const double  sxy = V * Cc[2] * gxy;
-          const double f0 = -(g0[c] * sxx + g3[c] * sxy), f1 = -(g3[c] * syy + g0[c] * sxy);
-          const double f2 = -(g1[c] * sxx + g4[c] * sxy), f3 = -(g4[c] * syy + g1[c] * sxy);
-          const double f4 = -(g2[c] * sxx + g5[c] * sxy), f5 = -(g5[c] * syy + g2[c] * sxy);
+          const double *Cc = one_material ? C : C + 3 * c;
+          model::CstState e;
+          model::cst<corotational>(g0[c], g1[c], g2[c], g3[c], g4[c], g5[c], u[k], u[k + 1],
+                                   u[k + 2], u[k + 3], u[k + 4], u[k + 5], Cc[0], Cc[1], Cc[2],
+                                   vol[c], e);
+          const double f0 = e.f[0], f1 = e.f[1], f2 = e.f[2], f3 = e.f[3], f4 = e.f[4],
+                       f5 = e.f[5];
           // Written out per node and dof (no local arrays, no inner loops: GCC
           // vectorises only the straight-line form).
           const double mk = body_force ? mass[c] : 0.0, inv_mk = inv_mass[c];
@@ -427,17 +464,27 @@ namespace cfm::dynamics
   {
     constexpr std::size_t block = kernel_block;
     double                next_max_opening[block], next_shear_traction[block], next_slip[block];
+    double                current_normal_block[block]; // 2 per edge, block / 2 edges
     unsigned char         other[block];
     const bool            one_law = kernel_laws.size() == 1;
     for (std::size_t begin = points.begin; begin < points.end; begin += block)
       {
         const std::size_t end = std::min(begin + block, points.end), n = end - begin;
-        const auto kernel = one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
-        const unsigned n_other =
-          kernel(begin, end, kernel_laws.data(), m.point_law.data(), point_dof.data(),
-                 edge_normal.data(), edge_area.data(), u.data(), state.max_opening.data(),
-                 state.broken.data(), point_force.data(), next_max_opening, next_shear_traction,
-                 next_slip, other);
+        // The edges' unit normals: the reference ones, or (co-rotational) those of
+        // the current mid-plane, once per edge for its two points.
+        const std::size_t edge0 = begin / 2, n_edges = (end - begin) / 2;
+        const double     *normals = edge_normal.data() + 2 * edge0;
+        if (corotational)
+          {
+            current_normals(edge0, n_edges, current_normal_block);
+            normals = current_normal_block;
+          }
+        const auto     kernel  = one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
+        const unsigned n_other = kernel(begin, end, kernel_laws.data(), m.point_law.data(),
+                                        point_dof.data(), normals, edge0, edge_area.data(),
+                                        u.data(), state.max_opening.data(), state.broken.data(),
+                                        point_force.data(), next_max_opening, next_shear_traction,
+                                        next_slip, other);
         if (n_other > 0)
           for (std::size_t i = 0; i < n; ++i)
             if (other[i])
@@ -566,20 +613,19 @@ namespace cfm::dynamics
     auto cell = [&](const std::size_t c) {
         const unsigned n0 = cn[3 * c], n1 = cn[3 * c + 1], n2 = cn[3 * c + 2];
         const double  *g  = grad + 6 * c;
-        const double   exx = g[0] * u[2 * n0] + g[1] * u[2 * n1] + g[2] * u[2 * n2];
-        const double   eyy = g[3] * u[2 * n0 + 1] + g[4] * u[2 * n1 + 1] + g[5] * u[2 * n2 + 1];
-        const double   gxy = g[3] * u[2 * n0] + g[4] * u[2 * n1] + g[5] * u[2 * n2] +
-                           g[0] * u[2 * n0 + 1] + g[1] * u[2 * n1 + 1] + g[2] * u[2 * n2 + 1];
-        const double *C   = el + 3 * c;
-        const double  V   = vol[c];
-        const double  sxx = V * (C[0] * exx + C[1] * eyy);
-        const double  syy = V * (C[1] * exx + C[0] * eyy);
-        const double  sxy = V * C[2] * gxy;
+        const double  *C  = el + 3 * c;
+        model::CstState k;
+        if (corotational)
+          model::cst<true>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n0], u[2 * n0 + 1],
+                           u[2 * n1], u[2 * n1 + 1], u[2 * n2], u[2 * n2 + 1], C[0], C[1], C[2],
+                           vol[c], k);
+        else
+          model::cst<false>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n0], u[2 * n0 + 1],
+                            u[2 * n1], u[2 * n1 + 1], u[2 * n2], u[2 * n2 + 1], C[0], C[1], C[2],
+                            vol[c], k);
         if constexpr (measure)
-          bulk_energy += 0.5 * (sxx * exx + syy * eyy + sxy * gxy);
-        const double f[6] = {-(g[0] * sxx + g[3] * sxy), -(g[3] * syy + g[0] * sxy),
-                             -(g[1] * sxx + g[4] * sxy), -(g[4] * syy + g[1] * sxy),
-                             -(g[2] * sxx + g[5] * sxy), -(g[5] * syy + g[2] * sxy)};
+          bulk_energy += 0.5 * (k.sxx * k.exx + k.syy * k.eyy + k.sxy * k.gxy);
+        const double *f = k.f;
         if (priv[c])
           {
             advance_node(n0, f[0], f[1]);
@@ -606,10 +652,13 @@ namespace cfm::dynamics
         // of another rank) follow once the other ranks' point forces are in.
         const double body[2] = {has_body_force ? settings.body_force[0] : 0.0,
                                 has_body_force ? settings.body_force[1] : 0.0};
-        const auto kernel = one_material ? (has_body_force ? plain_cells<true, true> :
-                                                             plain_cells<true, false>) :
-                                           (has_body_force ? plain_cells<false, true> :
-                                                             plain_cells<false, false>);
+        using Kernel = decltype(&plain_cells<true, true, true>);
+        static constexpr Kernel kernels[8] = {
+          plain_cells<false, false, false>, plain_cells<false, false, true>,
+          plain_cells<false, true, false>,  plain_cells<false, true, true>,
+          plain_cells<true, false, false>,  plain_cells<true, false, true>,
+          plain_cells<true, true, false>,   plain_cells<true, true, true>};
+        const Kernel kernel = kernels[4 * one_material + 2 * has_body_force + corotational];
         auto       run    = [&](const Range &r) {
           if (first) // the half step (v_mid = v_old) in the general code
             {
@@ -766,16 +815,50 @@ namespace cfm::dynamics
 
   void ExplicitSolver::cell_fields(std::vector<double> &strain, std::vector<double> &stress) const
   {
-    model::cell_strain_stress(m, u, strain, stress);
+    if (!corotational)
+      {
+        model::cell_strain_stress(m, u, strain, stress);
+        return;
+      }
+    // Co-rotational: the strain and stress of the element's frame rotated back to
+    // the global axes (R E R^T, R S R^T): zero in a rigid rotation.
+    strain.resize(3 * m.n_cells);
+    stress.resize(3 * m.n_cells);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        const unsigned *n = &m.cell_nodes[3 * c];
+        const double   *g = &m.cell_gradients[6 * c];
+        const double   *C = &m.cell_elasticity[3 * c];
+        model::CstState k;
+        model::cst<true>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n[0]], u[2 * n[0] + 1],
+                         u[2 * n[1]], u[2 * n[1] + 1], u[2 * n[2]], u[2 * n[2] + 1], C[0], C[1],
+                         C[2], 1.0, k);
+        auto rotate = [&](const double xx, const double yy, const double xy, double *out) {
+          const double co = k.cos_r, si = k.sin_r;
+          out[0] = co * co * xx - 2 * co * si * xy + si * si * yy;
+          out[1] = si * si * xx + 2 * co * si * xy + co * co * yy;
+          out[2] = co * si * (xx - yy) + (co * co - si * si) * xy;
+        };
+        double e[3];
+        rotate(k.exx, k.eyy, 0.5 * k.gxy, e);
+        strain[3 * c] = e[0], strain[3 * c + 1] = e[1], strain[3 * c + 2] = 2 * e[2];
+        rotate(k.sxx, k.syy, k.sxy, &stress[3 * c]);
+      }
   }
 
   void ExplicitSolver::interface_fields(std::vector<double> &jump,
                                         std::vector<double> &traction) const
   {
-    model::interface_jumps(m, u, jump);
+    jump.resize(2 * m.n_interface_points);
     traction.resize(2 * m.n_interface_points);
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
       {
+        const int a = point_dof[2 * p], b = point_dof[2 * p + 1];
+        double    nx, ny;
+        current_normal(p, nx, ny);
+        const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
+        jump[2 * p]     = jx * nx + jy * ny;  // delta_n
+        jump[2 * p + 1] = -jx * ny + jy * nx; // delta_s, tangent s = (-n_y, n_x)
         // Evaluated on a copy of the history: the traction the next step will see.
         auto       h  = state.get(p);
         const auto tr = laws::evaluate(m.laws[m.point_law[p]], jump[2 * p], jump[2 * p + 1], h);

@@ -63,6 +63,7 @@ namespace cfm::io
       double      time_step      = 0;
       double      safety_factor  = 0.8;
       double      local_damping  = 0;
+      std::string kinematics     = "corotational";
       double      body_force[2]  = {0, 0};
       std::string initial_velocity[2] = {"0", "0"};
       std::string mesh_file;
@@ -100,6 +101,13 @@ namespace cfm::io
                         "Cundall local damping alpha (Eq 4-23), for quasi-static runs only; "
                         "0 in dynamics. Its work is booked in the energy balance.",
                         Patterns::Double(0, 1));
+      prm.add_parameter("Kinematics", e.kinematics,
+                        "corotational: finite rotations -- each triangle's strain is measured "
+                        "in its own rotated frame (polar decomposition) and each interface's "
+                        "frame follows its current edge, so a rigid rotation of any size "
+                        "creates no stress. small strain: linearised kinematics, exact only "
+                        "for small rotations (kept for comparison).",
+                        Patterns::Selection("corotational|small strain"));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
       prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");
       prm.add_parameter("Initial velocity x [m/s]", e.initial_velocity[0],
@@ -335,6 +343,8 @@ namespace cfm::io
     s.time_step     = e.time_step;
     s.safety_factor = e.safety_factor;
     s.local_damping = e.local_damping;
+    s.kinematics    = e.kinematics == "small strain" ? dynamics::Kinematics::small_strain :
+                                                       dynamics::Kinematics::corotational;
     s.body_force    = {e.body_force[0], e.body_force[1]};
     for (int d = 0; d < 2; ++d)
       try

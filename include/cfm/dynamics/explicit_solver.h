@@ -30,8 +30,15 @@ namespace cfm::dynamics
     std::array<std::optional<Expression>, 2> component; ///< empty: not prescribed
   };
 
+  enum class Kinematics
+  {
+    corotational, ///< finite rotations: co-rotational CSTs, interface frames on the current edge
+    small_strain  ///< linearised: reference frames (for comparison; wrong once bodies rotate)
+  };
+
   struct SolverSettings
   {
+    Kinematics kinematics = Kinematics::corotational;
     double end_time      = 0;   ///< [s]
     double time_step     = 0;   ///< [s]; 0 = safety_factor * stable bound
     double safety_factor = 0.8;
@@ -99,6 +106,10 @@ namespace cfm::dynamics
     void interface_pass_fast(Range points);
     /// The general law for point p (any branch), advancing its history.
     void interface_point(std::size_t p, double &delta_n, double &delta_s);
+    /// Unit normal of point p's edge, A to B, in the current configuration.
+    void current_normal(std::size_t p, double &nx, double &ny) const;
+    /// Current unit normals of edges [edge0, edge0 + count), 2 per edge.
+    void current_normals(std::size_t edge0, std::size_t count, double *normals) const;
 
     const model::Model &m;
     SolverSettings      settings;
@@ -137,6 +148,8 @@ namespace cfm::dynamics
     std::array<std::vector<int>, 6> kernel_slot; ///< gather_slot of the cell's nodes, per cell
     bool                  one_material = false; ///< all cells have the same elasticity
     std::vector<double>   edge_normal, edge_area;  ///< per edge (points 2e, 2e + 1)
+    std::vector<double>   edge_length; ///< reference length of each edge [m]
+    bool                  corotational = true;
     std::vector<int>      point_dof; ///< 2 per point: x dof of the node on face A, on B
     std::vector<unsigned> irregular_cells;
     /// The cell pass of an ordinary step goes block by block (cache reuse of the
