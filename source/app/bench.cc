@@ -90,7 +90,7 @@ namespace cfm::app
       settings.end_time = 1;
       settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
       settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
-      settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}});
+      settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}, {}});
       return settings;
     }
   } // namespace

@@ -85,7 +85,7 @@ namespace cfm::dynamics
           throw std::invalid_argument("boundary '" + bc.boundary +
                                       "' is not a physical curve of the mesh");
         const auto &boundary = m.boundaries[b];
-        if (bc.kind == BoundaryKind::traction)
+        if (bc.kind == BoundaryKind::traction || bc.kind == BoundaryKind::pressure)
           {
             for (std::size_t e = 0; e < boundary.edge_nodes.size() / 2; ++e)
               {
@@ -99,6 +99,8 @@ namespace cfm::dynamics
                 te.length = std::hypot(p1[0] - p0[0], p1[1] - p0[1]);
                 te.bc       = &bc;
                 te.boundary = b;
+                if (bc.kind == BoundaryKind::pressure)
+                  te.outward = outward_sign(te.node[0], te.node[1]);
                 traction_edges.push_back(te);
                 for (int k = 0; k < 2; ++k)
                   for (int d = 0; d < 2; ++d)
@@ -504,20 +506,62 @@ namespace cfm::dynamics
       }
   }
 
+  double ExplicitSolver::outward_sign(const unsigned n0, const unsigned n1) const
+  {
+    // The cell that holds both nodes of the outer edge; its centroid lies inside.
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        const unsigned *n   = &m.cell_nodes[3 * c];
+        const bool has0 = n[0] == n0 || n[1] == n0 || n[2] == n0;
+        const bool has1 = n[0] == n1 || n[1] == n1 || n[2] == n1;
+        if (!has0 || !has1)
+          continue;
+        double cx = 0, cy = 0;
+        for (int j = 0; j < 3; ++j)
+          cx += m.reference_position[2 * n[j]] / 3, cy += m.reference_position[2 * n[j] + 1] / 3;
+        const double *p0 = &m.reference_position[2 * n0], *p1 = &m.reference_position[2 * n1];
+        const double  nx = p1[1] - p0[1], ny = -(p1[0] - p0[0]);
+        const double  mx = 0.5 * (p0[0] + p1[0]) - cx, my = 0.5 * (p0[1] + p1[1]) - cy;
+        return nx * mx + ny * my > 0 ? 1.0 : -1.0;
+      }
+    throw std::logic_error("boundary edge without a cell");
+  }
+
   void ExplicitSolver::apply_tractions(const double t)
   {
     for (const unsigned dof : traction_dofs)
       external[dof] = 0;
     for (auto &e : traction_edges)
-      for (int d = 0; d < 2; ++d)
-        if (e.bc->component[d])
+      {
+        if (e.bc->kind == BoundaryKind::pressure)
           {
-            // Piecewise-constant traction per edge: half the edge force per node.
-            const double f = (*e.bc->component[d])(e.x, e.y, t) * e.length * m.thickness * 0.5;
-            e.force[d]     = 2 * f;
-            external[2 * e.node[0] + d] += f;
-            external[2 * e.node[1] + d] += f;
+            // A follower load: p on the current edge, along its current inward
+            // normal; the force is p x current length x thickness, half per node.
+            const unsigned a = e.node[0], b = e.node[1];
+            const double   dx = m.reference_position[2 * b] + u[2 * b] -
+                              m.reference_position[2 * a] - u[2 * a];
+            const double dy = m.reference_position[2 * b + 1] + u[2 * b + 1] -
+                              m.reference_position[2 * a + 1] - u[2 * a + 1];
+            const double p  = (*e.bc->pressure)(e.x, e.y, t) * m.thickness * e.outward;
+            e.force[0]      = -p * dy; // -p (dy, -dx): against the outward normal
+            e.force[1]      = p * dx;
+            for (int d = 0; d < 2; ++d)
+              {
+                external[2 * a + d] += 0.5 * e.force[d];
+                external[2 * b + d] += 0.5 * e.force[d];
+              }
+            continue;
           }
+        for (int d = 0; d < 2; ++d)
+          if (e.bc->component[d])
+            {
+              // Piecewise-constant traction per edge: half the edge force per node.
+              const double f = (*e.bc->component[d])(e.x, e.y, t) * e.length * m.thickness * 0.5;
+              e.force[d]     = 2 * f;
+              external[2 * e.node[0] + d] += f;
+              external[2 * e.node[1] + d] += f;
+            }
+      }
   }
 
   void ExplicitSolver::step(const bool measure)

@@ -52,6 +52,7 @@ namespace cfm::io
       std::string name;
       std::string type = "free";
       std::string x, y;
+      std::string pressure;
     };
 
     struct Entries
@@ -207,8 +208,14 @@ namespace cfm::io
         {
           prm.enter_subsection("Boundary " + b.name);
           prm.add_parameter("Type", b.type,
-                            "free | fixed | displacement [m] | velocity [m/s] | traction [Pa].",
-                            Patterns::Selection("free|fixed|displacement|velocity|traction"));
+                            "free | fixed | displacement [m] | velocity [m/s] | traction [Pa] "
+                            "(fixed directions) | pressure [Pa] (normal to the current edge, "
+                            "pushing in: confinement that follows the body as it deforms "
+                            "and turns).",
+                            Patterns::Selection("free|fixed|displacement|velocity|traction|pressure"));
+          prm.add_parameter("Pressure [Pa]", b.pressure,
+                            "For Type = pressure: p as a function of x, y [m] and t [s] "
+                            "(muParser), positive pushing on the surface.");
           prm.add_parameter("x", b.x,
                             "x component as a function of x, y [m] and t [s] (muParser); "
                             "empty: not prescribed.");
@@ -443,7 +450,26 @@ namespace cfm::io
                       b.type == "fixed"        ? dynamics::BoundaryKind::fixed :
                       b.type == "displacement" ? dynamics::BoundaryKind::displacement :
                       b.type == "velocity"     ? dynamics::BoundaryKind::velocity :
+                      b.type == "pressure"     ? dynamics::BoundaryKind::pressure :
                                                  dynamics::BoundaryKind::traction;
+        if (bc.kind == dynamics::BoundaryKind::pressure)
+          {
+            if (b.pressure.empty())
+              throw fail(where + ", entry 'Pressure [Pa]'", "a pressure boundary needs p(x, y, t)");
+            if (!b.x.empty() || !b.y.empty())
+              throw fail(where, "a pressure boundary takes 'Pressure [Pa]', not x or y");
+            try
+              {
+                bc.pressure.emplace(b.pressure);
+              }
+            catch (const std::invalid_argument &x)
+              {
+                throw fail(where + ", entry 'Pressure [Pa]'", x.what());
+              }
+          }
+        else if (!b.pressure.empty())
+          throw fail(where + ", entry 'Pressure [Pa]'",
+                     "only a boundary of Type = pressure takes a pressure");
         const std::string *comp[2] = {&b.x, &b.y};
         for (int d = 0; d < 2; ++d)
           if (!comp[d]->empty())

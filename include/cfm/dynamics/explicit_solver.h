@@ -20,7 +20,8 @@ namespace cfm::dynamics
     fixed,
     displacement, ///< u = g(x, y, t) per given component [m]
     velocity,     ///< v = h(x, y, t) per given component [m/s]
-    traction      ///< t = f(x, y, t) per component [Pa], on the outer edges
+    traction,     ///< t = f(x, y, t) per component [Pa], on the outer edges, fixed directions
+    pressure      ///< p(x, y, t) [Pa] normal to the current edges, pushing in (a follower load)
   };
 
   struct BoundaryCondition
@@ -28,6 +29,7 @@ namespace cfm::dynamics
     std::string                               boundary;
     BoundaryKind                              kind = BoundaryKind::free;
     std::array<std::optional<Expression>, 2> component; ///< empty: not prescribed
+    std::optional<Expression>                pressure;  ///< for BoundaryKind::pressure
   };
 
   enum class Kinematics
@@ -101,6 +103,8 @@ namespace cfm::dynamics
     template <bool measure>
     void advance();
     void apply_tractions(double t);
+    /// +1 if (dy, -dx) of the outer edge n0 -> n1 points out of the body, else -1.
+    double outward_sign(unsigned n0, unsigned n1) const;
     /// The interface pass of an ordinary step: the vector kernel for points on the
     /// common path (intact, hardening), the full law for the others.
     void interface_pass_fast(Range points);
@@ -177,6 +181,7 @@ namespace cfm::dynamics
       unsigned                                 node[2];
       double                                   x, y, length;
       const BoundaryCondition                 *bc;
+      double                                   outward = 1; ///< (dy, -dx) of node 0 -> 1 points out: +1
       unsigned                                 boundary;
       double                                   force[2] = {0, 0}; ///< last applied [N]
     };
