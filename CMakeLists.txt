@@ -35,6 +35,7 @@ add_library(cfm_core STATIC
   source/dynamics/parallel.cc
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
+  source/dynamics/contact.cc
   source/io/output.cc
   source/io/picture.cc
   source/mesh/packing.cc

@@ -24,7 +24,30 @@ namespace cfm::dynamics
     // the velocity: in those phases the stiffness is effectively (1 + alpha) K, so
     // the bound shrinks by sqrt(1 + alpha) (without it, alpha = 0.8 at 0.8 x the
     // undamped bound diverges: tests/verification/loads_test.cc).
-    dt_bound = model::stable_time_step(m) / std::sqrt(1.0 + settings.local_damping);
+    dt_bound = model::stable_time_step(m);
+    if (settings.contact)
+      {
+        if (mpi_size() > 1)
+          throw std::invalid_argument("contact runs on one MPI rank for now");
+        double k = settings.contact_stiffness;
+        if (k <= 0)
+          for (const auto &r : m.regions)
+            k = std::max(k, r.material.youngs_modulus * m.thickness);
+        double skin = settings.contact_skin, mean = 0;
+        for (std::size_t c = 0; c < m.n_cells; ++c)
+          mean += std::sqrt(2 * m.cell_volume[c] / m.thickness) / m.n_cells;
+        if (skin <= 0)
+          skin = 0.25 * mean;
+        contact.emplace(m, k, skin);
+        contact_force.assign(2 * m.n_nodes, 0.0);
+        // Gershgorin: a free-edge node in contact adds at most ~4 k to its row (as
+        // node of one pair and end of others' edges): lambda <= lambda_model + 4 k/m.
+        double extra = 0;
+        for (const unsigned n : contact->nodes())
+          extra = std::max(extra, 4 * k / m.mass[n]);
+        dt_bound = 2 / std::sqrt(4 / (dt_bound * dt_bound) + extra);
+      }
+    dt_bound /= std::sqrt(1.0 + settings.local_damping);
     if (settings.time_step > 0)
       {
         if (settings.time_step > dt_bound && !settings.force_time_step)
@@ -147,6 +170,9 @@ namespace cfm::dynamics
     std::vector<unsigned char> loaded(2 * m.n_nodes, 0);
     for (const unsigned dof : traction_dofs)
       loaded[dof] = 1;
+    if (contact) // contact forces enter through the general code
+      for (const unsigned n : contact->nodes())
+        loaded[2 * n] = loaded[2 * n + 1] = 1;
     for (std::size_t c = 0; c < m.n_cells; ++c)
       {
         if (!m.cell_private_nodes[c])
@@ -602,6 +628,13 @@ namespace cfm::dynamics
     const bool   tractions = !traction_edges.empty();
     if (tractions)
       apply_tractions(t);
+    double contact_energy = 0;
+    if (contact)
+      {
+        for (const unsigned n : contact->nodes())
+          contact_force[2 * n] = contact_force[2 * n + 1] = 0.0;
+        contact_energy = contact->add_forces(u, contact_force);
+      }
     const double    alpha = settings.local_damping;
     double          power = 0, damping_power = 0, kinetic = 0;
     const unsigned *off   = m.node_point_offset.data();
@@ -627,6 +660,8 @@ namespace cfm::dynamics
           if (has_body_force)
             load += mass * settings.body_force[d];
           f[d] += load;
+          if (contact) // an internal force: its work is the change of contact_elastic
+            f[d] += contact_force[dof];
           if (constrained[dof])
             {
               force[dof] = f[d]; // the unbalanced force, for the support reaction
@@ -816,13 +851,14 @@ namespace cfm::dynamics
           r.initial_energy = sums[0];
         r.bulk_elastic         = sums[1];
         r.interface_elastic    = sums[2];
+        r.contact_elastic      = contact_energy; // one rank
         r.external_work        = sums[3];
         r.damping_dissipated   = sums[4];
         r.interface_dissipated = sums[5] - initial_dissipated;
         r.damaged              = std::size_t(sums[6] + 0.5);
         r.broken               = std::size_t(sums[7] + 0.5);
         const double input  = r.initial_energy + r.external_work;
-        const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic;
+        const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic + r.contact_elastic;
         const double lost   = r.interface_dissipated + r.damping_dissipated;
         const double scale  = std::max({std::abs(input), stored + lost, 1e-300});
         r.energy_error      = std::abs(input - stored - lost) / scale;

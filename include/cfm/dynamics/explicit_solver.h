@@ -2,6 +2,7 @@
 // Central-difference time integration on the flat arrays of a Model (thesis Ch. 4).
 #pragma once
 
+#include <cfm/dynamics/contact.h>
 #include <cfm/dynamics/expression.h>
 #include <cfm/dynamics/interface_state.h>
 #include <cfm/dynamics/parallel.h>
@@ -49,6 +50,11 @@ namespace cfm::dynamics
     std::array<double, 2> body_force{0, 0}; ///< [m/s^2]
     std::array<std::optional<Expression>, 2> initial_velocity; ///< [m/s]
     std::vector<BoundaryCondition> boundary_conditions;
+    /// Penalty contact between free (outer) edges; 0 stiffness = automatic
+    /// (E x thickness of the stiffest region, per node). One rank for now.
+    bool   contact            = false;
+    double contact_stiffness  = 0;   ///< [N/m] per node
+    double contact_skin       = 0;   ///< [m]; 0 = a quarter of the mean edge
   };
 
   /// Integrated quantities at one instant: the energy balance (spec §6) and counts.
@@ -60,6 +66,7 @@ namespace cfm::dynamics
     double      initial_energy = 0;        ///< kinetic energy at t = 0 [J]
     double      bulk_elastic = 0;          ///< [J]
     double      interface_elastic = 0;     ///< [J]
+    double      contact_elastic = 0;       ///< energy in the contact penalty springs [J]
     double      kinetic = 0;               ///< [J]
     double      interface_dissipated = 0;  ///< damage + friction [J]
     double      damping_dissipated = 0;    ///< [J]
@@ -85,6 +92,11 @@ namespace cfm::dynamics
     /// the start of the step.
     void step(bool measure);
     const Measurements &measurements() const { return last; }
+    /// Contact counters (null without contact).
+    const ContactStatistics *contact_statistics() const
+    {
+      return contact ? &contact->statistics() : nullptr;
+    }
 
     /// Collective: makes u, v and the history complete on every rank (each rank
     /// advances only its own nodes and points). Call before reading the state.
@@ -124,6 +136,8 @@ namespace cfm::dynamics
     /// point_force holds one extra, always zero, point: the target of unused
     /// gather slots.
     std::vector<double> u, v, force, external, point_force;
+    std::optional<Contact> contact;
+    std::vector<double>    contact_force; ///< 2 per node, nonzero on free-edge nodes only
     InterfaceState      state;
 
     /// The law in the form the vector kernel reads (common path only: intact
