@@ -301,6 +301,15 @@ namespace
       .add_raw("interfaces", interfaces.str())
       .add_raw("mesh", mesh_json.str())
       .add_raw("boundaries", boundaries);
+    if (const auto *cs = solver->contact_statistics())
+      summary.add_raw("contact", io::JsonObject()
+                                   .add("searches", (long long)cs->searches)
+                                   .add("candidate_pairs", (long long)cs->candidates)
+                                   .add("active_pairs_max", (long long)cs->max_active)
+                                   .add("max_penetration_m", cs->max_penetration)
+                                   .add("max_penetration_per_edge", cs->max_penetration_per_edge)
+                                   .add("seconds", cs->seconds)
+                                   .str());
     std::ofstream(dir + "/summary.json") << summary.str() << '\n';
     if (!quiet)
       {

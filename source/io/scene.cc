@@ -65,6 +65,8 @@ namespace cfm::io
       double      safety_factor  = 0.8;
       double      local_damping  = 0;
       std::string kinematics     = "corotational";
+      bool        contact        = false;
+      double      contact_stiffness = 0;
       double      body_force[2]  = {0, 0};
       std::string initial_velocity[2] = {"0", "0"};
       std::string mesh_file;
@@ -109,6 +111,12 @@ namespace cfm::io
                         "creates no stress. small strain: linearised kinematics, exact only "
                         "for small rotations (kept for comparison).",
                         Patterns::Selection("corotational|small strain"));
+      prm.add_parameter("Contact", e.contact,
+                        "Penalty contact between the free outer edges of the mesh (node to "
+                        "edge, frictionless for now; one MPI rank). Off: no search at all.");
+      prm.add_parameter("Contact stiffness [N/m]", e.contact_stiffness,
+                        "Penalty per node; 0: E x thickness of the stiffest region.",
+                        Patterns::Double(0, max_double));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
       prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");
       prm.add_parameter("Initial velocity x [m/s]", e.initial_velocity[0],
@@ -350,6 +358,8 @@ namespace cfm::io
     s.time_step     = e.time_step;
     s.safety_factor = e.safety_factor;
     s.local_damping = e.local_damping;
+    s.contact           = e.contact;
+    s.contact_stiffness = e.contact_stiffness;
     s.kinematics    = e.kinematics == "small strain" ? dynamics::Kinematics::small_strain :
                                                        dynamics::Kinematics::corotational;
     s.body_force    = {e.body_force[0], e.body_force[1]};
