@@ -45,6 +45,9 @@ check bad_expression       "not a valid expression"             's/  set x    = 
 check time_step_too_large  "exceeds the stable bound"           's/  set End time \[s\] = 1e-5/  set End time [s] = 1e-5\n  set Time step [s] = 1e-3/'
 check energy_and_opening   "exactly one of"                     's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 50\n  set Ultimate opening [um] = 3/'
 check bad_selection        "Type"                               's/  set Type = fixed/  set Type = glued/'
+check pressure_missing     "needs p"                            's/  set Type = fixed/  set Type = pressure/'
+check pressure_and_x       "not x or y"                         's/  set Type = velocity/  set Type = pressure\n  set Pressure [Pa] = 1e6/'
+check bad_kinematics       "Kinematics"                         's/^subsection Simulation/subsection Simulation\n  set Kinematics = finite/'
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
