@@ -164,8 +164,9 @@ namespace cfm::dynamics
     last.boundary_force.assign(m.boundaries.size(), {0, 0});
     last.boundary_displacement.assign(m.boundaries.size(), {0, 0});
 
-    const int zero_point = int(m.n_interface_points) + 1;
-    gather_slot.assign(2 * m.n_nodes, zero_point);
+    // Gather slots per node (built here, kept per cell in kernel_slot).
+    const int        zero_point = int(m.n_interface_points) + 1;
+    std::vector<int> gather_slot(2 * m.n_nodes, zero_point);
     std::vector<unsigned char> cell_plain(m.n_cells, 0);
     std::vector<unsigned char> loaded(2 * m.n_nodes, 0);
     for (const unsigned dof : traction_dofs)

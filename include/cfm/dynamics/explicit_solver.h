@@ -152,10 +152,6 @@ namespace cfm::dynamics
       double inv_critical_opening, critical_slip, inv_critical_slip;
     };
     std::vector<KernelLaw> kernel_laws;
-    /// Per node of a breakable cell, the (at most two) interface points it
-    /// gathers: (point + 1) * sign, sign +1 on face B; unused slots point to the
-    /// zero point. Shared nodes use the model's CSR.
-    std::vector<int> gather_slot;
     /// This rank's cells in runs of plain cells (private consecutive nodes, none
     /// constrained or loaded by a traction) for the vector kernel, and the others.
     std::vector<Range>    plain_runs;
@@ -163,7 +159,10 @@ namespace cfm::dynamics
     std::vector<double>   cell_mass, cell_inverse_mass; ///< of each node of a breakable cell
     std::array<std::vector<double>, 6> kernel_gradient; ///< cell_gradients, one array per entry
     std::vector<int>      cell_first_dof; ///< 2 x the cell's first node
-    std::array<std::vector<int>, 6> kernel_slot; ///< gather_slot of the cell's nodes, per cell
+    /// Per plain cell, the (at most two) interface points each of its three nodes
+    /// gathers: (point + 1) * sign, sign +1 on face B; unused slots point to the
+    /// zero point. Other nodes use the model's CSR.
+    std::array<std::vector<int>, 6> kernel_slot;
     bool                  one_material = false; ///< all cells have the same elasticity
     std::vector<double>   edge_normal, edge_area;  ///< per edge (points 2e, 2e + 1)
     std::vector<double>   edge_length; ///< reference length of each edge [m]
