@@ -308,6 +308,8 @@ namespace
                                    .add("active_pairs_max", (long long)cs->max_active)
                                    .add("max_penetration_m", cs->max_penetration)
                                    .add("max_penetration_per_edge", cs->max_penetration_per_edge)
+                                   .add("friction_work_J", cs->friction_work)
+                                   .add("released_interface_edges", (long long)cs->released_edges)
                                    .add("seconds", cs->seconds)
                                    .str());
     std::ofstream(dir + "/summary.json") << summary.str() << '\n';

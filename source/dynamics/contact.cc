@@ -5,15 +5,31 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <unordered_map>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_map>
 
 namespace cfm::dynamics
 {
-  Contact::Contact(const model::Model &model, const double stiffness, const double skin_)
-    : m(model), k(stiffness), skin(skin_)
+  namespace
   {
+    unsigned root(std::vector<unsigned> &parent, unsigned i)
+    {
+      while (parent[i] != i)
+        i = parent[i] = parent[parent[i]];
+      return i;
+    }
+  } // namespace
+
+  Contact::Contact(const model::Model &model, const double stiffness, const double skin_,
+                   const double damping, std::vector<ContactTool> tools_, std::vector<double> friction)
+    : m(model), k(stiffness), skin(skin_), damping_ratio(damping), tools(std::move(tools_)),
+      mu(std::move(friction)),
+      n_groups(int(model.regions.size() + tools.size()))
+  {
+    if (mu.size() != std::size_t(n_groups) * std::size_t(n_groups))
+      throw std::invalid_argument("contact: the friction table must be n_groups x n_groups");
+    local_of_fe.assign(m.n_nodes, -1);
     // Free edges: cell edges whose two mesh vertices no other cell shares.
     std::map<std::pair<unsigned, unsigned>, int> count;
     auto key = [&](const unsigned na, const unsigned nb) {
@@ -23,7 +39,6 @@ namespace cfm::dynamics
     for (std::size_t c = 0; c < m.n_cells; ++c)
       for (int j = 0; j < 3; ++j)
         ++count[key(m.cell_nodes[3 * c + j], m.cell_nodes[3 * c + (j + 1) % 3])];
-    std::vector<unsigned char> is_slave(m.n_nodes, 0);
     for (std::size_t c = 0; c < m.n_cells; ++c)
       for (int j = 0; j < 3; ++j)
         {
@@ -32,43 +47,155 @@ namespace cfm::dynamics
             continue;
           // Cells are counter-clockwise (the reader checks), so (dy, -dx) of their
           // edges a -> b points out.
-          edges.push_back({a, b, 1.0});
-          is_slave[a] = is_slave[b] = 1;
-          node_edges.emplace(a, unsigned(edges.size() - 1));
-          node_edges.emplace(b, unsigned(edges.size() - 1));
+          const int g = m.cell_region[c];
+          add_edge(add_mesh_node(a, g), add_mesh_node(b, g), 1.0, g);
         }
-    slave_index.assign(m.n_nodes, 0);
-    for (unsigned n = 0; n < m.n_nodes; ++n)
-      if (is_slave[n])
-        {
-          slave_index[n] = unsigned(slave.size());
-          slave.push_back(n);
-        }
-    best_gap.assign(slave.size(), 0.0);
-    best_s.assign(slave.size(), 0.0);
-    best_edge.assign(slave.size(), 0);
+    // Bodies: cells joined through mesh vertices. Outer edges of one body cannot
+    // meet in the scenes cfm runs (no self-contact of an intact body), so with one
+    // body, no released interface and no tool in reach, nothing is searched.
+    unsigned n_vertices = 0;
+    for (const unsigned v : m.node_vertex)
+      n_vertices = std::max(n_vertices, v + 1);
+    std::vector<unsigned> parent(n_vertices);
+    std::iota(parent.begin(), parent.end(), 0u);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      for (int j = 1; j < 3; ++j)
+        parent[root(parent, m.node_vertex[m.cell_nodes[3 * c + j]])] =
+          root(parent, m.node_vertex[m.cell_nodes[3 * c]]);
+    std::size_t bodies = 0;
+    std::vector<unsigned char> used(n_vertices, 0);
+    for (const unsigned v : m.node_vertex)
+      used[v] = 1;
+    for (unsigned v = 0; v < n_vertices; ++v)
+      bodies += used[v] && root(parent, v) == v;
+    several_bodies = bodies > 1;
+    // Tool vertices, after the mesh nodes.
+    tool_displacement.assign(tools.size(), {0, 0});
+    tool_forces.assign(tools.size(), {0, 0});
+    for (std::size_t t = 0; t < tools.size(); ++t)
+      {
+        const auto    &tv    = tools[t].vertices;
+        const int      group = int(m.regions.size() + t);
+        const unsigned first = unsigned(fe.size());
+        for (std::size_t j = 0; j < tv.size(); ++j)
+          {
+            fe.push_back(-1);
+            tool_of.push_back(int(t));
+            reference.push_back(tv[j][0]);
+            reference.push_back(tv[j][1]);
+            vertex_key.push_back(n_vertices + unsigned(fe.size()));
+            node_group.push_back(group);
+            node_edges.emplace_back();
+          }
+        const std::size_t n_edges = tools[t].closed ? tv.size() : tv.size() - 1;
+        for (std::size_t j = 0; j < n_edges; ++j)
+          add_edge(first + unsigned(j), first + unsigned((j + 1) % tv.size()), 1.0, group);
+      }
   }
 
-  void Contact::search(const std::vector<double> &u)
+  unsigned Contact::add_mesh_node(const unsigned n, const int group)
+  {
+    if (local_of_fe[n] >= 0)
+      return unsigned(local_of_fe[n]);
+    const unsigned i = unsigned(fe.size());
+    local_of_fe[n]   = int(i);
+    fe.push_back(int(n));
+    tool_of.push_back(-1);
+    reference.push_back(m.reference_position[2 * n]);
+    reference.push_back(m.reference_position[2 * n + 1]);
+    vertex_key.push_back(m.node_vertex[n]);
+    node_group.push_back(group);
+    node_edges.emplace_back();
+    fe_nodes.push_back(n);
+    return i;
+  }
+
+  void Contact::add_edge(const unsigned a, const unsigned b, const double outward, const int group)
+  {
+    edges.push_back({a, b, outward, group});
+    node_edges[a].push_back(unsigned(edges.size() - 1));
+    node_edges[b].push_back(unsigned(edges.size() - 1));
+  }
+
+  void Contact::release_interface_edge(const unsigned a0, const unsigned a1, const unsigned b0,
+                                       const unsigned b1, const double nx, const double ny)
+  {
+    auto face = [&](const unsigned n0, const unsigned n1, const double ox, const double oy) {
+      // The region of a breakable node's cell: the group of its face.
+      int group = 0;
+      for (std::size_t c = 0; c < m.n_cells; ++c) // only at release, rare
+        if (m.cell_nodes[3 * c] == n0 || m.cell_nodes[3 * c + 1] == n0 || m.cell_nodes[3 * c + 2] == n0)
+          {
+            group = m.cell_region[c];
+            break;
+          }
+      const unsigned i0 = add_mesh_node(n0, group), i1 = add_mesh_node(n1, group);
+      const double   dx = m.reference_position[2 * n1] - m.reference_position[2 * n0];
+      const double   dy = m.reference_position[2 * n1 + 1] - m.reference_position[2 * n0 + 1];
+      add_edge(i0, i1, dy * ox - dx * oy > 0 ? 1.0 : -1.0, group);
+      // A face that joins may lie a hair behind the other face already.
+      fresh.resize(fe.size(), 0);
+      fresh[i0] = fresh[i1] = 1;
+    };
+    face(a0, a1, nx, ny);
+    face(b0, b1, -nx, -ny);
+    ++stats.released_edges;
+    searched = false; // the new edges need a search
+    needed   = true;
+  }
+
+  void Contact::update_positions(const std::vector<double> &u)
+  {
+    const std::size_t n = fe.size();
+    x.resize(2 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double dx = fe[i] >= 0 ? u[2 * fe[i]] : tool_displacement[tool_of[i]][0];
+        const double dy = fe[i] >= 0 ? u[2 * fe[i] + 1] : tool_displacement[tool_of[i]][1];
+        x[2 * i]     = reference[2 * i] + dx;
+        x[2 * i + 1] = reference[2 * i + 1] + dy;
+      }
+  }
+
+  bool Contact::tools_within_reach() const
+  {
+    if (tools.empty())
+      return false;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    double tlo[2] = {INFINITY, INFINITY}, thi[2] = {-INFINITY, -INFINITY};
+    for (std::size_t i = 0; i < fe.size(); ++i)
+      for (int d = 0; d < 2; ++d)
+        {
+          const double v = x[2 * i + d];
+          if (fe[i] >= 0)
+            lo[d] = std::min(lo[d], v), hi[d] = std::max(hi[d], v);
+          else
+            tlo[d] = std::min(tlo[d], v), thi[d] = std::max(thi[d], v);
+        }
+    return tlo[0] <= hi[0] + skin && thi[0] >= lo[0] - skin && tlo[1] <= hi[1] + skin &&
+           thi[1] >= lo[1] - skin;
+  }
+
+  void Contact::search()
   {
     ++stats.searches;
     candidates.clear();
-    auto x = [&](const unsigned n, const int d) { return m.reference_position[2 * n + d] + u[2 * n + d]; };
     double longest = 0;
     for (const auto &e : edges)
-      longest = std::max(longest, std::hypot(x(e.b, 0) - x(e.a, 0), x(e.b, 1) - x(e.a, 1)));
+      longest = std::max(longest, std::hypot(x[2 * e.b] - x[2 * e.a], x[2 * e.b + 1] - x[2 * e.a + 1]));
     const double bin = longest + 2 * skin;
-    // Bins of the slave nodes.
     std::unordered_map<long long, std::vector<unsigned>> bins;
     auto cell_of = [&](const double v) { return (long long)std::floor(v / bin); };
     auto bin_key = [](const long long i, const long long j) { return i * 1000003LL + j; };
-    for (const unsigned n : slave)
-      bins[bin_key(cell_of(x(n, 0)), cell_of(x(n, 1)))].push_back(n);
+    for (unsigned i = 0; i < fe.size(); ++i)
+      bins[bin_key(cell_of(x[2 * i]), cell_of(x[2 * i + 1]))].push_back(i);
     for (unsigned ei = 0; ei < edges.size(); ++ei)
       {
         const auto  &e  = edges[ei];
-        const double x0 = std::min(x(e.a, 0), x(e.b, 0)) - skin, x1 = std::max(x(e.a, 0), x(e.b, 0)) + skin;
-        const double y0 = std::min(x(e.a, 1), x(e.b, 1)) - skin, y1 = std::max(x(e.a, 1), x(e.b, 1)) + skin;
+        const double x0 = std::min(x[2 * e.a], x[2 * e.b]) - skin, x1 = std::max(x[2 * e.a], x[2 * e.b]) + skin;
+        const double y0 = std::min(x[2 * e.a + 1], x[2 * e.b + 1]) - skin,
+                     y1 = std::max(x[2 * e.a + 1], x[2 * e.b + 1]) + skin;
+        const bool tool_edge = fe[e.a] < 0;
         for (long long i = cell_of(x0); i <= cell_of(x1); ++i)
           for (long long j = cell_of(y0); j <= cell_of(y1); ++j)
             {
@@ -77,93 +204,220 @@ namespace cfm::dynamics
                 continue;
               for (const unsigned n : it->second)
                 {
-                  // Not the edge's own vertices (nor a node at the same mesh vertex).
-                  const unsigned v = m.node_vertex[n];
-                  if (v == m.node_vertex[e.a] || v == m.node_vertex[e.b])
+                  // Not the edge's own vertices, nor a tool's vertex against a tool.
+                  if (vertex_key[n] == vertex_key[e.a] || vertex_key[n] == vertex_key[e.b] ||
+                      (tool_edge && fe[n] < 0))
                     continue;
-                  if (x(n, 0) < x0 || x(n, 0) > x1 || x(n, 1) < y0 || x(n, 1) > y1)
+                  if (x[2 * n] < x0 || x[2 * n] > x1 || x[2 * n + 1] < y0 || x[2 * n + 1] > y1)
                     continue;
                   candidates.push_back({n, ei});
                 }
             }
       }
-    u_at_search.resize(slave.size() * 2);
-    for (std::size_t i = 0; i < slave.size(); ++i)
-      for (int d = 0; d < 2; ++d)
-        u_at_search[2 * i + d] = u[2 * slave[i] + d];
-    searched        = true;
+    x_at_search      = x;
+    searched         = true;
     stats.candidates = candidates.size();
   }
 
-  double Contact::add_forces(const std::vector<double> &u, std::vector<double> &f)
+  double Contact::add_forces(const std::vector<double> &u, std::vector<double> &f, const double dt)
   {
     const auto t0 = std::chrono::steady_clock::now();
-    // Verlet list: search again once any free-edge node has moved skin/2 since.
-    bool stale = !searched;
-    for (std::size_t i = 0; i < slave.size() && !stale; ++i)
+    for (auto &tf : tool_forces)
+      tf = {0, 0};
+    if (!needed)
       {
-        const double dx = u[2 * slave[i]] - u_at_search[2 * i];
-        const double dy = u[2 * slave[i] + 1] - u_at_search[2 * i + 1];
+        if (!tools.empty())
+          update_positions(u);
+        needed = several_bodies || tools_within_reach();
+        if (!needed)
+          return 0.0;
+      }
+    const std::size_t n_local = fe.size();
+    update_positions(u);
+    if (n_known < n_local) // nodes that joined since (released faces): no history yet
+      {
+        x_previous.resize(2 * n_local);
+        std::copy(x.begin() + 2 * n_known, x.end(), x_previous.begin() + 2 * n_known);
+        last_edge.resize(n_local, -1);
+        in_contact.resize(n_local, 0);
+        tangential.resize(n_local, 0.0);
+        fresh.resize(n_local, 0);
+        n_known = n_local;
+      }
+    // Verlet list: search again once any node has moved skin/2 since.
+    bool stale = !searched;
+    for (std::size_t i = 0; i < n_local && !stale; ++i)
+      {
+        const double dx = x[2 * i] - x_at_search[2 * i], dy = x[2 * i + 1] - x_at_search[2 * i + 1];
         stale = dx * dx + dy * dy > 0.25 * skin * skin;
       }
     if (stale)
-      search(u);
-    auto x = [&](const unsigned n, const int d) { return m.reference_position[2 * n + d] + u[2 * n + d]; };
-    // One edge per node: of the edges the node projects onto (0 <= s <= 1) and
-    // lies behind (g < 0), the one it is closest to. At a vertex of a flat face
-    // the two edges agree, so the choice does not change the force; counting both
-    // would double the stiffness there and switch it on and off (energy).
-    std::fill(best_gap.begin(), best_gap.end(), 0.0);
+      search();
+
+    // Which edge each node pairs with (doc/contact.md, "Pairing"). A node may pair
+    // with an edge it lies behind (g < 0) and projects onto (0 <= s <= 1) if
+    //   rank 2: it was last paired with that edge, or with an edge sharing a
+    //           vertex with it and has now slid past that edge's end;
+    //   rank 1: it crossed the edge's line since the last evaluation (g_prev >= 0),
+    //           or it has just joined contact (a released face) and lies less than
+    //           a twentieth of the edge behind it.
+    // Of the admissible edges, the highest rank, then the smallest penetration.
+    // Without the history a node near a corner of the other body is grabbed by the
+    // corner's other side, which it has never crossed, at a depth of its whole
+    // slide, and is shot out (the failure of the first friction attempt).
+    best_edge.assign(n_local, -1);
+    best_rank.assign(n_local, 0);
+    best_gap.assign(n_local, 0.0);
+    best_s.assign(n_local, 0.0);
+    // A node at a vertex of the other surface projects onto both edges at s = 0 and
+    // 1 up to round-off: both must admit it, or it drops out of contact for a step.
+    constexpr double end_tolerance = 1e-9;
+    std::vector<unsigned char> passed(n_local, 0);
+    for (std::size_t i = 0; i < n_local; ++i)
+      if (last_edge[i] >= 0)
+        {
+          const auto  &e  = edges[last_edge[i]];
+          const double tx = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
+          const double s  = ((x[2 * i] - x[2 * e.a]) * tx + (x[2 * i + 1] - x[2 * e.a + 1]) * ty) /
+                           (tx * tx + ty * ty);
+          passed[i] = s < -end_tolerance || s > 1 + end_tolerance; // (the dead-zone reach below is for
+                                                                   // pairing, not for leaving an edge)
+        }
     for (const auto &[n, ei] : candidates)
       {
         const auto  &e    = edges[ei];
-        const double tx   = x(e.b, 0) - x(e.a, 0), ty = x(e.b, 1) - x(e.a, 1);
+        const double tx   = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
         const double len2 = tx * tx + ty * ty, len = std::sqrt(len2);
-        const double rx   = x(n, 0) - x(e.a, 0), ry = x(n, 1) - x(e.a, 1);
+        const double rx   = x[2 * n] - x[2 * e.a], ry = x[2 * n + 1] - x[2 * e.a + 1];
         const double s    = (rx * tx + ry * ty) / len2;
-        if (s < 0 || s > 1)
-          continue;
-        const double g = (rx * ty - ry * tx) * e.outward / len; // < 0: behind the edge
+        const double g    = (rx * ty - ry * tx) * e.outward / len; // < 0: behind the edge
         if (g >= 0 || g < -0.5 * len)
           continue;
-        // Only an edge that faces the node's own surface: at a corner the node
-        // also lies a hair behind the other body's side edge, which must not win.
-        double sx = 0, sy = 0; // the node's outward surface direction
-        const auto range = node_edges.equal_range(n);
-        for (auto it = range.first; it != range.second; ++it)
-          {
-            const auto &own = edges[it->second];
-            sx += own.outward * (x(own.b, 1) - x(own.a, 1));
-            sy -= own.outward * (x(own.b, 0) - x(own.a, 0));
-          }
-        if (sx * ty - sy * tx >= 0) // n_edge . n_node >= 0, n_edge ~ (ty, -tx)
+        // Past an end by up to twice the depth: the dead zone of a concave vertex
+        // (a dent the contact itself presses into the other surface), where a node
+        // projects onto neither edge; without it the node drops out and comes back
+        // deeper, with energy it was never given. The force then acts at the vertex.
+        const double reach = end_tolerance - 2 * g / len;
+        if (s < -reach || s > 1 + reach)
           continue;
-        const std::size_t i = slave_index[n];
-        if (best_gap[i] == 0 || g > best_gap[i])
-          best_gap[i] = g, best_edge[i] = ei, best_s[i] = s;
+        // Only an edge that faces the node's own surface (n_edge . n_node < 0).
+        double sx = 0, sy = 0;
+        for (const unsigned own_index : node_edges[n])
+          {
+            const auto &own = edges[own_index];
+            sx += own.outward * (x[2 * own.b + 1] - x[2 * own.a + 1]);
+            sy -= own.outward * (x[2 * own.b] - x[2 * own.a]);
+          }
+        if ((sx * ty - sy * tx) * e.outward >= 0)
+          continue;
+        int rank = 0;
+        const int previous = last_edge[n];
+        if (previous == int(ei))
+          rank = 2;
+        else if (previous >= 0 && passed[n])
+          {
+            const auto &pe = edges[previous];
+            const auto  va = vertex_key[pe.a], vb = vertex_key[pe.b];
+            if (vertex_key[e.a] == va || vertex_key[e.a] == vb || vertex_key[e.b] == va ||
+                vertex_key[e.b] == vb)
+              rank = 2;
+          }
+        if (rank == 0)
+          {
+            const double ptx = x_previous[2 * e.b] - x_previous[2 * e.a];
+            const double pty = x_previous[2 * e.b + 1] - x_previous[2 * e.a + 1];
+            const double prx = x_previous[2 * n] - x_previous[2 * e.a];
+            const double pry = x_previous[2 * n + 1] - x_previous[2 * e.a + 1];
+            if ((prx * pty - pry * ptx) * e.outward >= 0 || (fresh[n] && g > -0.05 * len))
+              rank = 1;
+          }
+        if (rank == 0)
+          continue;
+        if (rank > best_rank[n] || (rank == best_rank[n] && g > best_gap[n]))
+          best_rank[n] = rank, best_gap[n] = g, best_edge[n] = int(ei), best_s[n] = s;
       }
+
     double energy = 0;
     stats.active  = 0;
-    for (std::size_t i = 0; i < slave.size(); ++i)
+    stats.normal_sum = stats.tangential_sum = 0;
+    force.assign(2 * n_local, 0.0);
+    for (std::size_t i = 0; i < n_local; ++i)
       {
-        if (best_gap[i] == 0)
+        fresh[i] = 0;
+        const int ei = best_edge[i];
+        // A pair that ends, or moves to an edge that does not continue it, lets its
+        // friction spring go (|T| <= mu F = 0 out of contact): its energy is booked
+        // as dissipated, so the balance stays closed.
+        if (ei < 0 || !in_contact[i] || best_rank[i] < 2)
+          {
+            dissipated += 0.5 * tangential[i] * tangential[i] / k;
+            tangential[i] = 0;
+          }
+        in_contact[i] = ei >= 0;
+        if (ei < 0)
           continue;
-        const unsigned n  = slave[i];
-        const auto    &e  = edges[best_edge[i]];
-        const double   g  = best_gap[i], s = best_s[i];
-        const double   tx = x(e.b, 0) - x(e.a, 0), ty = x(e.b, 1) - x(e.a, 1);
-        const double   len = std::hypot(tx, ty);
-        const double   nx = e.outward * ty / len, ny = -e.outward * tx / len;
-        const double   F  = -k * g;
-        f[2 * n] += F * nx, f[2 * n + 1] += F * ny;
-        f[2 * e.a] -= (1 - s) * F * nx, f[2 * e.a + 1] -= (1 - s) * F * ny;
-        f[2 * e.b] -= s * F * nx, f[2 * e.b + 1] -= s * F * ny;
-        energy += 0.5 * k * g * g;
+        last_edge[i] = ei; // kept after the pair ends: it may resume without crossing
+        const auto  &e   = edges[ei];
+        const double g   = best_gap[i], s = std::clamp(best_s[i], 0.0, 1.0);
+        const double tx  = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
+        const double len = std::hypot(tx, ty);
+        const double ux = tx / len, uy = ty / len;           // tangent
+        const double nx = e.outward * uy, ny = -e.outward * ux; // outward normal of the edge
+        // Normal force: the penalty, and a damper c = 2 zeta sqrt(k m) on the rate of
+        // the gap (zeta = the damping ratio; 0 by default) that never pulls; what the
+        // damper takes is dissipated. The gap rate is that of this pair's edge.
+        double F = -k * g;
+        if (damping_ratio > 0 && dt > 0)
+          {
+            const double ptx = x_previous[2 * e.b] - x_previous[2 * e.a];
+            const double pty = x_previous[2 * e.b + 1] - x_previous[2 * e.a + 1];
+            const double g_previous = ((x_previous[2 * i] - x_previous[2 * e.a]) * pty -
+                                       (x_previous[2 * i + 1] - x_previous[2 * e.a + 1]) * ptx) *
+                                      e.outward / std::hypot(ptx, pty);
+            const double rate = (g - g_previous) / dt;
+            const double mass = fe[i] >= 0 ? m.mass[fe[i]] : m.mass[fe[e.a] >= 0 ? fe[e.a] : fe[e.b]];
+            F                 = std::max(0.0, F - 2 * damping_ratio * std::sqrt(k * mass) * rate);
+            dissipated -= (F + k * g) * rate * dt;
+          }
+        // Coulomb friction with an elastic-slip spring (stiffness k): slip of the node
+        // relative to the edge point since the last evaluation, elastic predictor,
+        // return to mu F.
+        double       T      = 0;
+        const double mu_ij  = mu[std::size_t(node_group[i]) * n_groups + e.group];
+        if (mu_ij > 0)
+          {
+            auto step_of = [&](const unsigned q, const int d) { return x[2 * q + d] - x_previous[2 * q + d]; };
+            const double dsx = step_of(unsigned(i), 0) - (1 - s) * step_of(e.a, 0) - s * step_of(e.b, 0);
+            const double dsy = step_of(unsigned(i), 1) - (1 - s) * step_of(e.a, 1) - s * step_of(e.b, 1);
+            const double trial = tangential[i] + k * (dsx * ux + dsy * uy), limit = mu_ij * F;
+            T = std::abs(trial) > limit ? std::copysign(limit, trial) : trial;
+            // The plastic slip (|trial| - limit)/k at the limit force. (Not
+            // (trial^2 - T^2)/2k: a step's slip is often far beyond the elastic range
+            // mu F/k, and the predictor's energy k ds^2/2 was never put in.)
+            if (T != trial)
+              dissipated += limit * (std::abs(trial) - limit) / k;
+          }
+        else
+          dissipated += 0.5 * tangential[i] * tangential[i] / k;
+        tangential[i] = T;
+        const double fx = F * nx - T * ux, fy = F * ny - T * uy;
+        force[2 * i] += fx, force[2 * i + 1] += fy;
+        force[2 * e.a] -= (1 - s) * fx, force[2 * e.a + 1] -= (1 - s) * fy;
+        force[2 * e.b] -= s * fx, force[2 * e.b + 1] -= s * fy;
+        energy += 0.5 * k * g * g + 0.5 * T * T / k;
+        stats.normal_sum += F, stats.tangential_sum += std::abs(T);
         ++stats.active;
         stats.max_penetration          = std::max(stats.max_penetration, -g);
         stats.max_penetration_per_edge = std::max(stats.max_penetration_per_edge, -g / len);
       }
-    stats.max_active = std::max(stats.max_active, stats.active);
+    for (std::size_t i = 0; i < n_local; ++i)
+      if (fe[i] >= 0)
+        f[2 * fe[i]] += force[2 * i], f[2 * fe[i] + 1] += force[2 * i + 1];
+      else
+        tool_forces[tool_of[i]][0] += force[2 * i], tool_forces[tool_of[i]][1] += force[2 * i + 1];
+    x_previous = x;
+    stats.max_active    = std::max(stats.max_active, stats.active);
+    stats.friction_work = dissipated;
     stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return energy;
   }

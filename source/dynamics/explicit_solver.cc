@@ -38,14 +38,28 @@ namespace cfm::dynamics
           mean += std::sqrt(2 * m.cell_volume[c] / m.thickness) / m.n_cells;
         if (skin <= 0)
           skin = 0.25 * mean;
-        contact.emplace(m, k, skin);
+        // One Coulomb coefficient for every pair of groups (regions) for now.
+        const std::size_t groups = m.regions.size();
+        contact.emplace(m, k, skin, settings.contact_damping, std::vector<ContactTool>{},
+                        std::vector<double>(groups * groups, std::tan(settings.contact_friction_angle)));
         contact_force.assign(2 * m.n_nodes, 0.0);
-        // Gershgorin: a free-edge node in contact adds at most ~4 k to its row (as
-        // node of one pair and end of others' edges): lambda <= lambda_model + 4 k/m.
+        // Gershgorin: a node in contact adds at most ~4 k to its row (as node of one
+        // pair and end of others' edges; the normal and friction springs act in
+        // orthogonal directions): lambda <= lambda_model + 4 k/m. Every node that can
+        // come into contact counts: the free-edge nodes now, and the nodes of
+        // breakable cells, whose faces are handed to contact when they separate.
         double extra = 0;
-        for (const unsigned n : contact->nodes())
+        for (const unsigned n : contact->mesh_nodes())
           extra = std::max(extra, 4 * k / m.mass[n]);
+        for (std::size_t c = 0; c < m.n_cells; ++c)
+          if (m.cell_private_nodes[c])
+            for (int j = 0; j < 3; ++j)
+              extra = std::max(extra, 4 * k / m.mass[m.cell_nodes[3 * c + j]]);
         dt_bound = 2 / std::sqrt(4 / (dt_bound * dt_bound) + extra);
+        // A damped oscillator under central differences is stable for
+        // omega dt <= 2 (sqrt(1 + zeta^2) - zeta).
+        const double zeta = settings.contact_damping;
+        dt_bound *= std::sqrt(1 + zeta * zeta) - zeta;
       }
     dt_bound /= std::sqrt(1.0 + settings.local_damping);
     if (settings.time_step > 0)
@@ -171,9 +185,6 @@ namespace cfm::dynamics
     std::vector<unsigned char> loaded(2 * m.n_nodes, 0);
     for (const unsigned dof : traction_dofs)
       loaded[dof] = 1;
-    if (contact) // contact forces enter through the general code
-      for (const unsigned n : contact->nodes())
-        loaded[2 * n] = loaded[2 * n + 1] = 1;
     for (std::size_t c = 0; c < m.n_cells; ++c)
       {
         if (!m.cell_private_nodes[c])
@@ -263,6 +274,8 @@ namespace cfm::dynamics
       else
         runs.push_back({c, c + 1});
     };
+    if (contact)
+      kernel_node.assign(m.n_nodes, 0);
     for (std::size_t begin = partition.cells.begin; begin < partition.cells.end;
          begin += cells_per_block)
       {
@@ -273,12 +286,22 @@ namespace cfm::dynamics
         for (std::size_t c = begin; c < end; ++c)
           {
             const unsigned *n = &m.cell_nodes[3 * c];
-            if (!cell_plain[c] || n[1] != n[0] + 1 || n[2] != n[0] + 2)
-              irregular_cells.push_back(unsigned(c));
-            else if (waits[c])
+            // Local damping is nonlinear in the force: with contact, whose force the
+            // kernels do not see (it is added after them), every cell takes the
+            // general code.
+            if (!cell_plain[c] || n[1] != n[0] + 1 || n[2] != n[0] + 2 ||
+                (contact && settings.local_damping > 0))
+              {
+                irregular_cells.push_back(unsigned(c));
+                continue;
+              }
+            if (waits[c])
               add_to_runs(waiting_runs, 0, c);
             else
               add_to_runs(plain_runs, block.runs.begin, c);
+            if (contact)
+              for (int j = 0; j < 3; ++j)
+                kernel_node[n[j]] = 1;
           }
         block.runs.end = plain_runs.size();
         blocks.push_back(block);
@@ -632,9 +655,9 @@ namespace cfm::dynamics
     double contact_energy = 0;
     if (contact)
       {
-        for (const unsigned n : contact->nodes())
+        for (const unsigned n : contact->mesh_nodes())
           contact_force[2 * n] = contact_force[2 * n + 1] = 0.0;
-        contact_energy = contact->add_forces(u, contact_force);
+        contact_energy = contact->add_forces(u, contact_force, dt);
       }
     const double    alpha = settings.local_damping;
     double          power = 0, damping_power = 0, kinetic = 0;
@@ -773,6 +796,18 @@ namespace cfm::dynamics
           run(r);
         for (const unsigned c : irregular_cells)
           cell(c);
+        // The kernels advanced their nodes without the contact force; the update is
+        // linear in the force (no local damping here), so it is added afterwards:
+        // dv = dt f/m, du = dt dv.
+        if (contact && !first)
+          for (const unsigned n : contact->mesh_nodes())
+            if (kernel_node[n])
+              for (int d = 0; d < 2; ++d)
+                {
+                  const double dv = dt * contact_force[2 * n + d] * m.inverse_mass[n];
+                  v[2 * n + d] += dv;
+                  u[2 * n + d] += dt * dv;
+                }
       }
     partition.shared_force.run(force, true); // parts of my shared nodes from others
     for (const unsigned n : m.shared_nodes)
@@ -855,7 +890,7 @@ namespace cfm::dynamics
         r.contact_elastic      = contact_energy; // one rank
         r.external_work        = sums[3];
         r.damping_dissipated   = sums[4];
-        r.interface_dissipated = sums[5] - initial_dissipated;
+        r.interface_dissipated = sums[5] - initial_dissipated + (contact ? contact->friction_work() : 0.0);
         r.damaged              = std::size_t(sums[6] + 0.5);
         r.broken               = std::size_t(sums[7] + 0.5);
         const double input  = r.initial_energy + r.external_work;

@@ -67,6 +67,8 @@ namespace cfm::io
       std::string kinematics     = "corotational";
       bool        contact        = false;
       double      contact_stiffness = 0;
+      double      contact_friction_angle = 0; // [deg]
+      double      contact_damping = 0;
       double      body_force[2]  = {0, 0};
       std::string initial_velocity[2] = {"0", "0"};
       std::string mesh_file;
@@ -112,11 +114,20 @@ namespace cfm::io
                         "for small rotations (kept for comparison).",
                         Patterns::Selection("corotational|small strain"));
       prm.add_parameter("Contact", e.contact,
-                        "Penalty contact between the free outer edges of the mesh (node to "
-                        "edge, frictionless for now; one MPI rank). Off: no search at all.");
+                        "Penalty contact with Coulomb friction between free edges: the outer "
+                        "edges of the mesh and the faces of interfaces that have separated "
+                        "(node to edge, both ways; one MPI rank). Off: no search at all.");
       prm.add_parameter("Contact stiffness [N/m]", e.contact_stiffness,
                         "Penalty per node; 0: E x thickness of the stiffest region.",
                         Patterns::Double(0, max_double));
+      prm.add_parameter("Contact friction angle [deg]", e.contact_friction_angle,
+                        "Coulomb friction between contacting edges, with an elastic slip of "
+                        "mu F / k before sliding (the thesis uses 5 deg steel on rock).",
+                        Patterns::Double(0, 89.9));
+      prm.add_parameter("Contact damping ratio", e.contact_damping,
+                        "Normal damper of each contact pair, fraction of critical: 0 is an "
+                        "elastic contact; 0.05-0.2 calms resting contacts of undamped bodies.",
+                        Patterns::Double(0, 1));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
       prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");
       prm.add_parameter("Initial velocity x [m/s]", e.initial_velocity[0],
@@ -360,6 +371,8 @@ namespace cfm::io
     s.local_damping = e.local_damping;
     s.contact           = e.contact;
     s.contact_stiffness = e.contact_stiffness;
+    s.contact_friction_angle = e.contact_friction_angle * M_PI / 180;
+    s.contact_damping   = e.contact_damping;
     s.kinematics    = e.kinematics == "small strain" ? dynamics::Kinematics::small_strain :
                                                        dynamics::Kinematics::corotational;
     s.body_force    = {e.body_force[0], e.body_force[1]};

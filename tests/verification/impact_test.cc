@@ -41,6 +41,8 @@ TEST(Impact, TwoBlocksHeadOnMatchTheOneDimensionalSolution)
   dynamics::ExplicitSolver solver(model, std::move(s));
 
   double first_contact = -1, last_contact = -1, max_momentum = 0, max_energy_error = 0;
+  double       first_half = -1, last_half = -1;
+  const double plateau = rho * c * v0 * W * spec.thickness; // [N]
   const auto steps = std::size_t(solver.measurements().time + (t_hit + 3 * L / c) / solver.time_step());
   const auto &vel  = solver.velocity();
   for (std::size_t n = 0; n < steps; ++n)
@@ -54,6 +56,16 @@ TEST(Impact, TwoBlocksHeadOnMatchTheOneDimensionalSolution)
           if (first_contact < 0)
             first_contact = solver.time();
           last_contact = solver.time();
+        }
+      // The 1-D contact force is a rectangular pulse of height rho c v0 A: its
+      // duration is measured at half that height (the discrete pulse's edges are
+      // smeared over a few cells by dispersion and by nodes that touch first or
+      // leave last).
+      if (cs->normal_sum > 0.5 * plateau)
+        {
+          if (first_half < 0)
+            first_half = solver.time();
+          last_half = solver.time();
         }
       double p = 0, scale = 0;
       for (std::size_t k = 0; k < model.n_nodes; ++k)
@@ -71,13 +83,14 @@ TEST(Impact, TwoBlocksHeadOnMatchTheOneDimensionalSolution)
     else
       vb += model.mass[k] * vel[2 * k], mb += model.mass[k];
   va /= ma, vb /= mb;
-  const double duration = last_contact - first_contact, expected = 2 * L / c;
+  const double duration = last_half - first_half, expected = 2 * L / c;
+  const double touching = last_contact - first_contact;
   const auto  *cs       = solver.contact_statistics();
-  test::report("head-on impact, 2 x %u cells, v = +-%.0f m/s: contact %.4g us (1-D: %.4g us, "
-               "%+.2f %%), rebound %.4f / %.4f m/s (1-D: -1 / +1), momentum %.1e of sum m|v|, "
+  test::report("head-on impact, 2 x %u cells, v = +-%.0f m/s: contact force above half the 1-D "
+               "plateau for %.4g us (1-D: %.4g us, %+.2f %%; any node touching: %.4g us), rebound %.4f / %.4f m/s (1-D: -1 / +1), momentum %.1e of sum m|v|, "
                "max penetration %.2e of an edge (%.2e m), %zu searches, energy error %.1e",
                unsigned(model.n_cells / 2), v0, duration * 1e6, expected * 1e6,
-               100 * (duration / expected - 1), va, vb, max_momentum, cs->max_penetration_per_edge,
+               100 * (duration / expected - 1), touching * 1e6, va, vb, max_momentum, cs->max_penetration_per_edge,
                cs->max_penetration, cs->searches, max_energy_error);
   EXPECT_NEAR(duration / expected, 1, 0.02); // the 2 %
   EXPECT_NEAR(va, -v0, 0.02 * v0);

@@ -1,13 +1,14 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
-// Node-to-edge penalty contact between free edges (issue 3, first increment:
-// outer edges of the mesh, frictionless). Design and what is still to come:
-// doc/contact-plan.md.
+// Node-to-edge penalty contact with Coulomb friction between free edges: the outer
+// edges of the mesh, the faces of released interfaces, and rigid tools. Design,
+// the pairing rules and why they are needed: doc/contact.md.
 #pragma once
 
 #include <cfm/model/model.h>
 
+#include <array>
 #include <cstddef>
-#include <unordered_map>
+#include <string>
 #include <vector>
 
 namespace cfm::dynamics
@@ -18,46 +19,115 @@ namespace cfm::dynamics
     std::size_t candidates = 0;            ///< (node, edge) pairs in the last list
     std::size_t active = 0;                ///< pairs in contact at the last evaluation
     std::size_t max_active = 0;
+    std::size_t released_edges = 0;        ///< interface edges handed to contact
     double      max_penetration = 0;       ///< [m]
     double      max_penetration_per_edge = 0; ///< penetration / edge length
     double      seconds = 0;               ///< wall time in search and forces
+    double      friction_work = 0;         ///< dissipated by friction and contact damping [J]
+    double      normal_sum = 0, tangential_sum = 0; ///< sums of |F_n| and |T|, last evaluation [N]
+  };
+
+  /// A rigid polygon as contact sees it: vertices in the reference position
+  /// (counter-clockwise if closed, so that (dy, -dx) of each edge points out; an
+  /// open polyline acts on the side (dy, -dx) points to).
+  struct ContactTool
+  {
+    std::string                        name;
+    std::vector<std::array<double, 2>> vertices;
+    bool                               closed = true;
   };
 
   class Contact
   {
   public:
     /// stiffness: penalty per node [N/m]; skin: Verlet skin [m] (a new search only
-    /// when a node has moved more than skin/2 since the last one).
-    Contact(const model::Model &model, double stiffness, double skin);
+    /// when a node has moved more than skin/2 since the last one); damping: ratio
+    /// of critical of the normal damper (0: elastic contact); friction:
+    /// Coulomb coefficients between groups (group = region index, or n_regions +
+    /// tool index), n_groups x n_groups, row-major.
+    Contact(const model::Model &model, double stiffness, double skin, double damping,
+            std::vector<ContactTool> tools, std::vector<double> friction);
 
-    /// Adds the contact forces of the current displacement u to f (2 per node) and
-    /// returns the energy stored in the penalty springs [J].
-    double add_forces(const std::vector<double> &u, std::vector<double> &f);
+    /// Adds the contact forces of the current displacement u (and tool
+    /// displacements) to f (2 per node) and returns the energy stored in the penalty
+    /// and friction springs [J]. Forces on tools are in tool_force().
+    double add_forces(const std::vector<double> &u, std::vector<double> &f, double dt);
 
-    /// Nodes on free edges (the only ones contact forces act on).
-    const std::vector<unsigned> &nodes() const { return slave; }
+    /// Hands the two faces of an interface edge to contact: face A (nodes a0, a1)
+    /// with outward normal (nx, ny), face B (b0, b1) with (-nx, -ny).
+    void release_interface_edge(unsigned a0, unsigned a1, unsigned b0, unsigned b1,
+                                double nx, double ny);
+
+    void set_tool_displacement(std::size_t tool, double dx, double dy)
+    {
+      tool_displacement[tool] = {dx, dy};
+    }
+    const std::array<double, 2> &tool_force(std::size_t tool) const { return tool_forces[tool]; }
+    std::size_t n_tools() const { return tools.size(); }
+    const ContactTool &tool(std::size_t t) const { return tools[t]; }
+
+    /// Energy dissipated by friction so far [J].
+    double friction_work() const { return dissipated; }
+    /// Mesh nodes that contact may push now (free-edge nodes).
+    const std::vector<unsigned> &mesh_nodes() const { return fe_nodes; }
     double stiffness() const { return k; }
     const ContactStatistics &statistics() const { return stats; }
+    /// True while contact cannot happen (one intact body, no released interface, no
+    /// tool within reach): add_forces then returns at once, without a search.
+    bool idle() const { return !needed; }
 
   private:
     struct Edge
     {
-      unsigned a, b;      ///< nodes, a -> b
-      double   outward;   ///< +1 if (dy, -dx) of a -> b points out of its cell
+      unsigned a, b;    ///< local nodes, a -> b
+      double   outward; ///< +1 if (dy, -dx) of a -> b points out of its body
+      int      group;
     };
-    void search(const std::vector<double> &u);
+    unsigned add_mesh_node(unsigned fe_node, int group);
+    void     add_edge(unsigned a, unsigned b, double outward, int group);
+    void     update_positions(const std::vector<double> &u);
+    void     search();
+    bool     tools_within_reach() const;
 
-    const model::Model   &m;
-    double                k, skin;
-    std::vector<Edge>     edges;
-    std::vector<unsigned> slave;
-    std::vector<std::pair<unsigned, unsigned>> candidates; ///< (node, edge)
-    std::vector<double>   u_at_search;                     ///< of the slave nodes
-    bool                  searched = false;
-    std::vector<unsigned> slave_index;          ///< node -> index in slave
-    std::vector<double>   best_gap, best_s;     ///< per slave node, this evaluation
-    std::vector<unsigned> best_edge;
-    std::unordered_multimap<unsigned, unsigned> node_edges; ///< free-edge node -> its free edges
-    ContactStatistics     stats;
+    const model::Model      &m;
+    double                   k, skin, damping_ratio;
+    std::vector<ContactTool> tools;
+    std::vector<double>      mu; ///< n_groups x n_groups
+    int                      n_groups;
+
+    // Local nodes: mesh nodes on free edges, then tool vertices (appended in any
+    // order). vertex_key identifies coincident nodes (one mesh vertex) and tool
+    // vertices (n_vertices + tool vertex number).
+    std::vector<int>          fe;       ///< mesh node, or -1 for a tool vertex
+    std::vector<int>          tool_of;  ///< tool, or -1
+    std::vector<double>       reference; ///< 2 per local node
+    std::vector<unsigned>     vertex_key;
+    std::vector<int>          node_group;
+    std::vector<int>          local_of_fe; ///< mesh node -> local node or -1
+    std::vector<unsigned>     fe_nodes;
+    std::vector<double>       x, x_previous, x_at_search; ///< 2 per local node
+    std::vector<std::vector<unsigned>> node_edges;        ///< per local node
+    std::vector<Edge>         edges;
+    std::vector<std::array<double, 2>> tool_displacement, tool_forces;
+
+    // Per local node: the edge it was last paired with (-1: none yet), whether it
+    // is paired now, the tangential force of its friction spring along that edge,
+    // and whether it joined contact since (then it may pair with an edge it
+    // already lies behind).
+    std::vector<int>           last_edge;
+    std::vector<unsigned char> in_contact;
+    std::vector<double>        tangential;
+    std::vector<unsigned char> fresh;
+    std::vector<int>           best_edge;
+    std::vector<double>        best_gap, best_s;
+    std::vector<int>           best_rank;
+    std::vector<double>        force; ///< 2 per local node, this evaluation
+
+    std::vector<std::pair<unsigned, unsigned>> candidates; ///< (local node, edge)
+    bool   searched = false, needed = false;
+    std::size_t n_known = 0; ///< local nodes with a history (x_previous, pair)
+    bool   several_bodies = false;
+    double dissipated = 0;
+    ContactStatistics stats;
   };
 } // namespace cfm::dynamics

@@ -55,6 +55,8 @@ namespace cfm::dynamics
     bool   contact            = false;
     double contact_stiffness  = 0;   ///< [N/m] per node
     double contact_skin       = 0;   ///< [m]; 0 = a quarter of the mean edge
+    double contact_friction_angle = 0; ///< Coulomb friction between contacting edges [rad]
+    double contact_damping    = 0;   ///< normal damper, ratio of critical (0: elastic)
   };
 
   /// Integrated quantities at one instant: the energy balance (spec §6) and counts.
@@ -138,6 +140,7 @@ namespace cfm::dynamics
     std::vector<double> u, v, force, external, point_force;
     std::optional<Contact> contact;
     std::vector<double>    contact_force; ///< 2 per node, nonzero on free-edge nodes only
+    std::vector<unsigned char> kernel_node; ///< with contact: advanced by the plain-cell kernel
     InterfaceState      state;
 
     /// The law in the form the vector kernel reads (common path only: intact
