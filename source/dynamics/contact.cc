@@ -30,6 +30,15 @@ namespace cfm::dynamics
     if (mu.size() != std::size_t(n_groups) * std::size_t(n_groups))
       throw std::invalid_argument("contact: the friction table must be n_groups x n_groups");
     local_of_fe.assign(m.n_nodes, -1);
+    node_region.assign(m.n_nodes, 0);
+    private_cell.assign(m.n_nodes, -1);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      for (int j = 0; j < 3; ++j)
+        {
+          node_region[m.cell_nodes[3 * c + j]] = m.cell_region[c];
+          if (m.cell_private_nodes[c])
+            private_cell[m.cell_nodes[3 * c + j]] = int(c);
+        }
     // Free edges: cell edges whose two mesh vertices no other cell shares.
     std::map<std::pair<unsigned, unsigned>, int> count;
     auto key = [&](const unsigned na, const unsigned nb) {
@@ -48,7 +57,7 @@ namespace cfm::dynamics
           // Cells are counter-clockwise (the reader checks), so (dy, -dx) of their
           // edges a -> b points out.
           const int g = m.cell_region[c];
-          add_edge(add_mesh_node(a, g), add_mesh_node(b, g), 1.0, g);
+          add_edge(add_mesh_node(a, g), add_mesh_node(b, g), 1.0, g, int(c));
         }
     // Bodies: cells joined through mesh vertices. Outer edges of one body cannot
     // meet in the scenes cfm runs (no self-contact of an intact body), so with one
@@ -86,10 +95,11 @@ namespace cfm::dynamics
             vertex_key.push_back(n_vertices + unsigned(fe.size()));
             node_group.push_back(group);
             node_edges.emplace_back();
+            node_cell.push_back(-1);
           }
         const std::size_t n_edges = tools[t].closed ? tv.size() : tv.size() - 1;
         for (std::size_t j = 0; j < n_edges; ++j)
-          add_edge(first + unsigned(j), first + unsigned((j + 1) % tv.size()), 1.0, group);
+          add_edge(first + unsigned(j), first + unsigned((j + 1) % tv.size()), 1.0, group, -1);
       }
   }
 
@@ -106,42 +116,52 @@ namespace cfm::dynamics
     vertex_key.push_back(m.node_vertex[n]);
     node_group.push_back(group);
     node_edges.emplace_back();
+    node_cell.push_back(private_cell[n]);
     fe_nodes.push_back(n);
     return i;
   }
 
-  void Contact::add_edge(const unsigned a, const unsigned b, const double outward, const int group)
+  void Contact::add_edge(const unsigned a, const unsigned b, const double outward, const int group,
+                         const int cell)
   {
-    edges.push_back({a, b, outward, group});
+    const double len = std::hypot(reference[2 * b] - reference[2 * a], reference[2 * b + 1] - reference[2 * a + 1]);
+    // A node deeper than half the cell's height behind an edge is nearer the cell's
+    // other sides than this one: not this edge's contact (and never the cell's own
+    // third node). A tool is rigid: half its edge.
+    const double reach =
+      cell >= 0 ? 0.5 * 2 * m.cell_volume[cell] / m.thickness / len : 0.5 * len;
+    edges.push_back({a, b, outward, group, cell, reach, -1});
     node_edges[a].push_back(unsigned(edges.size() - 1));
     node_edges[b].push_back(unsigned(edges.size() - 1));
   }
 
-  void Contact::release_interface_edge(const unsigned a0, const unsigned a1, const unsigned b0,
-                                       const unsigned b1, const double nx, const double ny)
+  std::size_t Contact::add_broken_interface_edge(const unsigned a0, const unsigned a1,
+                                                const unsigned b0, const unsigned b1,
+                                                const double nx, const double ny)
   {
     auto face = [&](const unsigned n0, const unsigned n1, const double ox, const double oy) {
-      // The region of a breakable node's cell: the group of its face.
-      int group = 0;
-      for (std::size_t c = 0; c < m.n_cells; ++c) // only at release, rare
-        if (m.cell_nodes[3 * c] == n0 || m.cell_nodes[3 * c + 1] == n0 || m.cell_nodes[3 * c + 2] == n0)
-          {
-            group = m.cell_region[c];
-            break;
-          }
+      const int group = node_region[n0]; // the region of the face's cell
       const unsigned i0 = add_mesh_node(n0, group), i1 = add_mesh_node(n1, group);
       const double   dx = m.reference_position[2 * n1] - m.reference_position[2 * n0];
       const double   dy = m.reference_position[2 * n1 + 1] - m.reference_position[2 * n0 + 1];
-      add_edge(i0, i1, dy * ox - dx * oy > 0 ? 1.0 : -1.0, group);
-      // A face that joins may lie a hair behind the other face already.
-      fresh.resize(fe.size(), 0);
-      fresh[i0] = fresh[i1] = 1;
+      add_edge(i0, i1, dy * ox - dx * oy > 0 ? 1.0 : -1.0, group, node_cell[i0]);
     };
+    const int first = int(edges.size());
     face(a0, a1, nx, ny);
     face(b0, b1, -nx, -ny);
-    ++stats.released_edges;
+    // While the faces are paired the law acts between them, not contact.
+    edges[first].partner     = first + 1;
+    edges[first + 1].partner = first;
     searched = false; // the new edges need a search
     needed   = true;
+    return std::size_t(first);
+  }
+
+  void Contact::release_interface_edge(const std::size_t handle)
+  {
+    for (const std::size_t e : {handle, handle + 1})
+      edges[e].partner = -1;
+    ++stats.released_edges;
   }
 
   void Contact::update_positions(const std::vector<double> &u)
@@ -205,8 +225,7 @@ namespace cfm::dynamics
               for (const unsigned n : it->second)
                 {
                   // Not the edge's own vertices, nor a tool's vertex against a tool.
-                  if (vertex_key[n] == vertex_key[e.a] || vertex_key[n] == vertex_key[e.b] ||
-                      (tool_edge && fe[n] < 0))
+                  if (n == e.a || n == e.b || (tool_edge && fe[n] < 0))
                     continue;
                   if (x[2 * n] < x0 || x[2 * n] > x1 || x[2 * n + 1] < y0 || x[2 * n + 1] > y1)
                     continue;
@@ -241,7 +260,6 @@ namespace cfm::dynamics
         last_edge.resize(n_local, -1);
         in_contact.resize(n_local, 0);
         tangential.resize(n_local, 0.0);
-        fresh.resize(n_local, 0);
         n_known = n_local;
       }
     // Verlet list: search again once any node has moved skin/2 since.
@@ -255,16 +273,11 @@ namespace cfm::dynamics
       search();
 
     // Which edge each node pairs with (doc/contact.md, "Pairing"). A node may pair
-    // with an edge it lies behind (g < 0) and projects onto (0 <= s <= 1) if
-    //   rank 2: it was last paired with that edge, or with an edge sharing a
-    //           vertex with it and has now slid past that edge's end;
-    //   rank 1: it crossed the edge's line since the last evaluation (g_prev >= 0),
-    //           or it has just joined contact (a released face) and lies less than
-    //           a twentieth of the edge behind it.
-    // Of the admissible edges, the highest rank, then the smallest penetration.
-    // Without the history a node near a corner of the other body is grabbed by the
-    // corner's other side, which it has never crossed, at a depth of its whole
-    // slide, and is shot out (the failure of the first friction attempt).
+    // with an edge it lies behind (g < 0) and projects onto (0 <= s <= 1): the one it
+    // was paired with at the last evaluation (or, once it has slid past that edge's
+    // end, one sharing a vertex with it: friction carries over), else a new pair no
+    // deeper than the node's motion relative to the edge in this step, the one of
+    // smallest penetration.
     best_edge.assign(n_local, -1);
     best_rank.assign(n_local, 0);
     best_gap.assign(n_local, 0.0);
@@ -291,7 +304,16 @@ namespace cfm::dynamics
         const double rx   = x[2 * n] - x[2 * e.a], ry = x[2 * n + 1] - x[2 * e.a + 1];
         const double s    = (rx * tx + ry * ty) / len2;
         const double g    = (rx * ty - ry * tx) * e.outward / len; // < 0: behind the edge
-        if (g >= 0 || g < -0.5 * len)
+        // A node at one of the edge's vertices (the same mesh vertex) is not its
+        // contact while it is still there; faces that have slid apart do meet.
+        auto at_vertex = [&](const unsigned q) {
+          return vertex_key[n] == vertex_key[q] &&
+                 std::hypot(x[2 * n] - x[2 * q], x[2 * n + 1] - x[2 * q + 1]) < 1e-3 * len;
+        };
+        if (at_vertex(e.a) || at_vertex(e.b))
+          continue;
+        if (g >= 0 || g < -e.reach || (e.cell >= 0 && node_cell[n] == e.cell) ||
+            (e.partner >= 0 && (edges[e.partner].a == n || edges[e.partner].b == n)))
           continue;
         // Past an end by up to twice the depth: the dead zone of a concave vertex
         // (a dent the contact itself presses into the other surface), where a node
@@ -300,6 +322,7 @@ namespace cfm::dynamics
         const double reach = end_tolerance - 2 * g / len;
         if (s < -reach || s > 1 + reach)
           continue;
+
         // Only an edge that faces the node's own surface (n_edge . n_node < 0).
         double sx = 0, sy = 0;
         for (const unsigned own_index : node_edges[n])
@@ -311,7 +334,7 @@ namespace cfm::dynamics
         if ((sx * ty - sy * tx) * e.outward >= 0)
           continue;
         int rank = 0;
-        const int previous = last_edge[n];
+        const int previous = in_contact[n] ? last_edge[n] : -1;
         if (previous == int(ei))
           rank = 2;
         else if (previous >= 0 && passed[n])
@@ -324,15 +347,18 @@ namespace cfm::dynamics
           }
         if (rank == 0)
           {
-            const double ptx = x_previous[2 * e.b] - x_previous[2 * e.a];
-            const double pty = x_previous[2 * e.b + 1] - x_previous[2 * e.a + 1];
-            const double prx = x_previous[2 * n] - x_previous[2 * e.a];
-            const double pry = x_previous[2 * n + 1] - x_previous[2 * e.a + 1];
-            if ((prx * pty - pry * ptx) * e.outward >= 0 || (fresh[n] && g > -0.05 * len))
-              rank = 1;
+            // A new pair cannot start deeper than the node has moved relative to the
+            // edge in this step (plus round-off): a node beside a corner of the
+            // other body lies behind that side's line by its whole offset without
+            // having crossed it, and would be shot out through it.
+            auto step_of = [&](const unsigned q, const int d) { return x[2 * q + d] - x_previous[2 * q + d]; };
+            const double sc = std::clamp(s, 0.0, 1.0);
+            const double mx = step_of(n, 0) - (1 - sc) * step_of(e.a, 0) - sc * step_of(e.b, 0);
+            const double my = step_of(n, 1) - (1 - sc) * step_of(e.a, 1) - sc * step_of(e.b, 1);
+            if (-g > std::hypot(mx, my) + 1e-6 * len)
+              continue;
+            rank = 1;
           }
-        if (rank == 0)
-          continue;
         if (rank > best_rank[n] || (rank == best_rank[n] && g > best_gap[n]))
           best_rank[n] = rank, best_gap[n] = g, best_edge[n] = int(ei), best_s[n] = s;
       }
@@ -343,7 +369,6 @@ namespace cfm::dynamics
     force.assign(2 * n_local, 0.0);
     for (std::size_t i = 0; i < n_local; ++i)
       {
-        fresh[i] = 0;
         const int ei = best_edge[i];
         // A pair that ends, or moves to an edge that does not continue it, lets its
         // friction spring go (|T| <= mu F = 0 out of contact): its energy is booked
@@ -356,7 +381,7 @@ namespace cfm::dynamics
         in_contact[i] = ei >= 0;
         if (ei < 0)
           continue;
-        last_edge[i] = ei; // kept after the pair ends: it may resume without crossing
+        last_edge[i] = ei;
         const auto  &e   = edges[ei];
         const double g   = best_gap[i], s = std::clamp(best_s[i], 0.0, 1.0);
         const double tx  = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];

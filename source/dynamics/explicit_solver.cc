@@ -43,6 +43,11 @@ namespace cfm::dynamics
         contact.emplace(m, k, skin, settings.contact_damping, std::vector<ContactTool>{},
                         std::vector<double>(groups * groups, std::tan(settings.contact_friction_angle)));
         contact_force.assign(2 * m.n_nodes, 0.0);
+        if (m.n_interface_points > 0)
+          {
+            released.assign(m.n_interface_points, 0);
+            contact_handle.assign(m.n_interface_points / 2, 0);
+          }
         // Gershgorin: a node in contact adds at most ~4 k to its row (as node of one
         // pair and end of others' edges; the normal and friction springs act in
         // orthogonal directions): lambda <= lambda_model + 4 k/m. Every node that can
@@ -343,6 +348,12 @@ namespace cfm::dynamics
 
   void ExplicitSolver::interface_point(const std::size_t p, double &delta_n, double &delta_s)
   {
+    if (!released.empty() && released[p] == 2) // its faces are in general contact
+      {
+        point_force[2 * p] = point_force[2 * p + 1] = 0.0;
+        delta_n = delta_s = 0.0;
+        return;
+      }
     const int a = point_dof[2 * p], b = point_dof[2 * p + 1];
     double    nx, ny;
     current_normal(p, nx, ny);
@@ -614,8 +625,55 @@ namespace cfm::dynamics
       }
   }
 
+  void ExplicitSolver::release_separated_interfaces()
+  {
+    // An edge whose two points are broken is handed to general contact once its
+    // faces no longer face each other: slid apart by half the edge, or opened by
+    // 5 % of it (doc/contact.md). Until then the law's compressive penalty and
+    // residual friction (Eq 5-8) act on the pair. The opening is small on purpose:
+    // the nodes of a paired face are not contact nodes, and a fragment that has
+    // swung away with its faces still paired would pass through whatever it meets.
+    constexpr double release_opening = 0.05;
+    for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
+      {
+        const std::size_t p0 = 2 * e, p1 = p0 + 1;
+        if (released[p0] == 2 || !state.broken[p0] || !state.broken[p1])
+          continue;
+        const unsigned *pn = &m.point_nodes[2 * p0];
+        if (released[p0] == 0) // just broken: its faces become contact surfaces
+          {
+            contact_handle[e] = contact->add_broken_interface_edge(
+              pn[0], pn[2], pn[1], pn[3], m.point_normal[2 * p0], m.point_normal[2 * p0 + 1]);
+            released[p0] = released[p1] = 1;
+          }
+        double nx, ny;
+        current_normal(p0, nx, ny);
+        const double L    = edge_length[e];
+        bool         away = false;
+        double       stored = 0;
+        for (const std::size_t p : {p0, p1})
+          {
+            const int    a = point_dof[2 * p], b = point_dof[2 * p + 1];
+            const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
+            const double opening = jx * nx + jy * ny, slip = -jx * ny + jy * nx;
+            away = away || std::abs(slip) > 0.5 * L || opening > release_opening * L;
+            stored += m.point_area[p] *
+                      laws::stored_energy(m.laws[m.point_law[p]], opening, slip, state.get(p));
+          }
+        if (!away)
+          continue;
+        released[p0] = released[p1] = 2;
+        released_energy += stored; // what the law held goes with it: booked as dissipated
+        contact->release_interface_edge(contact_handle[e]);
+      }
+  }
+
   void ExplicitSolver::step(const bool measure)
   {
+    // Broken interfaces join contact, separated ones leave the law (checked every
+    // 10 steps: the faces move a small fraction of an edge in that time).
+    if (!released.empty() && step_count % 10 == 0)
+      release_separated_interfaces();
     if (measure)
       advance<true>();
     else
@@ -636,8 +694,9 @@ namespace cfm::dynamics
           {
             double delta_n, delta_s;
             interface_point(p, delta_n, delta_s);
-            interface_energy += m.point_area[p] * laws::stored_energy(m.laws[m.point_law[p]],
-                                                                      delta_n, delta_s, state.get(p));
+            if (released.empty() || released[p] != 2)
+              interface_energy += m.point_area[p] * laws::stored_energy(m.laws[m.point_law[p]],
+                                                                        delta_n, delta_s, state.get(p));
           }
         partition.point_force.run(point_force, false); // forces my nodes gather from others
       }
@@ -890,7 +949,8 @@ namespace cfm::dynamics
         r.contact_elastic      = contact_energy; // one rank
         r.external_work        = sums[3];
         r.damping_dissipated   = sums[4];
-        r.interface_dissipated = sums[5] - initial_dissipated + (contact ? contact->friction_work() : 0.0);
+        r.interface_dissipated = sums[5] - initial_dissipated +
+                                 (contact ? contact->friction_work() + released_energy : 0.0);
         r.damaged              = std::size_t(sums[6] + 0.5);
         r.broken               = std::size_t(sums[7] + 0.5);
         const double input  = r.initial_energy + r.external_work;

@@ -53,10 +53,14 @@ namespace cfm::dynamics
     /// and friction springs [J]. Forces on tools are in tool_force().
     double add_forces(const std::vector<double> &u, std::vector<double> &f, double dt);
 
-    /// Hands the two faces of an interface edge to contact: face A (nodes a0, a1)
-    /// with outward normal (nx, ny), face B (b0, b1) with (-nx, -ny).
-    void release_interface_edge(unsigned a0, unsigned a1, unsigned b0, unsigned b1,
-                                double nx, double ny);
+    /// The two faces of a broken interface edge become contact surfaces for every
+    /// other face: face A (nodes a0, a1) with outward normal (nx, ny), face B (b0,
+    /// b1) with (-nx, -ny). Between themselves the law still acts (compressive
+    /// penalty, residual friction) until release_interface_edge(handle).
+    std::size_t add_broken_interface_edge(unsigned a0, unsigned a1, unsigned b0, unsigned b1,
+                                          double nx, double ny);
+    /// The paired faces no longer face each other: contact takes over between them.
+    void release_interface_edge(std::size_t handle);
 
     void set_tool_displacement(std::size_t tool, double dx, double dy)
     {
@@ -82,9 +86,12 @@ namespace cfm::dynamics
       unsigned a, b;    ///< local nodes, a -> b
       double   outward; ///< +1 if (dy, -dx) of a -> b points out of its body
       int      group;
+      int      cell;    ///< its cell (-1: a tool's edge)
+      double   reach;   ///< deepest penetration it pairs with: half its cell's height [m]
+      int      partner; ///< the paired face of a broken, not yet released interface, or -1
     };
     unsigned add_mesh_node(unsigned fe_node, int group);
-    void     add_edge(unsigned a, unsigned b, double outward, int group);
+    void     add_edge(unsigned a, unsigned b, double outward, int group, int cell);
     void     update_positions(const std::vector<double> &u);
     void     search();
     bool     tools_within_reach() const;
@@ -104,6 +111,9 @@ namespace cfm::dynamics
     std::vector<unsigned>     vertex_key;
     std::vector<int>          node_group;
     std::vector<int>          local_of_fe; ///< mesh node -> local node or -1
+    std::vector<int>          node_region; ///< mesh node -> region of (one of) its cells
+    std::vector<int>          private_cell; ///< mesh node -> its cell if private to it, else -1
+    std::vector<int>          node_cell;   ///< local node -> its cell if private to one, else -1
     std::vector<unsigned>     fe_nodes;
     std::vector<double>       x, x_previous, x_at_search; ///< 2 per local node
     std::vector<std::vector<unsigned>> node_edges;        ///< per local node
@@ -111,13 +121,10 @@ namespace cfm::dynamics
     std::vector<std::array<double, 2>> tool_displacement, tool_forces;
 
     // Per local node: the edge it was last paired with (-1: none yet), whether it
-    // is paired now, the tangential force of its friction spring along that edge,
-    // and whether it joined contact since (then it may pair with an edge it
-    // already lies behind).
+    // is paired now, and the tangential force of its friction spring along that edge.
     std::vector<int>           last_edge;
     std::vector<unsigned char> in_contact;
     std::vector<double>        tangential;
-    std::vector<unsigned char> fresh;
     std::vector<int>           best_edge;
     std::vector<double>        best_gap, best_s;
     std::vector<int>           best_rank;

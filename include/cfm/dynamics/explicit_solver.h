@@ -141,6 +141,13 @@ namespace cfm::dynamics
     std::optional<Contact> contact;
     std::vector<double>    contact_force; ///< 2 per node, nonzero on free-edge nodes only
     std::vector<unsigned char> kernel_node; ///< with contact: advanced by the plain-cell kernel
+    /// With contact, per interface point: 0 intact or not yet seen broken, 1 broken
+    /// (its faces are contact surfaces for other faces; the law pairs them), 2
+    /// released (contact alone acts between its faces).
+    std::vector<unsigned char> released;
+    std::vector<std::size_t>   contact_handle; ///< per edge, from add_broken_interface_edge
+    double                     released_energy = 0; ///< stored in them when released [J]
+    void release_separated_interfaces();
     InterfaceState      state;
 
     /// The law in the form the vector kernel reads (common path only: intact
