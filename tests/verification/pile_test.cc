@@ -123,3 +123,25 @@ TEST(Pile, CrackedPlateFallsAndPilesUpWithoutPassingThrough)
   EXPECT_GT(lowest, 0.02 - 0.05 * h);
   EXPECT_GT(cs->released_edges, 0u); // the pile did break pairs apart
 }
+
+TEST(Pile, OneIntactBodyRunsNoContactSearch)
+{
+  // Contact on, one body, nothing broken, no tool: its outer edges cannot meet, so
+  // contact must cost nothing -- no search at all (issue 3, "Cost").
+  model::ModelSpec spec;
+  spec.thickness   = 0.01;
+  spec.regions     = {test::region("body", model::RegionType::elastic, 1e9, 0.2, 2500)};
+  const auto model = model::build_model(test::rectangle(20, 4, 0.1, 0.02, true), spec);
+  dynamics::SolverSettings s;
+  s.body_force = {0, -9.81};
+  s.contact    = true;
+  s.boundary_conditions.push_back(test::condition("bottom", dynamics::BoundaryKind::fixed));
+  dynamics::ExplicitSolver solver(model, std::move(s));
+  for (int n = 0; n < 2000; ++n)
+    solver.step(n % 100 == 0);
+  const auto *cs = solver.contact_statistics();
+  test::report("one intact body with contact on, 2000 steps: %zu searches, %zu candidate pairs",
+               cs->searches, cs->candidates);
+  EXPECT_EQ(cs->searches, 0u);
+  EXPECT_EQ(cs->candidates, 0u);
+}
