@@ -88,6 +88,7 @@ namespace
     mesh::Mesh                                mesh;
     std::unique_ptr<model::Model>             model;
     std::unique_ptr<dynamics::ExplicitSolver> solver;
+    std::vector<std::string>                  tool_names; // (scene.solver is moved into the solver)
     double                                    end_time = 0;
     // Everything is read and checked before anything is written.
     try
@@ -116,6 +117,8 @@ namespace
         mesh   = mesh::read_gmsh(mesh_file, scene.length_unit);
         model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
         end_time = scene.solver.end_time;
+        for (const auto &t : scene.solver.tools)
+          tool_names.push_back(t.name);
         solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
       }
     catch (const io::InputError &e)
@@ -161,7 +164,7 @@ namespace
     std::unique_ptr<io::TimeSeriesWriter> series;
     std::unique_ptr<io::FieldWriter>      fields;
     if (root)
-      series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", *model);
+      series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", *model, tool_names);
     if (root && scene.output.write_fields)
       fields = std::make_unique<io::FieldWriter>(dir, *model);
 
@@ -263,6 +266,7 @@ namespace
       .add("bulk_elastic_J", last.bulk_elastic)
       .add("interface_elastic_J", last.interface_elastic)
       .add("kinetic_J", last.kinetic)
+      .add("contact_elastic_J", last.contact_elastic)
       .add("interface_dissipated_J", last.interface_dissipated)
       .add("damping_dissipated_J", last.damping_dissipated);
     std::string boundaries = "{";
@@ -276,6 +280,17 @@ namespace
           .add("final_displacement_x_m", last.boundary_displacement[b][0])
           .add("final_displacement_y_m", last.boundary_displacement[b][1]);
         boundaries += (b ? ", " : "") + io::json_string(model->boundaries[b].name) + ": " + o.str();
+      }
+    for (std::size_t t = 0; t < last.tool_force.size(); ++t)
+      {
+        io::JsonObject o;
+        o.add("final_force_x_N", last.tool_force[t][0])
+          .add("final_force_y_N", last.tool_force[t][1])
+          .add("final_displacement_x_m", last.tool_displacement[t][0])
+          .add("final_displacement_y_m", last.tool_displacement[t][1])
+          .add("work_J", last.tool_work[t]);
+        boundaries += (model->boundaries.empty() && t == 0 ? "" : ", ") +
+                      io::json_string("tool " + tool_names[t]) + ": " + o.str();
       }
     boundaries += "}";
     io::JsonObject mesh_json;

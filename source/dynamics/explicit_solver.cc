@@ -25,6 +25,8 @@ namespace cfm::dynamics
     // the bound shrinks by sqrt(1 + alpha) (without it, alpha = 0.8 at 0.8 x the
     // undamped bound diverges: tests/verification/loads_test.cc).
     dt_bound = model::stable_time_step(m);
+    if (!settings.tools.empty() && !settings.contact)
+      throw std::invalid_argument("tools act through contact: set Contact = true");
     if (settings.contact)
       {
         if (mpi_size() > 1)
@@ -38,10 +40,40 @@ namespace cfm::dynamics
           mean += std::sqrt(2 * m.cell_volume[c] / m.thickness) / m.n_cells;
         if (skin <= 0)
           skin = 0.25 * mean;
-        // One Coulomb coefficient for every pair of groups (regions) for now.
-        const std::size_t groups = m.regions.size();
-        contact.emplace(m, k, skin, settings.contact_damping, std::vector<ContactTool>{},
-                        std::vector<double>(groups * groups, std::tan(settings.contact_friction_angle)));
+        // Coulomb coefficients between groups: regions among themselves the contact
+        // angle, a tool against any region its own angle, tools among themselves 0.
+        const std::size_t regions = m.regions.size(), groups = regions + settings.tools.size();
+        std::vector<double>      friction(groups * groups, 0.0);
+        std::vector<ContactTool> tools;
+        for (std::size_t a = 0; a < groups; ++a)
+          for (std::size_t b = 0; b < groups; ++b)
+            if (a < regions && b < regions)
+              friction[a * groups + b] = std::tan(settings.contact_friction_angle);
+            else if (a < regions || b < regions)
+              friction[a * groups + b] =
+                std::tan(settings.tools[std::max(a, b) - regions].friction_angle);
+        double total_mass = 0;
+        for (const double mass : m.mass)
+          total_mass += mass;
+        for (const auto &t : settings.tools)
+          {
+            if (t.vertices.size() < 2)
+              throw std::invalid_argument("tool '" + t.name + "': needs at least 2 vertices");
+            double area = 0; // shoelace: counter-clockwise > 0
+            for (std::size_t j = 0; j < t.vertices.size(); ++j)
+              {
+                const auto &p = t.vertices[j], &q = t.vertices[(j + 1) % t.vertices.size()];
+                area += p[0] * q[1] - q[0] * p[1];
+              }
+            if (t.vertices.size() > 2 && !(area > 0))
+              throw std::invalid_argument("tool '" + t.name +
+                                          "': vertices must go counter-clockwise (and enclose an area)");
+            tools.push_back({t.name, t.vertices, t.vertices.size() > 2});
+            ToolState state;
+            state.mass = t.mass > 0 ? t.mass : total_mass;
+            tool_state.push_back(state);
+          }
+        contact.emplace(m, k, skin, settings.contact_damping, std::move(tools), std::move(friction));
         contact_force.assign(2 * m.n_nodes, 0.0);
         if (m.n_interface_points > 0)
           {
@@ -182,6 +214,9 @@ namespace cfm::dynamics
                         traction_dofs.end());
     last.boundary_force.assign(m.boundaries.size(), {0, 0});
     last.boundary_displacement.assign(m.boundaries.size(), {0, 0});
+    last.tool_force.assign(settings.tools.size(), {0, 0});
+    last.tool_displacement.assign(settings.tools.size(), {0, 0});
+    last.tool_work.assign(settings.tools.size(), 0.0);
 
     // Gather slots per node (built here, kept per cell in kernel_slot).
     const int        zero_point = int(m.n_interface_points) + 1;
@@ -892,6 +927,47 @@ namespace cfm::dynamics
         reaction[c.boundary][c.dof % 2] += support;
         v[c.dof] = v_new;
         u[c.dof] += dt * v_new;
+      }
+
+    // Tools: the bodies pushed them with the contact forces of this step's start;
+    // they move to t + dt (velocity: prescribed at t + dt/2; force: a rigid body of
+    // its mass under F(t) and the bodies' push). Their work on the bodies is the
+    // power -F_on_tool . v_mid, integrated like that of loads and supports.
+    for (std::size_t i = 0; i < tool_state.size(); ++i)
+      {
+        auto                       &ts   = tool_state[i];
+        const auto                 &tool = settings.tools[i];
+        const std::array<double, 2> push = contact->tool_force(i); // on the tool
+        std::array<double, 2>       v_new{0, 0};
+        for (int d = 0; d < 2; ++d)
+          {
+            if (tool.motion == ToolMotion::velocity && tool.velocity[d])
+              v_new[d] = (*tool.velocity[d])(0, 0, t + 0.5 * dt);
+            else if (tool.motion == ToolMotion::force)
+              {
+                const double applied = tool.force[d] ? (*tool.force[d])(0, 0, t) : 0.0;
+                v_new[d]             = ts.v[d] + dt_v * (applied + push[d]) / ts.mass;
+              }
+          }
+        double tool_power = 0;
+        for (int d = 0; d < 2; ++d)
+          {
+            const double v_mid = first ? ts.v[d] : 0.5 * (ts.v[d] + v_new[d]);
+            tool_power -= push[d] * v_mid;
+            ts.v[d] = v_new[d];
+            ts.d[d] += dt * v_new[d];
+          }
+        power += tool_power;
+        if (!first)
+          ts.work += 0.5 * dt * (ts.power_previous + tool_power);
+        ts.power_previous = tool_power;
+        if constexpr (measure)
+          {
+            last.tool_force[i]        = {-push[0], -push[1]};
+            last.tool_displacement[i] = {ts.d[0] - dt * ts.v[0], ts.d[1] - dt * ts.v[1]};
+            last.tool_work[i]         = ts.work;
+          }
+        contact->set_tool_displacement(i, ts.d[0], ts.d[1]);
       }
 
     partition.displacement.run(u, false); // ghosts of my neighbours' interfaces and cells

@@ -200,7 +200,8 @@ namespace cfm::io
       write_pvd(directory + "/interfaces.pvd", interface_frames);
   }
 
-  TimeSeriesWriter::TimeSeriesWriter(const std::string &file, const model::Model &model)
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &file, const model::Model &model,
+                                     const std::vector<std::string> &tool_names)
     : out(file)
   {
     out << "step,time_s,external_work_J,bulk_elastic_J,interface_elastic_J,kinetic_J,"
@@ -208,6 +209,10 @@ namespace cfm::io
     for (const auto &b : model.boundaries)
       out << ",force_x_N[" << b.name << "],force_y_N[" << b.name << "],disp_x_m[" << b.name
           << "],disp_y_m[" << b.name << "]";
+    out << ",contact_elastic_J";
+    for (const auto &t : tool_names)
+      out << ",tool_force_x_N[" << t << "],tool_force_y_N[" << t << "],tool_disp_x_m[" << t
+          << "],tool_disp_y_m[" << t << "],tool_work_J[" << t << "]";
     out << '\n' << std::setprecision(15);
   }
 
@@ -220,6 +225,10 @@ namespace cfm::io
     for (std::size_t b = 0; b < r.boundary_force.size(); ++b)
       out << ',' << r.boundary_force[b][0] << ',' << r.boundary_force[b][1] << ','
           << r.boundary_displacement[b][0] << ',' << r.boundary_displacement[b][1];
+    out << ',' << r.contact_elastic;
+    for (std::size_t t = 0; t < r.tool_force.size(); ++t)
+      out << ',' << r.tool_force[t][0] << ',' << r.tool_force[t][1] << ','
+          << r.tool_displacement[t][0] << ',' << r.tool_displacement[t][1] << ',' << r.tool_work[t];
     out << '\n';
     out.flush();
   }

@@ -55,6 +55,17 @@ namespace cfm::io
       std::string pressure;
     };
 
+    struct ToolEntries
+    {
+      std::string name;
+      std::string vertices;
+      std::string motion = "fixed";
+      std::string velocity[2];
+      std::string force[2];
+      double      mass           = 0;
+      double      friction_angle = 0; // [deg]
+    };
+
     struct Entries
     {
       std::string title          = "";
@@ -81,6 +92,7 @@ namespace cfm::io
       std::vector<RegionEntries>    regions;
       std::vector<InterfaceEntries> interfaces;
       std::vector<BoundaryEntries>  boundaries;
+      std::vector<ToolEntries>      tools;
     };
 
     void declare(ParameterHandler &prm, Entries &e)
@@ -243,6 +255,34 @@ namespace cfm::io
         }
     }
 
+    void declare_tools(ParameterHandler &prm, Entries &e)
+    {
+      for (auto &t : e.tools)
+        {
+          prm.enter_subsection("Tool " + t.name);
+          prm.add_parameter("Vertices", t.vertices,
+                            "The tool's outline: 'x1, y1; x2, y2; ...' in the mesh's length "
+                            "unit, counter-clockwise (a platen: its 4 corners; a pin: a "
+                            "polygon around its circle). Two points make a wall that pushes "
+                            "to the right of the first-to-second direction.");
+          prm.add_parameter("Motion", t.motion,
+                            "fixed | velocity (prescribed) | force (a rigid body of its mass "
+                            "pushed by a prescribed force: a servo / dead load).",
+                            Patterns::Selection("fixed|velocity|force"));
+          prm.add_parameter("Velocity x [m/s]", t.velocity[0], "For Motion = velocity: v_x(t) (muParser).");
+          prm.add_parameter("Velocity y [m/s]", t.velocity[1], "For Motion = velocity: v_y(t).");
+          prm.add_parameter("Force x [N]", t.force[0], "For Motion = force: F_x(t) applied to the tool.");
+          prm.add_parameter("Force y [N]", t.force[1], "For Motion = force: F_y(t).");
+          prm.add_parameter("Mass [kg]", t.mass, "For Motion = force; 0: the mass of the mesh.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Friction angle [deg]", t.friction_angle,
+                            "Coulomb friction between the tool and every region (the thesis "
+                            "uses 5 deg steel on rock).",
+                            Patterns::Double(0, 89.9));
+          prm.leave_subsection();
+        }
+    }
+
     // Top-level "subsection <Kind> <name>" lines of the file.
     void scan_named_subsections(const std::string &text, Entries &e)
     {
@@ -273,6 +313,8 @@ namespace cfm::io
                     e.interfaces.emplace_back().name = name.substr(10);
                   else if (kind("Boundary"))
                     e.boundaries.emplace_back().name = name.substr(9);
+                  else if (kind("Tool"))
+                    e.tools.emplace_back().name = name.substr(5);
                 }
             }
           else if (std::regex_match(line, close))
@@ -320,6 +362,7 @@ namespace cfm::io
     scan_named_subsections(text.str(), e);
     ParameterHandler prm;
     declare(prm, e);
+    declare_tools(prm, e);
     try
       {
         std::istringstream input(text.str());
@@ -517,6 +560,71 @@ namespace cfm::io
         s.boundary_conditions.push_back(std::move(bc));
       }
 
+    // Tools.
+    for (const auto &t : e.tools)
+      {
+        const std::string      where = "subsection 'Tool " + t.name + "'";
+        dynamics::ToolSettings tool;
+        tool.name           = t.name;
+        tool.friction_angle = t.friction_angle * M_PI / 180;
+        tool.mass           = t.mass;
+        tool.motion = t.motion == "velocity" ? dynamics::ToolMotion::velocity :
+                      t.motion == "force"    ? dynamics::ToolMotion::force :
+                                               dynamics::ToolMotion::fixed;
+        std::stringstream points(t.vertices);
+        std::string       point;
+        while (std::getline(points, point, ';'))
+          {
+            if (std::regex_match(point, std::regex(R"(\s*)")))
+              continue;
+            double      x, y;
+            char        comma, rest;
+            std::istringstream p(point);
+            if (!(p >> x >> comma >> y) || comma != ',' || (p >> rest))
+              throw fail(where + ", entry 'Vertices'",
+                         "'" + point + "' is not 'x, y' (vertices are 'x1, y1; x2, y2; ...')");
+            tool.vertices.push_back({x * scene.length_unit, y * scene.length_unit});
+          }
+        if (tool.vertices.size() < 2)
+          throw fail(where + ", entry 'Vertices'", "a tool needs at least 2 vertices");
+        double area = 0;
+        for (std::size_t j = 0; j < tool.vertices.size(); ++j)
+          {
+            const auto &a = tool.vertices[j], &b = tool.vertices[(j + 1) % tool.vertices.size()];
+            area += a[0] * b[1] - b[0] * a[1];
+          }
+        if (tool.vertices.size() > 2 && !(area > 0))
+          throw fail(where + ", entry 'Vertices'",
+                     "the outline must go counter-clockwise and enclose an area");
+        for (int d = 0; d < 2; ++d)
+          {
+            const std::string axis = d ? "y" : "x";
+            const auto       &v = t.velocity[d], &f = t.force[d];
+            if (!v.empty() && tool.motion != dynamics::ToolMotion::velocity)
+              throw fail(where + ", entry 'Velocity " + axis + " [m/s]'", "only Motion = velocity takes a velocity");
+            if (!f.empty() && tool.motion != dynamics::ToolMotion::force)
+              throw fail(where + ", entry 'Force " + axis + " [N]'", "only Motion = force takes a force");
+            try
+              {
+                if (!v.empty())
+                  tool.velocity[d].emplace(v);
+                if (!f.empty())
+                  tool.force[d].emplace(f);
+              }
+            catch (const std::invalid_argument &x)
+              {
+                throw fail(where + ", entry '" + (v.empty() ? "Force " + axis + " [N]" : "Velocity " + axis + " [m/s]") + "'", x.what());
+              }
+          }
+        if (tool.motion == dynamics::ToolMotion::velocity && !tool.velocity[0] && !tool.velocity[1])
+          throw fail(where, "Motion = velocity needs 'Velocity x [m/s]', 'Velocity y [m/s]' or both");
+        if (tool.motion == dynamics::ToolMotion::force && !tool.force[0] && !tool.force[1])
+          throw fail(where, "Motion = force needs 'Force x [N]', 'Force y [N]' or both");
+        if (!e.contact)
+          throw fail(where, "tools act through contact: set 'Contact = true' in subsection 'Simulation'");
+        s.tools.push_back(std::move(tool));
+      }
+
     // Output.
     auto &o = scene.output;
     o.directory = !output_override.empty() ? output_override :
@@ -539,11 +647,14 @@ namespace cfm::io
     e.regions.emplace_back().name    = "<physical surface>";
     e.interfaces.emplace_back().name = "<region>-<region>";
     e.boundaries.emplace_back().name = "<physical curve>";
+    e.tools.emplace_back().name      = "<name>";
     ParameterHandler prm;
     declare(prm, e);
+    declare_tools(prm, e);
     std::ostringstream out;
     out << "# cfm parameter file: every entry, its default and its documentation.\n"
-           "# Region, Interface and Boundary subsections repeat, one per physical group.\n";
+           "# Region, Interface and Boundary subsections repeat, one per physical group;\n"
+           "# Tool subsections, one per rigid tool.\n";
     prm.print_parameters(out, ParameterHandler::PRM);
     return out.str();
   }

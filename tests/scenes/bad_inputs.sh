@@ -48,6 +48,13 @@ check bad_selection        "Type"                               's/  set Type = 
 check pressure_missing     "needs p"                            's/  set Type = fixed/  set Type = pressure/'
 check pressure_and_x       "not x or y"                         's/  set Type = velocity/  set Type = pressure\n  set Pressure [Pa] = 1e6/'
 check bad_kinematics       "Kinematics"                         's/^subsection Simulation/subsection Simulation\n  set Kinematics = finite/'
+# Tool cases: contact on, a platen appended at the end of the file.
+on='s/^subsection Simulation/subsection Simulation\n  set Contact = true/;'
+tool='$a subsection Tool platen\n  set Motion = velocity\n  set Velocity y [m/s] = -0.1\n'
+check tool_without_contact "set 'Contact = true'"   "${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\nend"
+check tool_clockwise       "counter-clockwise"      "${on}${tool}  set Vertices = 0, 1; 0, 1.1; 1, 1.1; 1, 1\nend"
+check tool_bad_vertex      "is not 'x, y'"          "${on}${tool}  set Vertices = 0, 1; 1 1; 1, 1.1\nend"
+check tool_velocity_on_fixed "only Motion = velocity" "${on}${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\n  set Motion = fixed\nend"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

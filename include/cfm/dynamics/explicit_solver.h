@@ -39,6 +39,26 @@ namespace cfm::dynamics
     small_strain  ///< linearised: reference frames (for comparison; wrong once bodies rotate)
   };
 
+  enum class ToolMotion
+  {
+    fixed,    ///< does not move
+    velocity, ///< prescribed velocity v(t)
+    force     ///< a rigid body of given mass pushed by a prescribed force F(t) (a servo /
+              ///< dead load through a platen)
+  };
+
+  /// A rigid loading tool (platen, bar, pin): a polygon that translates.
+  struct ToolSettings
+  {
+    std::string                              name;
+    std::vector<std::array<double, 2>>       vertices; ///< counter-clockwise [m]
+    ToolMotion                               motion = ToolMotion::fixed;
+    std::array<std::optional<Expression>, 2> velocity; ///< [m/s], functions of t (velocity mode)
+    std::array<std::optional<Expression>, 2> force;    ///< [N] applied to the tool (force mode)
+    double                                   mass = 0; ///< [kg], force mode; 0 = the mesh's mass
+    double                                   friction_angle = 0; ///< against every region [rad]
+  };
+
   struct SolverSettings
   {
     Kinematics kinematics = Kinematics::corotational;
@@ -57,6 +77,7 @@ namespace cfm::dynamics
     double contact_skin       = 0;   ///< [m]; 0 = a quarter of the mean edge
     double contact_friction_angle = 0; ///< Coulomb friction between contacting edges [rad]
     double contact_damping    = 0;   ///< normal damper, ratio of critical (0: elastic)
+    std::vector<ToolSettings> tools; ///< rigid tools (need contact)
   };
 
   /// Integrated quantities at one instant: the energy balance (spec §6) and counts.
@@ -76,6 +97,9 @@ namespace cfm::dynamics
     std::size_t damaged = 0, broken = 0;   ///< interface points
     std::vector<std::array<double, 2>> boundary_force;        ///< per boundary [N]
     std::vector<std::array<double, 2>> boundary_displacement; ///< mean, per boundary [m]
+    std::vector<std::array<double, 2>> tool_force;        ///< the tool's push on the bodies [N]
+    std::vector<std::array<double, 2>> tool_displacement; ///< [m]
+    std::vector<double>                tool_work;         ///< work done on the bodies [J]
   };
 
   class ExplicitSolver
@@ -146,6 +170,13 @@ namespace cfm::dynamics
     /// released (contact alone acts between its faces).
     std::vector<unsigned char> released;
     std::vector<std::size_t>   contact_handle; ///< per edge, from add_broken_interface_edge
+    struct ToolState
+    {
+      std::array<double, 2> d{0, 0}, v{0, 0}; ///< displacement, velocity at t - dt/2
+      double                mass = 0;
+      double                power_previous = 0, work = 0;
+    };
+    std::vector<ToolState> tool_state;
     double                     released_energy = 0; ///< stored in them when released [J]
     void release_separated_interfaces();
     InterfaceState      state;

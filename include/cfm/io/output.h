@@ -34,7 +34,10 @@ namespace cfm::io
   class TimeSeriesWriter
   {
   public:
-    TimeSeriesWriter(const std::string &file, const model::Model &model);
+    /// Columns: energies, counts, each boundary's force and mean displacement, and
+    /// each tool's push, displacement and work (tool_names in settings order).
+    TimeSeriesWriter(const std::string &file, const model::Model &model,
+                     const std::vector<std::string> &tool_names = {});
     void write(const dynamics::Measurements &m);
 
   private:
