@@ -258,6 +258,7 @@ namespace cfm::dynamics
         x_previous.resize(2 * n_local);
         std::copy(x.begin() + 2 * n_known, x.end(), x_previous.begin() + 2 * n_known);
         last_edge.resize(n_local, -1);
+        last_depth.resize(n_local, 0.0);
         in_contact.resize(n_local, 0);
         tangential.resize(n_local, 0.0);
         n_known = n_local;
@@ -339,10 +340,17 @@ namespace cfm::dynamics
           rank = 2;
         else if (previous >= 0 && passed[n])
           {
+            // Slid past the end onto the next edge: the pair carries over if the node
+            // is no deeper behind the new edge than it was behind the old one, plus
+            // its motion (over a concave vertex it is shallow; deep means the next
+            // edge turns back into the body, not a continuation: a rigid tool's corner
+            // was handed 0.48 mm deep into a rock corner that way).
             const auto &pe = edges[previous];
             const auto  va = vertex_key[pe.a], vb = vertex_key[pe.b];
-            if (vertex_key[e.a] == va || vertex_key[e.a] == vb || vertex_key[e.b] == va ||
-                vertex_key[e.b] == vb)
+            if ((vertex_key[e.a] == va || vertex_key[e.a] == vb || vertex_key[e.b] == va ||
+                 vertex_key[e.b] == vb) &&
+                -g <= last_depth[n] + std::hypot(x[2 * n] - x_previous[2 * n],
+                                                 x[2 * n + 1] - x_previous[2 * n + 1]) + 1e-6 * len)
               rank = 2;
           }
         if (rank == 0)
@@ -381,7 +389,8 @@ namespace cfm::dynamics
         in_contact[i] = ei >= 0;
         if (ei < 0)
           continue;
-        last_edge[i] = ei;
+        last_edge[i]  = ei;
+        last_depth[i] = -best_gap[i];
         const auto  &e   = edges[ei];
         const double g   = best_gap[i], s = std::clamp(best_s[i], 0.0, 1.0);
         const double tx  = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
@@ -402,7 +411,7 @@ namespace cfm::dynamics
             const double rate = (g - g_previous) / dt;
             const double mass = fe[i] >= 0 ? m.mass[fe[i]] : m.mass[fe[e.a] >= 0 ? fe[e.a] : fe[e.b]];
             F                 = std::max(0.0, F - 2 * damping_ratio * std::sqrt(k * mass) * rate);
-            dissipated -= (F + k * g) * rate * dt;
+            dissipated -= (F + k * g) * (g - g_previous);
           }
         // Coulomb friction with an elastic-slip spring (stiffness k): slip of the node
         // relative to the edge point since the last evaluation, elastic predictor,

@@ -123,6 +123,7 @@ namespace cfm::dynamics
     // Per local node: the edge it was last paired with (-1: none yet), whether it
     // is paired now, and the tangential force of its friction spring along that edge.
     std::vector<int>           last_edge;
+    std::vector<double>        last_depth; ///< -g of that pair [m]
     std::vector<unsigned char> in_contact;
     std::vector<double>        tangential;
     std::vector<int>           best_edge;
