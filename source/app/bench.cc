@@ -235,12 +235,94 @@ namespace cfm::app
           }
       }
     runs += "\n]";
+
+    // Contact: the middle mesh with every interface broken -- ~1e5 loose fragments
+    // under gravity on a fixed bottom, all their faces in contact from the first
+    // step (paired faces excluded from each other until they separate). One rank.
+    // Reported: contact seconds per step per fragment, and the step's cost against
+    // the same mesh intact without contact, same run.
+    std::string contact_json = "null";
+    if (root && (only_mesh < 0 || only_mesh == 1))
+      {
+        dynamics::restrict_to_this_rank(true);
+        const auto msh  = mesh::mesh_geo_file(square_geo(cache, 0.0048), cache);
+        const auto mesh = mesh::read_gmsh(msh, 1.0);
+        model::ModelSpec spec;
+        spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
+        laws::CfmLawParameters law{};
+        law.normal_stiffness = 1.95e15;
+        law.shear_stiffness  = 1.98e14;
+        law.tensile_strength = 24.15e6;
+        law.cohesion         = 74.57e6;
+        law.friction_angle   = 48.76 * M_PI / 180;
+        law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+        law.orthotropic_tension = true;
+        law.finalize();
+        spec.interface_materials = {{"rock", "rock", law}};
+        const auto intact = model::build_model(mesh, spec);
+        auto       loose  = intact;
+        for (auto &h : loose.initial_history)
+          h.broken = 1, h.max_opening = law.ultimate_opening;
+        auto settings = [](const bool contact) {
+          dynamics::SolverSettings s;
+          s.end_time   = 1;
+          s.body_force = {0, -9.81};
+          s.contact    = contact;
+          s.contact_friction_angle = 30 * M_PI / 180;
+          s.boundary_conditions.push_back({"bottom", dynamics::BoundaryKind::fixed, {}, {}});
+          return s;
+        };
+        const std::size_t steps = 200;
+        double            seconds[2] = {0, 0}, contact_seconds = 0;
+        std::size_t       searches = 0, candidates = 0, active = 0, released = 0;
+        for (int which = 0; which < 2; ++which)
+          {
+            std::vector<double> t;
+            for (int r = 0; r < 3; ++r)
+              {
+                dynamics::ExplicitSolver solver(which ? loose : intact, settings(which == 1));
+                solver.step(false); // the first step (broken faces join contact) untimed
+                const double before = which ? solver.contact_statistics()->seconds : 0.0;
+                const auto   t0     = Clock::now();
+                for (std::size_t k = 0; k < steps; ++k)
+                  solver.step(false);
+                t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+                if (which)
+                  {
+                    const auto *cs  = solver.contact_statistics();
+                    contact_seconds = cs->seconds - before, searches = cs->searches;
+                    candidates = cs->candidates, active = cs->max_active, released = cs->released_edges;
+                  }
+              }
+            std::sort(t.begin(), t.end());
+            seconds[which] = t[1];
+          }
+        dynamics::restrict_to_this_rank(false);
+        const double per_fragment = contact_seconds / steps / double(loose.n_cells);
+        std::printf("contact: %zu loose fragments, %zu steps: %.3g s per step per fragment in "
+                    "contact (%.3g s of %.3g s), step %.2fx the intact mesh without contact; "
+                    "%zu searches, %zu candidate pairs, %zu active pairs at most\n",
+                    loose.n_cells, steps, per_fragment, contact_seconds, seconds[1],
+                    seconds[1] / seconds[0], searches, candidates, active);
+        contact_json = io::JsonObject()
+                         .add("fragments", (long long)loose.n_cells)
+                         .add("steps", (long long)steps)
+                         .add("contact_s_per_step_per_fragment", per_fragment)
+                         .add("contact_fraction_of_step", contact_seconds / seconds[1])
+                         .add("step_cost_vs_intact_without_contact", seconds[1] / seconds[0])
+                         .add("searches", (long long)searches)
+                         .add("candidate_pairs", (long long)candidates)
+                         .add("active_pairs_max", (long long)active)
+                         .add("released_interface_edges", (long long)released)
+                         .str();
+      }
     if (root)
       {
         io::JsonObject result;
         result.add("stream_triad_GBps", triad)
           .add_raw("runs", runs)
           .add_raw("cell_order", order_json)
+          .add_raw("contact", contact_json)
           .add("note", std::string("bandwidth_fraction is relative to ranks x the one-core "
                                    "triad; cell_steps_per_s is the median of the repeats"));
         std::filesystem::create_directories(output);

@@ -161,6 +161,12 @@ namespace cfm::dynamics
   {
     for (const std::size_t e : {handle, handle + 1})
       edges[e].partner = -1;
+    // The search left out the pairs between the two faces; they are candidates now.
+    const unsigned ea = unsigned(handle), eb = unsigned(handle + 1);
+    for (const unsigned n : {edges[ea].a, edges[ea].b})
+      candidates.push_back({n, eb});
+    for (const unsigned n : {edges[eb].a, edges[eb].b})
+      candidates.push_back({n, ea});
     ++stats.released_edges;
   }
 
@@ -225,7 +231,11 @@ namespace cfm::dynamics
               for (const unsigned n : it->second)
                 {
                   // Not the edge's own vertices, nor a tool's vertex against a tool.
-                  if (n == e.a || n == e.b || (tool_edge && fe[n] < 0))
+                  // Nor a node of the edge's own cell, nor one of its paired face
+                  // (until released; a release searches again).
+                  if (n == e.a || n == e.b || (tool_edge && fe[n] < 0) ||
+                      (e.cell >= 0 && node_cell[n] == e.cell) ||
+                      (e.partner >= 0 && (edges[e.partner].a == n || edges[e.partner].b == n)))
                     continue;
                   if (x[2 * n] < x0 || x[2 * n] > x1 || x[2 * n + 1] < y0 || x[2 * n + 1] > y1)
                     continue;
@@ -299,22 +309,30 @@ namespace cfm::dynamics
         }
     for (const auto &[n, ei] : candidates)
       {
-        const auto  &e    = edges[ei];
-        const double tx   = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
+        // The cheap rejections first (most candidates are in front of the edge, or
+        // the paired face's own nodes): integer tests, then the sign of the cross
+        // product, before any square root.
+        const auto &e = edges[ei];
+        if ((e.cell >= 0 && node_cell[n] == e.cell) ||
+            (e.partner >= 0 && (edges[e.partner].a == n || edges[e.partner].b == n)))
+          continue;
+        const double tx = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
+        const double rx = x[2 * n] - x[2 * e.a], ry = x[2 * n + 1] - x[2 * e.a + 1];
+        const double cross = (rx * ty - ry * tx) * e.outward; // g len
+        if (cross >= 0)
+          continue;
         const double len2 = tx * tx + ty * ty, len = std::sqrt(len2);
-        const double rx   = x[2 * n] - x[2 * e.a], ry = x[2 * n + 1] - x[2 * e.a + 1];
         const double s    = (rx * tx + ry * ty) / len2;
-        const double g    = (rx * ty - ry * tx) * e.outward / len; // < 0: behind the edge
+        const double g    = cross / len; // < 0: behind the edge
+        if (g < -e.reach)
+          continue;
         // A node at one of the edge's vertices (the same mesh vertex) is not its
         // contact while it is still there; faces that have slid apart do meet.
         auto at_vertex = [&](const unsigned q) {
-          return vertex_key[n] == vertex_key[q] &&
-                 std::hypot(x[2 * n] - x[2 * q], x[2 * n + 1] - x[2 * q + 1]) < 1e-3 * len;
+          const double dx = x[2 * n] - x[2 * q], dy = x[2 * n + 1] - x[2 * q + 1];
+          return vertex_key[n] == vertex_key[q] && dx * dx + dy * dy < 1e-6 * len2;
         };
         if (at_vertex(e.a) || at_vertex(e.b))
-          continue;
-        if (g >= 0 || g < -e.reach || (e.cell >= 0 && node_cell[n] == e.cell) ||
-            (e.partner >= 0 && (edges[e.partner].a == n || edges[e.partner].b == n)))
           continue;
         // Past an end by up to twice the depth: the dead zone of a concave vertex
         // (a dent the contact itself presses into the other surface), where a node

@@ -13,10 +13,10 @@ python3 - "$out/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 c = s["contact"]
-shear = s["boundaries"]["left_upper"]["final_displacement_x_m"]
+shear = s["boundaries"]["tool pusher"]["final_displacement_x_m"]
 checks = [
     ("status", s["status"] == "completed", s["status"]),
-    ("shear displacement >= 10 mm", shear >= 0.00999, "%.4f mm" % (1e3 * shear)),
+    ("pusher travel >= 10 mm", shear >= 0.00999, "%.4f mm" % (1e3 * shear)),
     ("penetration < 5 % of an edge", c["max_penetration_per_edge"] < 0.05, "%.2e" % c["max_penetration_per_edge"]),
     ("energy balance error (max) < 1 %", s["energy_balance_error_max"] < 0.01, "%.2e" % s["energy_balance_error_max"]),
 ]
