@@ -19,7 +19,8 @@ endforeach()
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inputs.sh $<TARGET_FILE:cfm-solver>)
 add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_scene.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
 add_test(NAME double_tooth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/double_tooth.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/double_tooth.prm)
-set_tests_properties(bad_inputs default_scene double_tooth PROPERTIES LABELS verification)
+add_test(NAME tool_curve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tool_curve.sh $<TARGET_FILE:cfm-solver>)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve PROPERTIES LABELS verification)
 # The Quick-start scene's output opens in ParaView's readers, where ParaView is
 # installed (not a build dependency: apt-get install python3-paraview enables it).
 find_program(PVBATCH NAMES pvbatch pvbatch3.11)

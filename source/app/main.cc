@@ -77,6 +77,81 @@ namespace
     return file;
   }
 
+  /// The outline of a tool given as a physical curve: its line elements, chained
+  /// (a closed loop made counter-clockwise), taken out of the mesh so that the
+  /// model does not see them. The curve must not touch the triangles.
+  std::vector<std::array<double, 2>> take_tool_curve(cfm::mesh::Mesh &mesh, const std::string &tool,
+                                                     const std::string &curve, bool &closed_out,
+                                                     const std::string &prm_file)
+  {
+    const std::string where = "'" + prm_file + "', subsection 'Tool " + tool + "', entry 'Curve': ";
+    const auto        tag   = mesh.curve_tags.find(curve);
+    if (tag == mesh.curve_tags.end())
+      throw cfm::io::InputError(where + "'" + curve + "' is not a physical curve of the mesh");
+    std::vector<std::array<unsigned, 2>> lines;
+    std::vector<cfm::mesh::BoundaryEdge> rest;
+    for (const auto &e : mesh.boundary_edges)
+      if (e.physical_tag == tag->second)
+        lines.push_back({e.vertex[0], e.vertex[1]});
+      else
+        rest.push_back(e);
+    std::vector<unsigned char> on_triangle(mesh.vertices.size(), 0);
+    for (const auto &t : mesh.triangles)
+      for (const unsigned v : t)
+        on_triangle[v] = 1;
+    for (const auto &l : lines)
+      if (on_triangle[l[0]] || on_triangle[l[1]])
+        throw cfm::io::InputError(where + "curve '" + curve + "' touches the mesh's triangles; a tool "
+                             "must be separate geometry (not part of a meshed surface)");
+    // Chain: from the line whose first vertex ends no other line (open), or any.
+    std::map<unsigned, std::size_t> starting;
+    std::map<unsigned, int>         ending;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      starting[lines[i][0]] = i, ++ending[lines[i][1]];
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      if (!ending.count(lines[i][0]))
+        first = i;
+    std::vector<std::array<double, 2>> outline;
+    std::vector<unsigned char>         used(lines.size(), 0);
+    std::size_t                        i = first;
+    outline.push_back(mesh.vertices[lines[i][0]]);
+    bool closed = false;
+    while (true)
+      {
+        used[i] = 1;
+        const unsigned next = lines[i][1];
+        if (next == lines[first][0])
+          {
+            closed = true;
+            break;
+          }
+        outline.push_back(mesh.vertices[next]);
+        const auto it = starting.find(next);
+        if (it == starting.end() || used[it->second])
+          break;
+        i = it->second;
+      }
+    if (std::count(used.begin(), used.end(), 1) != std::ptrdiff_t(lines.size()) || lines.empty())
+      throw cfm::io::InputError(where + "curve '" + curve + "' is not one chain of lines (split it into "
+                           "one tool per piece, or orient its lines the same way)");
+    if (closed)
+      {
+        double area = 0;
+        for (std::size_t j = 0; j < outline.size(); ++j)
+          {
+            const auto &a = outline[j], &b = outline[(j + 1) % outline.size()];
+            area += a[0] * b[1] - b[0] * a[1];
+          }
+        if (area < 0)
+          std::reverse(outline.begin(), outline.end());
+      }
+    mesh.boundary_edges = std::move(rest);
+    mesh.curve_tags.erase(tag);
+    closed_out = closed;
+    return outline;
+  }
+
   int run(const std::string &prm_file, const std::string &output_override, bool quiet)
   {
     using namespace cfm;
@@ -115,6 +190,9 @@ namespace
         if (!root)
           mesh_file = resolve_mesh(scene.mesh_file, cache);
         mesh   = mesh::read_gmsh(mesh_file, scene.length_unit);
+        for (auto &tool : scene.solver.tools)
+          if (!tool.curve.empty())
+            tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
         model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
         end_time = scene.solver.end_time;
         for (const auto &t : scene.solver.tools)

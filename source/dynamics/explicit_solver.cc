@@ -50,8 +50,21 @@ namespace cfm::dynamics
             if (a < regions && b < regions)
               friction[a * groups + b] = std::tan(settings.contact_friction_angle);
             else if (a < regions || b < regions)
-              friction[a * groups + b] =
-                std::tan(settings.tools[std::max(a, b) - regions].friction_angle);
+              {
+                const auto &tool   = settings.tools[std::max(a, b) - regions];
+                const auto &region = m.regions[std::min(a, b)].name;
+                double      angle  = tool.friction_angle;
+                for (const auto &[name, value] : tool.region_friction)
+                  if (name == region)
+                    angle = value;
+                friction[a * groups + b] = std::tan(angle);
+              }
+        for (const auto &t : settings.tools)
+          for (const auto &[name, value] : t.region_friction)
+            if (std::none_of(m.regions.begin(), m.regions.end(),
+                             [&](const model::RegionSpec &r) { return r.name == name; }))
+              throw std::invalid_argument("tool '" + t.name + "': '" + name +
+                                          "' (friction angles by region) is not a region of the model");
         double total_mass = 0;
         for (const double mass : m.mass)
           total_mass += mass;
@@ -65,10 +78,10 @@ namespace cfm::dynamics
                 const auto &p = t.vertices[j], &q = t.vertices[(j + 1) % t.vertices.size()];
                 area += p[0] * q[1] - q[0] * p[1];
               }
-            if (t.vertices.size() > 2 && !(area > 0))
+            if (t.closed && t.vertices.size() > 2 && !(area > 0))
               throw std::invalid_argument("tool '" + t.name +
                                           "': vertices must go counter-clockwise (and enclose an area)");
-            tools.push_back({t.name, t.vertices, t.vertices.size() > 2});
+            tools.push_back({t.name, t.vertices, t.closed && t.vertices.size() > 2});
             ToolState state;
             state.mass = t.mass > 0 ? t.mass : total_mass;
             tool_state.push_back(state);

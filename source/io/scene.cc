@@ -64,6 +64,8 @@ namespace cfm::io
       std::string force[2];
       double      mass           = 0;
       double      friction_angle = 0; // [deg]
+      std::string region_friction;    // "region: deg, ..."
+      std::string curve;
     };
 
     struct Entries
@@ -279,6 +281,14 @@ namespace cfm::io
                             "Coulomb friction between the tool and every region (the thesis "
                             "uses 5 deg steel on rock).",
                             Patterns::Double(0, 89.9));
+          prm.add_parameter("Friction angles by region [deg]", t.region_friction,
+                            "Per tool-material pair: 'region: angle, region: angle'; replaces "
+                            "Friction angle against the regions named.");
+          prm.add_parameter("Curve", t.curve,
+                            "A physical curve of the mesh, not on any triangle, that is the "
+                            "tool's outline (instead of Vertices): a closed loop is a polygon "
+                            "(made counter-clockwise), an open one a wall pushing to the "
+                            "right of its direction.");
           prm.leave_subsection();
         }
     }
@@ -571,6 +581,28 @@ namespace cfm::io
         tool.motion = t.motion == "velocity" ? dynamics::ToolMotion::velocity :
                       t.motion == "force"    ? dynamics::ToolMotion::force :
                                                dynamics::ToolMotion::fixed;
+        for (const auto &item : split_list(t.region_friction))
+          {
+            const auto colon = item.find(':');
+            double     angle = -1;
+            try
+              {
+                if (colon != std::string::npos)
+                  angle = std::stod(item.substr(colon + 1));
+              }
+            catch (const std::exception &)
+              {
+              }
+            if (colon == std::string::npos || !(angle >= 0 && angle < 90))
+              throw fail(where + ", entry 'Friction angles by region [deg]'",
+                         "'" + item + "' is not 'region: angle' with 0 <= angle < 90");
+            tool.region_friction.push_back(
+              {std::regex_replace(item.substr(0, colon), std::regex(R"(^\s+|\s+$)"), ""),
+               angle * M_PI / 180});
+          }
+        tool.curve = t.curve;
+        if (!t.curve.empty() && !t.vertices.empty())
+          throw fail(where, "give the outline by 'Vertices' or by 'Curve', not both");
         std::stringstream points(t.vertices);
         std::string       point;
         while (std::getline(points, point, ';'))
@@ -585,14 +617,15 @@ namespace cfm::io
                          "'" + point + "' is not 'x, y' (vertices are 'x1, y1; x2, y2; ...')");
             tool.vertices.push_back({x * scene.length_unit, y * scene.length_unit});
           }
-        if (tool.vertices.size() < 2)
-          throw fail(where + ", entry 'Vertices'", "a tool needs at least 2 vertices");
+        if (tool.vertices.size() < 2 && t.curve.empty())
+          throw fail(where + ", entry 'Vertices'", "a tool needs at least 2 vertices (or a Curve)");
         double area = 0;
         for (std::size_t j = 0; j < tool.vertices.size(); ++j)
           {
             const auto &a = tool.vertices[j], &b = tool.vertices[(j + 1) % tool.vertices.size()];
             area += a[0] * b[1] - b[0] * a[1];
           }
+        tool.closed = tool.vertices.size() > 2;
         if (tool.vertices.size() > 2 && !(area > 0))
           throw fail(where + ", entry 'Vertices'",
                      "the outline must go counter-clockwise and enclose an area");

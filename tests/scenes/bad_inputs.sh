@@ -54,6 +54,9 @@ tool='$a subsection Tool platen\n  set Motion = velocity\n  set Velocity y [m/s]
 check tool_without_contact "set 'Contact = true'"   "${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\nend"
 check tool_clockwise       "counter-clockwise"      "${on}${tool}  set Vertices = 0, 1; 0, 1.1; 1, 1.1; 1, 1\nend"
 check tool_bad_vertex      "is not 'x, y'"          "${on}${tool}  set Vertices = 0, 1; 1 1; 1, 1.1\nend"
+check tool_region_friction "not 'region: angle'"  "${on}${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\n  set Friction angles by region [deg] = body 5\nend"
+check tool_curve_and_vertices "not both"            "${on}${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\n  set Curve = top\nend"
+check tool_curve_on_mesh   "touches the mesh"       "${on}${tool}  set Curve = top\nend"
 check tool_velocity_on_fixed "only Motion = velocity" "${on}${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\n  set Motion = fixed\nend"
 
 echo "$passed passed, $failed failed"

@@ -57,6 +57,11 @@ namespace cfm::dynamics
     std::array<std::optional<Expression>, 2> force;    ///< [N] applied to the tool (force mode)
     double                                   mass = 0; ///< [kg], force mode; 0 = the mesh's mass
     double                                   friction_angle = 0; ///< against every region [rad]
+    /// Per region name, an angle that replaces friction_angle against it [rad].
+    std::vector<std::pair<std::string, double>> region_friction;
+    /// The physical curve of the mesh the outline came from ("" if from Vertices).
+    std::string                              curve;
+    bool closed = true; ///< a polygon; false: an open wall (2 vertices, or an open curve)
   };
 
   struct SolverSettings
