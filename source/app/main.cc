@@ -273,7 +273,11 @@ namespace
                           << '\n';
                 break;
               }
-            if (n > 0)
+            // The largest error over the run after its first 5 %, as the checks
+            // below: in the first steps every energy is round-off or a step load's
+            // first increments (the error is relative to the largest energy so far,
+            // which is then tiny too); those samples are in time_series.csv.
+            if (n > 0 && t > 0.05 * end_time)
               max_energy_error = std::max(max_energy_error, last.energy_error);
             // Early on the energies are tiny and a step load's first increments dominate:
             // judge the balance once 5 % of the run is done.

@@ -1045,7 +1045,12 @@ namespace cfm::dynamics
         const double input  = r.initial_energy + r.external_work;
         const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic + r.contact_elastic;
         const double lost   = r.interface_dissipated + r.damping_dissipated;
-        const double scale  = std::max({std::abs(input), stored + lost, 1e-300});
+        // Relative to the largest energy the run has held so far, not to this
+        // instant's: when bodies rise after an impact the input (gravity's work)
+        // shrinks, and in the first steps every energy is round-off; relative to
+        // the instant, a constant absolute error then reads as 10-100 %.
+        energy_scale = std::max({energy_scale, std::abs(input), stored + lost, 1e-300});
+        const double scale = energy_scale;
         r.energy_error      = std::abs(input - stored - lost) / scale;
         if (!(stored == stored) || !(input == input))
           r.energy_error = std::numeric_limits<double>::quiet_NaN();

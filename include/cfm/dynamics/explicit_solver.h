@@ -98,7 +98,7 @@ namespace cfm::dynamics
     double      kinetic = 0;               ///< [J]
     double      interface_dissipated = 0;  ///< damage + friction [J]
     double      damping_dissipated = 0;    ///< [J]
-    double      energy_error = 0;          ///< |in - stored - dissipated| / max(...)
+    double      energy_error = 0;          ///< |in - stored - dissipated| / the largest of |in|, stored + dissipated so far
     std::size_t damaged = 0, broken = 0;   ///< interface points
     std::vector<std::array<double, 2>> boundary_force;        ///< per boundary [N]
     std::vector<std::array<double, 2>> boundary_displacement; ///< mean, per boundary [m]
@@ -249,6 +249,7 @@ namespace cfm::dynamics
     bool                      has_body_force = false;
 
     double initial_dissipated = 0;
+    double energy_scale = 0; ///< largest |input| or stored + lost measured so far [J]
     double power_previous = 0, external_work = 0;
     double damping_power_previous = 0, damping_work = 0;
     std::vector<std::array<double, 2>> reaction;
