@@ -190,6 +190,33 @@ namespace cfm::io
         f.write(directory + "/" + name, points, conn, 2, 3 /* VTK_LINE */);
         interface_frames.emplace_back(time, name);
       }
+
+    // Rigid tools: their outlines where they are, as lines (tools.pvd), so that a
+    // scene's platens and pins show beside the bulk.
+    if (solver.n_tools() > 0)
+      {
+        std::vector<float>        points, tool_id;
+        std::vector<std::int32_t> conn;
+        for (std::size_t t = 0; t < solver.n_tools(); ++t)
+          {
+            const auto     outline = solver.tool_outline(t);
+            const auto     first   = std::int32_t(points.size() / 3);
+            const std::size_t n    = outline.size();
+            for (const auto &p : outline)
+              {
+                points.insert(points.end(), {float(p[0]), float(p[1]), 0.0f});
+                tool_id.push_back(float(t));
+              }
+            const std::size_t n_lines = solver.tool_closed(t) ? n : n - 1;
+            for (std::size_t j = 0; j < n_lines; ++j)
+              conn.insert(conn.end(), {first + std::int32_t(j), first + std::int32_t((j + 1) % n)});
+          }
+        VtuFile f;
+        f.add_point_array("tool", 1, std::move(tool_id));
+        const std::string name = std::string("fields/tools_") + suffix;
+        f.write(directory + "/" + name, points, conn, 2, 3 /* VTK_LINE */);
+        tool_frames.emplace_back(time, name);
+      }
     close_collections();
   }
 
@@ -198,6 +225,8 @@ namespace cfm::io
     write_pvd(directory + "/bulk.pvd", bulk_frames);
     if (!interface_frames.empty())
       write_pvd(directory + "/interfaces.pvd", interface_frames);
+    if (!tool_frames.empty())
+      write_pvd(directory + "/tools.pvd", tool_frames);
   }
 
   TimeSeriesWriter::TimeSeriesWriter(const std::string &file, const model::Model &model,

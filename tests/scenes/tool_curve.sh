@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A tool given as a Gmsh physical curve (tool_curve.prm): the outline is taken from
 # the mesh, the run completes, the platen travels the prescribed 5 um, pushes the
-# block down, and its time-series columns are there. Usage: tool_curve.sh SOLVER
+# block down, and its time-series columns and outline frames (tools.pvd) are there.
+# Usage: tool_curve.sh SOLVER
 set -euo pipefail
 solver="$1"
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -9,6 +10,11 @@ out="$(mktemp -d)/run"
 trap 'rm -rf "$(dirname "$out")"' EXIT
 "$solver" run "$here/tool_curve.prm" --output "$out" --quiet
 head -1 "$out/time_series.csv" | grep -q 'tool_work_J\[platen\]' || { echo "FAIL: no tool columns"; exit 1; }
+# The platen's outline is in the field output, one frame per bulk frame.
+frames="$(grep -c '<DataSet' "$out/tools.pvd")"
+[ "$frames" -eq "$(grep -c '<DataSet' "$out/bulk.pvd")" ] && [ "$frames" -gt 1 ] ||
+  { echo "FAIL: tools.pvd has $frames frames"; exit 1; }
+echo "ok   tools.pvd: $frames frames"
 python3 - "$out/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

@@ -128,6 +128,16 @@ namespace cfm::dynamics
     {
       return contact ? &contact->statistics() : nullptr;
     }
+    std::size_t n_tools() const { return tool_state.size(); }
+    /// Tool t's outline where it is now [m] (closed: the last vertex joins the first).
+    std::vector<std::array<double, 2>> tool_outline(std::size_t t) const
+    {
+      auto outline = settings.tools[t].vertices;
+      for (auto &p : outline)
+        p[0] += tool_state[t].d[0], p[1] += tool_state[t].d[1];
+      return outline;
+    }
+    bool tool_closed(std::size_t t) const { return settings.tools[t].closed; }
 
     /// Collective: makes u, v and the history complete on every rank (each rank
     /// advances only its own nodes and points). Call before reading the state.

@@ -26,7 +26,7 @@ namespace cfm::io
     void close_collections();
     std::string                               directory;
     const model::Model                       &m;
-    std::vector<std::pair<double, std::string>> bulk_frames, interface_frames;
+    std::vector<std::pair<double, std::string>> bulk_frames, interface_frames, tool_frames;
   };
 
   /// time_series.csv: time, energies, error, counts, force and displacement per
