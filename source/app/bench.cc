@@ -82,6 +82,25 @@ namespace cfm::app
         cells * (6 * 8 + 8 + 4 + 6 * 4 + 8 + 2 * 48 + 2 * 48 + 6 * 16 + (one_material ? 0 : 24));
       return (interface_pass + cell_pass) / cells;
     }
+    // The benchmark's rock: Augig-granite-like CFM parameters (Table 6-7) on a
+    // breakable region.
+    model::ModelSpec bench_spec()
+    {
+      model::ModelSpec spec;
+      spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
+      laws::CfmLawParameters law{};
+      law.normal_stiffness = 1.95e15;
+      law.shear_stiffness  = 1.98e14;
+      law.tensile_strength = 24.15e6;
+      law.cohesion         = 74.57e6;
+      law.friction_angle   = 48.76 * M_PI / 180;
+      law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+      law.orthotropic_tension = true; // an energy-consistent run (doc/model-notes.md)
+      law.finalize();
+      spec.interface_materials = {{"rock", "rock", law}};
+      return spec;
+    }
+
     // The benchmark's load: a small smooth initial velocity (every interface point
     // sees a jump) with the left side held.
     dynamics::SolverSettings bench_settings()
@@ -128,18 +147,7 @@ namespace cfm::app
         if (!root)
           msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
         const auto       mesh = mesh::read_gmsh(msh, 1.0);
-        model::ModelSpec spec;
-        spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
-        laws::CfmLawParameters law{};
-        law.normal_stiffness = 1.95e15;
-        law.shear_stiffness  = 1.98e14;
-        law.tensile_strength = 24.15e6;
-        law.cohesion         = 74.57e6;
-        law.friction_angle   = 48.76 * M_PI / 180;
-        law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
-        law.orthotropic_tension = true; // an energy-consistent run (doc/model-notes.md)
-        law.finalize();
-        spec.interface_materials = {{"rock", "rock", law}};
+        const model::ModelSpec spec = bench_spec();
         const auto model = model::build_model(mesh, spec);
         // About 4e7 cell-steps per timing (a few seconds).
         const std::size_t steps   = std::max<std::size_t>(50, std::size_t(4e7 / model.n_cells));
@@ -247,22 +255,10 @@ namespace cfm::app
         dynamics::restrict_to_this_rank(true);
         const auto msh  = mesh::mesh_geo_file(square_geo(cache, 0.0048), cache);
         const auto mesh = mesh::read_gmsh(msh, 1.0);
-        model::ModelSpec spec;
-        spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
-        laws::CfmLawParameters law{};
-        law.normal_stiffness = 1.95e15;
-        law.shear_stiffness  = 1.98e14;
-        law.tensile_strength = 24.15e6;
-        law.cohesion         = 74.57e6;
-        law.friction_angle   = 48.76 * M_PI / 180;
-        law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
-        law.orthotropic_tension = true;
-        law.finalize();
-        spec.interface_materials = {{"rock", "rock", law}};
-        const auto intact = model::build_model(mesh, spec);
+        const auto intact = model::build_model(mesh, bench_spec());
         auto       loose  = intact;
         for (auto &h : loose.initial_history)
-          h.broken = 1, h.max_opening = law.ultimate_opening;
+          h.broken = 1, h.max_opening = loose.laws[0].ultimate_opening;
         auto settings = [](const bool contact) {
           dynamics::SolverSettings s;
           s.end_time   = 1;

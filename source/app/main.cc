@@ -135,17 +135,8 @@ namespace
     if (std::count(used.begin(), used.end(), 1) != std::ptrdiff_t(lines.size()) || lines.empty())
       throw cfm::io::InputError(where + "curve '" + curve + "' is not one chain of lines (split it into "
                            "one tool per piece, or orient its lines the same way)");
-    if (closed)
-      {
-        double area = 0;
-        for (std::size_t j = 0; j < outline.size(); ++j)
-          {
-            const auto &a = outline[j], &b = outline[(j + 1) % outline.size()];
-            area += a[0] * b[1] - b[0] * a[1];
-          }
-        if (area < 0)
-          std::reverse(outline.begin(), outline.end());
-      }
+    if (closed && cfm::dynamics::twice_signed_area(outline) < 0)
+      std::reverse(outline.begin(), outline.end());
     mesh.boundary_edges = std::move(rest);
     mesh.curve_tags.erase(tag);
     closed_out = closed;

@@ -296,7 +296,7 @@ namespace cfm::dynamics
     // A node at a vertex of the other surface projects onto both edges at s = 0 and
     // 1 up to round-off: both must admit it, or it drops out of contact for a step.
     constexpr double end_tolerance = 1e-9;
-    std::vector<unsigned char> passed(n_local, 0);
+    passed.assign(n_local, 0);
     for (std::size_t i = 0; i < n_local; ++i)
       if (last_edge[i] >= 0)
         {

@@ -72,13 +72,7 @@ namespace cfm::dynamics
           {
             if (t.vertices.size() < 2)
               throw std::invalid_argument("tool '" + t.name + "': needs at least 2 vertices");
-            double area = 0; // shoelace: counter-clockwise > 0
-            for (std::size_t j = 0; j < t.vertices.size(); ++j)
-              {
-                const auto &p = t.vertices[j], &q = t.vertices[(j + 1) % t.vertices.size()];
-                area += p[0] * q[1] - q[0] * p[1];
-              }
-            if (t.closed && t.vertices.size() > 2 && !(area > 0))
+            if (t.closed && t.vertices.size() > 2 && !(twice_signed_area(t.vertices) > 0))
               throw std::invalid_argument("tool '" + t.name +
                                           "': vertices must go counter-clockwise (and enclose an area)");
             tools.push_back({t.name, t.vertices, t.closed && t.vertices.size() > 2});

@@ -619,14 +619,8 @@ namespace cfm::io
           }
         if (tool.vertices.size() < 2 && t.curve.empty())
           throw fail(where + ", entry 'Vertices'", "a tool needs at least 2 vertices (or a Curve)");
-        double area = 0;
-        for (std::size_t j = 0; j < tool.vertices.size(); ++j)
-          {
-            const auto &a = tool.vertices[j], &b = tool.vertices[(j + 1) % tool.vertices.size()];
-            area += a[0] * b[1] - b[0] * a[1];
-          }
         tool.closed = tool.vertices.size() > 2;
-        if (tool.vertices.size() > 2 && !(area > 0))
+        if (tool.closed && !(dynamics::twice_signed_area(tool.vertices) > 0))
           throw fail(where + ", entry 'Vertices'",
                      "the outline must go counter-clockwise and enclose an area");
         for (int d = 0; d < 2; ++d)

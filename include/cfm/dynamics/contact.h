@@ -37,6 +37,18 @@ namespace cfm::dynamics
     bool                               closed = true;
   };
 
+  /// Twice the signed area of a polygon (shoelace): > 0 if counter-clockwise.
+  inline double twice_signed_area(const std::vector<std::array<double, 2>> &polygon)
+  {
+    double area = 0;
+    for (std::size_t j = 0; j < polygon.size(); ++j)
+      {
+        const auto &a = polygon[j], &b = polygon[(j + 1) % polygon.size()];
+        area += a[0] * b[1] - b[0] * a[1];
+      }
+    return area;
+  }
+
   class Contact
   {
   public:
@@ -129,6 +141,7 @@ namespace cfm::dynamics
     std::vector<int>           best_edge;
     std::vector<double>        best_gap, best_s;
     std::vector<int>           best_rank;
+    std::vector<unsigned char> passed; ///< slid past the end of its last edge, this evaluation
     std::vector<double>        force; ///< 2 per local node, this evaluation
 
     std::vector<std::pair<unsigned, unsigned>> candidates; ///< (local node, edge)
