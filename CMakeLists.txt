@@ -57,3 +57,7 @@ target_link_libraries(cfm-solver PRIVATE cfm_input)
 
 enable_testing()
 add_subdirectory(tests)
+
+# Diagnostic: per-state energy audit of a scene's interface points (not run by CI).
+add_executable(cfm-energy-audit EXCLUDE_FROM_ALL benchmarks/energy_audit.cc)
+target_link_libraries(cfm-energy-audit PRIVATE cfm_input)
