@@ -21,6 +21,17 @@ add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/defa
 add_test(NAME double_tooth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/double_tooth.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/double_tooth.prm)
 add_test(NAME tool_curve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tool_curve.sh $<TARGET_FILE:cfm-solver>)
 set_tests_properties(bad_inputs default_scene double_tooth tool_curve PROPERTIES LABELS verification)
+# Held after fracture (issue 8): loads held 10x past the end of crack growth, the
+# energy must hold. The default scene (crack done by ~80 us) and a fragmenting
+# 400-cell plate (done by ~200 us), also on 2 ranks and with contact.
+set(held ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held_after_fracture.sh)
+add_test(NAME held_default_scene COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 800e-6)
+add_test(NAME held_plate400 COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3)
+add_test(NAME held_plate400_contact COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3 1 contact)
+add_test(NAME held_plate400_2_ranks COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3 2)
+set_tests_properties(held_default_scene held_plate400 held_plate400_contact PROPERTIES LABELS verification)
+set_tests_properties(held_plate400_2_ranks PROPERTIES LABELS "verification;mpi" PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The Quick-start scene's output opens in ParaView's readers, where ParaView is
 # installed (not a build dependency: apt-get install python3-paraview enables it).
 find_program(PVBATCH NAMES pvbatch pvbatch3.11)

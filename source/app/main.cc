@@ -222,8 +222,10 @@ namespace
             << (ranks > 1 ? " (" + std::to_string(ranks) + " ranks)" : "") << '\n';
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
         char buf[256];
-        std::snprintf(buf, sizeof buf, "time step %.4g s (stable bound %.4g s), %.0f steps\n",
-                      solver->time_step(), solver->stable_time_step(),
+        std::snprintf(buf, sizeof buf,
+                      "time step %.4g s (%.2g x the stable bound %.4g s), %.0f steps\n",
+                      solver->time_step(), solver->time_step() / solver->stable_time_step(),
+                      solver->stable_time_step(),
                       std::ceil(end_time / solver->time_step()));
         log << buf;
       }

@@ -106,6 +106,24 @@ namespace cfm::dynamics
         dt_bound *= std::sqrt(1 + zeta * zeta) - zeta;
       }
     dt_bound /= std::sqrt(1.0 + settings.local_damping);
+    // The automatic safety factor. Where interfaces can break, the law has
+    // stiffness kinks at delta_n = 0 (a damaged point: secant k_red open, penalty
+    // k_t closed; a broken one: 0 and k_t; an intact one with slip: k_t
+    // exp(-|delta_s|/delta_ct) and k_t), and these springs set the bound. Central
+    // differences crossing a kink create energy at a rate that grows steeply with
+    // omega dt: the default scene held 10x past its crack creates 11.6 % of the
+    // external work at 0.8 x the bound, 0.2 % at 0.5; a fragmenting 400-cell plate
+    // 50 % at 0.8, 1.3 % at 0.5, 0.27 % at 0.4 (doc/model-notes.md). Elastic
+    // scenes and unbreakable interfaces have no kink and keep 0.8.
+    safety = settings.safety_factor;
+    if (!(safety > 0))
+      {
+        const bool breakable =
+          m.n_interface_points > 0 &&
+          std::any_of(m.laws.begin(), m.laws.end(),
+                      [](const laws::CfmLawParameters &law) { return !law.unbreakable; });
+        safety = breakable ? 0.4 : 0.8;
+      }
     if (settings.time_step > 0)
       {
         if (settings.time_step > dt_bound && !settings.force_time_step)
@@ -116,13 +134,13 @@ namespace cfm::dynamics
                 << " s (Gershgorin bound of M^-1 K incl. interface stiffness"
                 << (settings.local_damping > 0 ? ", divided by sqrt(1 + local damping)" : "")
                 << "); use at most "
-                << dt_bound << " s, or 0 for " << settings.safety_factor << " x the bound";
+                << dt_bound << " s, or 0 for " << safety << " x the bound";
             throw std::invalid_argument(msg.str());
           }
         dt = settings.time_step;
       }
     else
-      dt = settings.safety_factor * dt_bound;
+      dt = safety * dt_bound;
 
     partition = make_partition(m);
     const std::size_t n_dofs = 2 * m.n_nodes;

@@ -75,7 +75,7 @@ namespace cfm::io
       double      thickness      = 1;
       double      end_time       = 0;
       double      time_step      = 0;
-      double      safety_factor  = 0.8;
+      double      safety_factor  = 0;
       double      local_damping  = 0;
       std::string kinematics     = "corotational";
       bool        contact        = false;
@@ -114,7 +114,12 @@ namespace cfm::io
                         "refused with the bound in the message.",
                         Patterns::Double(0, max_double));
       prm.add_parameter("Safety factor", e.safety_factor,
-                        "Fraction of the stable bound used when Time step is 0.",
+                        "Fraction of the stable bound used when Time step is 0. 0 (default): "
+                        "automatic, 0.4 where interfaces can break, 0.8 where none can. The "
+                        "law's stiffness changes at delta_n = 0 (damaged: secant open, k_t "
+                        "closed; broken: 0 open, k_t closed) create energy under central "
+                        "differences at a rate that grows steeply with omega dt; 0.4 keeps a "
+                        "fragmenting plate's energy balance within 0.3 % (doc/model-notes.md).",
                         Patterns::Double(0, 1));
       prm.add_parameter("Local damping", e.local_damping,
                         "Cundall local damping alpha (Eq 4-23), for quasi-static runs only; "
@@ -415,8 +420,9 @@ namespace cfm::io
       throw fail("subsection 'Simulation', entry 'Thickness [m]'", "must be > 0");
     if (!(e.end_time > 0))
       throw fail("subsection 'Simulation', entry 'End time [s]'", "must be > 0");
-    if (!(e.safety_factor > 0))
-      throw fail("subsection 'Simulation', entry 'Safety factor'", "must be in (0, 1]");
+    if (!(e.safety_factor >= 0 && e.safety_factor <= 1))
+      throw fail("subsection 'Simulation', entry 'Safety factor'",
+                 "must be in (0, 1], or 0 for the automatic choice");
     auto &s         = scene.solver;
     s.end_time      = e.end_time;
     s.time_step     = e.time_step;

@@ -69,7 +69,10 @@ namespace cfm::dynamics
     Kinematics kinematics = Kinematics::corotational;
     double end_time      = 0;   ///< [s]
     double time_step     = 0;   ///< [s]; 0 = safety_factor * stable bound
-    double safety_factor = 0.8;
+    /// Fraction of the stable bound; 0 = automatic: 0.4 where an interface can
+    /// break (the law's stiffness kinks at delta_n = 0 create energy at large
+    /// omega dt, doc/model-notes.md), 0.8 where none can.
+    double safety_factor = 0;
     bool   force_time_step = false; ///< accept a time_step above the bound (tests only)
     double local_damping = 0;   ///< Cundall alpha (Eq 4-23), quasi-static runs only
     std::array<double, 2> body_force{0, 0}; ///< [m/s^2]
@@ -115,6 +118,8 @@ namespace cfm::dynamics
     ExplicitSolver(const model::Model &model, SolverSettings settings);
 
     double stable_time_step() const { return dt_bound; }
+    /// The fraction of the stable bound in use (the automatic choice resolved).
+    double safety_factor() const { return safety; }
     double time_step() const { return dt; }
     std::size_t steps_done() const { return step_count; }
     double time() const { return step_count * dt; }
@@ -171,7 +176,7 @@ namespace cfm::dynamics
     const model::Model &m;
     SolverSettings      settings;
     Partition           partition;
-    double              dt = 0, dt_bound = 0;
+    double              dt = 0, dt_bound = 0, safety = 0;
     std::size_t         step_count = 0;
 
     /// point_force holds one extra, always zero, point: the target of unused

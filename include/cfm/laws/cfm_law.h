@@ -2,6 +2,7 @@
 // The rate-independent CFM cohesive law (thesis Ch. 5, spec cfm-model.md §3).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -160,6 +161,18 @@ namespace cfm::laws
 
     if (delta_n >= 0.0)
       {
+        // The faces separate: a broken point's friction spring lets go of its
+        // traction, and what it stored is dissipated (the pressure that held it is
+        // gone). Booked as the trapezoidal work of this step less the change of the
+        // stored energy, as for sliding below, so that the books match what the
+        // explicit scheme integrates.
+        // A step that reverses the slip across the whole spring would book a negative
+        // amount: the scheme created that energy, and the books keep showing it as
+        // an error rather than as negative dissipation.
+        if (h.broken && h.shear_traction != 0.0)
+          h.shear_dissipated +=
+            std::max(0.0, 0.5 * h.shear_traction * (delta_s - h.previous_slip) +
+                            0.5 * h.shear_traction * h.shear_traction / p.shear_stiffness);
         h.shear_traction = 0.0; // friction memory is lost once the faces separate
         h.previous_slip  = delta_s;
         return tension_branch(p, delta_n, delta_s, h);
@@ -208,13 +221,19 @@ namespace cfm::laws
     const double shear = std::abs(trial) > limit ? (trial > 0 ? limit : -limit) : trial;
     if (shear != trial)
       {
-        // Sliding at the limit over the plastic slip (|trial| - limit)/k_s; and if
-        // a drop of the normal pressure put the limit below the old traction, the
-        // spring energy released by that drop, (|T_old| - limit)^2/(2 k_s). Both
-        // >= 0; sticking dissipates nothing.
-        const double excess = std::abs(h.shear_traction) - limit;
-        h.shear_dissipated += limit * (std::abs(trial) - limit) / p.shear_stiffness +
-                              (excess > 0 ? 0.5 * excess * excess / p.shear_stiffness : 0.0);
+        // Sliding at the limit. Dissipated in the step: the trapezoidal work of the
+        // traction over the slip increment less the change of the spring's energy,
+        // (T_old + T)/2 (Delta delta_s - (T - T_old)/k_s), i.e. the mean traction
+        // times the plastic slip. The explicit scheme integrates the work of every
+        // force by this trapezoid (up to end terms), so the books close exactly; the
+        // old booking limit x plastic slip was off by (T - T_old)/2 x plastic slip
+        // per step whenever the pressure changed (doc/model-notes.md). Sticking
+        // dissipates nothing.
+        // (Negative only when one step reverses the traction through the whole
+        // elastic range: not booked, as above.)
+        const double t_old = h.shear_traction;
+        h.shear_dissipated += std::max(
+          0.0, 0.5 * (t_old + shear) * (slip_increment - (shear - t_old) / p.shear_stiffness));
       }
     h.shear_traction = shear;
     h.previous_slip  = delta_s;
