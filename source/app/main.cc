@@ -4,6 +4,7 @@
 //   cfm-solver --help-parameters
 //   cfm-solver mesh-stats MESH.msh|.geo [--unit mm]
 // Exit codes: 0 success, 2 bad input (nothing written), 3 the run went unstable.
+#include <cfm/dynamics/energy_monitor.h>
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/io/output.h>
@@ -155,7 +156,7 @@ namespace
     std::unique_ptr<model::Model>             model;
     std::unique_ptr<dynamics::ExplicitSolver> solver;
     std::vector<std::string>                  tool_names; // (scene.solver is moved into the solver)
-    double                                    end_time = 0;
+    double                                    end_time = 0, local_damping = 0;
     // Everything is read and checked before anything is written.
     try
       {
@@ -185,7 +186,8 @@ namespace
           if (!tool.curve.empty())
             tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
         model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
-        end_time = scene.solver.end_time;
+        end_time      = scene.solver.end_time;
+        local_damping = scene.solver.local_damping;
         for (const auto &t : scene.solver.tools)
           tool_names.push_back(t.name);
         solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
@@ -242,8 +244,17 @@ namespace
     const bool   terminal = isatty(STDOUT_FILENO) && !quiet;
     const auto   start    = Clock::now();
     auto         last_progress = start;
-    double       next_series = 0, next_field = 0, max_energy_error = 0;
-    bool         warned = false, unstable = false;
+    double       next_series = 0, next_field = 0;
+    bool         unstable = false;
+    dynamics::EnergyMonitor monitor;
+    // The one known constitutive cause of created energy, named only where it applies.
+    std::string stop_hint;
+    for (const auto &law : model->laws)
+      if (!law.unbreakable && !law.orthotropic_tension &&
+          law.shear_stiffness != law.normal_stiffness && local_damping == 0)
+        stop_hint = "Interfaces have k_s != k_t with 'Open shear stiffness = k_t': an undamped "
+                    "run then gains energy at every closure with slip (doc/model-notes.md); "
+                    "use k_s, or damping. ";
     dynamics::Measurements last;
     std::vector<std::array<double, 2>> peak_force(model->boundaries.size(), {0, 0});
     for (std::size_t n = 0; n <= n_steps; ++n)
@@ -257,43 +268,28 @@ namespace
             if (series)
               series->write(last);
             next_series += scene.output.series_interval;
-            if (!std::isfinite(last.energy_error) || !std::isfinite(last.kinetic))
+            // Every sample is judged, from the first step (the error is measured
+            // against the largest energy so far or the scene's energy floor).
+            const auto verdict = monitor.update(last);
+            if (verdict == dynamics::EnergyMonitor::Verdict::non_finite)
               {
                 unstable = true;
                 if (root)
-                  std::cerr << "\ncfm: error: the solution became non-finite at step " << n
-                          << " (t = " << t << " s); the time series up to here is in " << dir
-                          << '\n';
+                  std::cerr << "\ncfm: error: " << monitor.message()
+                            << ". The time series up to here is in " << dir << '\n';
                 break;
               }
-            // The largest error over the run after its first 5 %, as the checks
-            // below: in the first steps every energy is round-off or a step load's
-            // first increments (the error is relative to the largest energy so far,
-            // which is then tiny too); those samples are in time_series.csv.
-            if (n > 0 && t > 0.05 * end_time)
-              max_energy_error = std::max(max_energy_error, last.energy_error);
-            // Early on the energies are tiny and a step load's first increments dominate:
-            // judge the balance once 5 % of the run is done.
-            if (last.energy_error > 0.5 && n > 10 && t > 0.05 * end_time)
+            if (verdict == dynamics::EnergyMonitor::Verdict::stop)
               {
                 // Half the energy unaccounted for: the answer is meaningless.
                 unstable = true;
                 if (root)
-                  std::cerr << "\ncfm: error: energy balance error " << last.energy_error
-                            << " at t = " << t << " s: the run creates energy. If interfaces "
-                               "have k_s != k_t, an undamped run with 'Open shear stiffness = "
-                               "k_t' gains energy at every closure with slip "
-                               "(doc/model-notes.md); use k_s, or damping. Stopped; the time "
-                               "series up to here is in " << dir << '\n';
+                  std::cerr << "\ncfm: error: " << monitor.message() << ". " << stop_hint
+                            << "Stopped; the time series up to here is in " << dir << '\n';
                 break;
               }
-            if (last.energy_error > 0.05 && !warned && n > 10 && t > 0.05 * end_time)
-              {
-                warned = true;
-                if (root)
-                  std::cerr << "\ncfm: warning: energy balance error " << last.energy_error
-                          << " at t = " << t << " s exceeds 5 %\n";
-              }
+            if (verdict == dynamics::EnergyMonitor::Verdict::warn && root)
+              std::cerr << "\ncfm: warning: " << monitor.message() << '\n';
             for (std::size_t b = 0; b < peak_force.size(); ++b)
               for (int d = 0; d < 2; ++d)
                 if (std::abs(last.boundary_force[b][d]) > std::abs(peak_force[b][d]))
@@ -385,7 +381,7 @@ namespace
       .add("wall_time_s", wall)
       .add("cell_steps_per_s", double(model->n_cells) * double(solver->steps_done()) / wall)
       .add("energy_balance_error", last.energy_error)
-      .add("energy_balance_error_max", max_energy_error)
+      .add("energy_balance_error_max", monitor.largest_error())
       .add("ranks", (long long)ranks)
       .add_raw("energy", energy.str())
       .add_raw("interfaces", interfaces.str())
@@ -411,7 +407,7 @@ namespace
                       "broken %zu of %zu interface points\noutput: %s\n",
                       solver->steps_done(), format_duration(wall).c_str(),
                       double(model->n_cells) * double(solver->steps_done()) / wall,
-                      last.energy_error, max_energy_error, last.broken,
+                      last.energy_error, monitor.largest_error(), last.broken,
                       model->n_interface_points, dir.c_str());
         log << buf;
       }

@@ -443,15 +443,11 @@ namespace cfm::dynamics
             const double dsy = step_of(unsigned(i), 1) - (1 - s) * step_of(e.a, 1) - s * step_of(e.b, 1);
             const double trial = tangential[i] + k * (dsx * ux + dsy * uy), limit = mu_ij * F;
             T = std::abs(trial) > limit ? std::copysign(limit, trial) : trial;
-            // Sliding: the mean traction of the step times the plastic slip
-            // (|trial| - limit)/k, i.e. the trapezoidal work over the slip less the
-            // change of the spring's energy -- what the explicit scheme integrates,
-            // so the books close when the pressure changes during sliding (limit x
-            // plastic slip was off by (T - T_old)/2 per unit plastic slip). A step
-            // that reverses the traction through the whole elastic range would give
-            // a negative amount: not booked (doc/model-notes.md, friction).
+            // The plastic slip (|trial| - limit)/k at the limit force. (Not
+            // (trial^2 - T^2)/2k: a step's slip is often far beyond the elastic range
+            // mu F/k, and the predictor's energy k ds^2/2 was never put in.)
             if (T != trial)
-              dissipated += std::max(0.0, 0.5 * (tangential[i] + T) * (trial - T) / k);
+              dissipated += limit * (std::abs(trial) - limit) / k;
           }
         else
           dissipated += 0.5 * tangential[i] * tangential[i] / k;

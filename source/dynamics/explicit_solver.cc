@@ -237,6 +237,7 @@ namespace cfm::dynamics
     std::sort(traction_dofs.begin(), traction_dofs.end());
     traction_dofs.erase(std::unique(traction_dofs.begin(), traction_dofs.end()),
                         traction_dofs.end());
+    estimate_energy_floor();
     last.boundary_force.assign(m.boundaries.size(), {0, 0});
     last.boundary_displacement.assign(m.boundaries.size(), {0, 0});
     last.tool_force.assign(settings.tools.size(), {0, 0});
@@ -371,6 +372,70 @@ namespace cfm::dynamics
         block.runs.end = plain_runs.size();
         blocks.push_back(block);
       }
+  }
+
+  void ExplicitSolver::estimate_energy_floor()
+  {
+    // Order-of-magnitude energies of what the scene prescribes, each sampled at 65
+    // instants of [0, end time] and on at most ~2000 nodes or edges: a prescribed
+    // displacement u strains the body by u/L (L = sqrt(area)): E (u/L)^2 V/2; a
+    // velocity v moves its mass: M v^2/2; a traction s strains it: s^2 V/(2E); a
+    // body force g lifts it by L: M g L; a tool's force F compresses the
+    // thickness: F^2/(2 E t); an initial velocity: its kinetic energy.
+    double volume = 0, mass = 0, stiffest = 0;
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      volume += m.cell_volume[c];
+    for (const double mn : m.mass)
+      mass += mn;
+    for (const auto &r : m.regions)
+      stiffest = std::max(stiffest, r.material.youngs_modulus);
+    if (!(volume > 0) || !(stiffest > 0))
+      return;
+    const double length = std::sqrt(volume / m.thickness), T = settings.end_time;
+    double       u_max = 0, v_max = 0, s_max = 0, f_max = 0; // this rank's constraints
+    auto         times = [&](auto &&visit) {
+      for (int k = 0; k <= 64; ++k)
+        visit(T * k / 64.0);
+    };
+    const std::size_t c_stride = std::max<std::size_t>(1, constraints.size() / 2000);
+    for (std::size_t i = 0; i < constraints.size(); i += c_stride)
+      if (const auto &c = constraints[i]; c.value)
+        times([&](double t) {
+          const double value = std::abs((*c.value)(c.x, c.y, t));
+          (c.is_velocity ? v_max : u_max) = std::max(c.is_velocity ? v_max : u_max, value);
+        });
+    const std::size_t t_stride = std::max<std::size_t>(1, traction_edges.size() / 2000);
+    for (std::size_t i = 0; i < traction_edges.size(); i += t_stride)
+      {
+        const auto &e = traction_edges[i];
+        times([&](double t) {
+          if (e.bc->pressure)
+            s_max = std::max(s_max, std::abs((*e.bc->pressure)(e.x, e.y, t)));
+          for (int d = 0; d < 2; ++d)
+            if (e.bc->component[d])
+              s_max = std::max(s_max, std::abs((*e.bc->component[d])(e.x, e.y, t)));
+        });
+      }
+    for (const auto &tool : settings.tools)
+      for (int d = 0; d < 2; ++d)
+        times([&](double t) {
+          if (tool.velocity[d])
+            v_max = std::max(v_max, std::abs((*tool.velocity[d])(0, 0, t)));
+          if (tool.force[d])
+            f_max = std::max(f_max, std::abs((*tool.force[d])(0, 0, t)));
+        });
+    double initial = 0;
+    for (std::size_t n = 0; n < m.n_nodes; ++n)
+      initial += 0.5 * m.mass[n] * (v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1]);
+    double extremes[2] = {u_max, v_max}; // the same floor on every rank
+    max_over_ranks(extremes, 2, partition);
+    u_max = extremes[0], v_max = extremes[1];
+    const double g = std::hypot(settings.body_force[0], settings.body_force[1]);
+    const double scene_energy = std::max(
+      {0.5 * stiffest * (u_max / length) * (u_max / length) * volume, 0.5 * mass * v_max * v_max,
+       0.5 * s_max * s_max * volume / stiffest, mass * g * length,
+       0.5 * f_max * f_max / (stiffest * m.thickness), initial});
+    floor_energy = std::isfinite(scene_energy) ? 1e-3 * scene_energy : 0.0;
   }
 
   void ExplicitSolver::current_normals(const std::size_t edge0, const std::size_t count,
@@ -1059,9 +1124,10 @@ namespace cfm::dynamics
         const double lost   = r.interface_dissipated + r.damping_dissipated;
         // Relative to the largest energy the run has held so far, not to this
         // instant's: when bodies rise after an impact the input (gravity's work)
-        // shrinks, and in the first steps every energy is round-off; relative to
-        // the instant, a constant absolute error then reads as 10-100 %.
-        energy_scale = std::max({energy_scale, std::abs(input), stored + lost, 1e-300});
+        // shrinks; relative to the instant, a constant absolute error then reads
+        // as 10-100 %. And never to less than the scene's energy floor: in the
+        // first steps every energy is round-off or the first increment of a ramp.
+        energy_scale = std::max({energy_scale, std::abs(input), stored + lost, floor_energy, 1e-300});
         const double scale = energy_scale;
         r.energy_error      = std::abs(input - stored - lost) / scale;
         if (!(stored == stored) || !(input == input))

@@ -193,6 +193,12 @@ namespace cfm::dynamics
       MPI_Allreduce(MPI_IN_PLACE, values, int(count), MPI_DOUBLE, MPI_SUM, communicator);
   }
 
+  void max_over_ranks(double *values, const std::size_t count, const Partition &p)
+  {
+    if (p.size > 1)
+      MPI_Allreduce(MPI_IN_PLACE, values, int(count), MPI_DOUBLE, MPI_MAX, communicator);
+  }
+
   void gather_bytes(void *data, const std::size_t item_bytes, const std::vector<std::size_t> &begin,
                     const Partition &p)
   {

@@ -120,6 +120,12 @@ namespace cfm::dynamics
     double stable_time_step() const { return dt_bound; }
     /// The fraction of the stable bound in use (the automatic choice resolved).
     double safety_factor() const { return safety; }
+    /// The smallest energy the balance error is measured against [J]: 1e-3 of the
+    /// energy the scene's loads can put in (estimated at setup from the prescribed
+    /// displacements, velocities, tractions, body force, tools and initial
+    /// velocity over the end time), so that the error means something from the
+    /// first step, when every energy is still round-off.
+    double energy_floor() const { return floor_energy; }
     double time_step() const { return dt; }
     std::size_t steps_done() const { return step_count; }
     double time() const { return step_count * dt; }
@@ -265,6 +271,8 @@ namespace cfm::dynamics
 
     double initial_dissipated = 0;
     double energy_scale = 0; ///< largest |input| or stored + lost measured so far [J]
+    double floor_energy = 0; ///< see energy_floor()
+    void   estimate_energy_floor();
     double power_previous = 0, external_work = 0;
     double damping_power_previous = 0, damping_work = 0;
     std::vector<std::array<double, 2>> reaction;

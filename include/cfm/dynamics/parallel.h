@@ -50,6 +50,8 @@ namespace cfm::dynamics
 
   /// Sum over ranks, in place (no-op on one rank).
   void sum_over_ranks(double *values, std::size_t count, const Partition &partition);
+  /// Maximum over ranks, in place (no-op on one rank).
+  void max_over_ranks(double *values, std::size_t count, const Partition &partition);
 
   /// Gathers the owned segments of a per-node (2 doubles) or per-point array on
   /// every rank, so that each holds the full array (for output).
