@@ -8,12 +8,18 @@ include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Verification against analytical solutions (label verification).
-foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools)
+foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor)
   add_executable(verify_${name} verification/${name}_test.cc)
   target_link_libraries(verify_${name} PRIVATE cfm_core GTest::gtest_main)
   target_compile_definitions(verify_${name} PRIVATE CFM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/verification/data")
   gtest_discover_tests(verify_${name} PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Results independent of the mesh file's numbering (reads the default scene).
+add_executable(verify_numbering verification/numbering_test.cc)
+target_link_libraries(verify_numbering PRIVATE cfm_input GTest::gtest_main)
+target_compile_definitions(verify_numbering PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(verify_numbering PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
 # Scene-level checks through the executable.
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inputs.sh $<TARGET_FILE:cfm-solver>)

@@ -342,15 +342,38 @@ namespace cfm::dynamics
         if (s < -reach || s > 1 + reach)
           continue;
 
-        // Only an edge that faces the node's own surface (n_edge . n_node < 0).
-        double sx = 0, sy = 0;
+        // Only an edge that faces the node's own surface (n_edge . n_node < 0),
+        // n_node the sum of its own edges' normals -- and, at a convex corner of
+        // two own edges, also an edge whose inward normal lies inside the corner's
+        // outward cone: there the sum can lie along the obstacle (a fragment corner
+        // bounded by two broken faces, landing on a flat base: let through 0.54 mm,
+        // 5 % of an edge, in the pile test once the mesh numbering changed).
+        double sx = 0, sy = 0, own_normal[2][2] = {{0, 0}, {0, 0}};
+        unsigned n_own = 0;
         for (const unsigned own_index : node_edges[n])
           {
-            const auto &own = edges[own_index];
-            sx += own.outward * (x[2 * own.b + 1] - x[2 * own.a + 1]);
-            sy -= own.outward * (x[2 * own.b] - x[2 * own.a]);
+            const auto  &own = edges[own_index];
+            const double ox  = own.outward * (x[2 * own.b + 1] - x[2 * own.a + 1]);
+            const double oy  = -own.outward * (x[2 * own.b] - x[2 * own.a]);
+            if (n_own < 2)
+              own_normal[n_own][0] = ox, own_normal[n_own][1] = oy;
+            ++n_own;
+            sx += ox, sy += oy;
           }
-        if ((sx * ty - sy * tx) * e.outward >= 0)
+        bool facing = (sx * ty - sy * tx) * e.outward < 0;
+        if (!facing && n_own == 2)
+          {
+            // -n_edge = a n_1 + b n_2 with a, b >= 0 (a convex corner: n_1 x n_2 != 0).
+            const double mx = -e.outward * ty, my = e.outward * tx; // -n_edge (times len)
+            const double *n1 = own_normal[0], *n2 = own_normal[1];
+            const double det = n1[0] * n2[1] - n1[1] * n2[0];
+            if (std::abs(det) > 1e-6 * (n1[0] * n1[0] + n1[1] * n1[1] + n2[0] * n2[0] + n2[1] * n2[1]))
+              {
+                const double a = (mx * n2[1] - my * n2[0]) / det, b = (n1[0] * my - n1[1] * mx) / det;
+                facing = a >= 0 && b >= 0;
+              }
+          }
+        if (!facing)
           continue;
         int rank = 0;
         const int previous = in_contact[n] ? last_edge[n] : -1;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -56,8 +57,27 @@ namespace cfm::model
     }
   } // namespace
 
-  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec)
+  Model build_model(const mesh::Mesh &file_mesh, const ModelSpec &spec)
   {
+    // The model is canonical: nothing in it depends on how the file numbers its
+    // nodes, orders its elements or starts each triangle, so that the results are
+    // bitwise the same for any numbering of one geometry (issue 8). Each triangle
+    // starts at its vertex with the smallest (x, y) (counter-clockwise order
+    // kept), cells follow the Morton curve of their centroids with ties broken by
+    // the centroid itself, an interface edge's side A is its cell that comes
+    // first, its edges in the order of their cells and of the edges in them.
+    mesh::Mesh mesh = file_mesh;
+    auto       before = [&](const unsigned a, const unsigned b) {
+      return mesh.vertices[a] < mesh.vertices[b]; // lexicographic (x, y)
+    };
+    for (auto &t : mesh.triangles)
+      {
+        int first = 0;
+        for (int j = 1; j < 3; ++j)
+          if (before(t[j], t[first]))
+            first = j;
+        std::rotate(t.begin(), t.begin() + first, t.end());
+      }
     Model model;
     model.thickness    = spec.thickness;
     model.plane_strain = spec.plane_strain;
@@ -98,16 +118,29 @@ namespace cfm::model
       for (int d = 0; d < 2; ++d)
         lo[d] = std::min(lo[d], v[d]), hi[d] = std::max(hi[d], v[d]);
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
-    std::vector<std::pair<std::uint64_t, unsigned>> keyed(n_triangles);
+    struct Keyed
+    {
+      std::uint64_t key;
+      double        x, y;
+      unsigned      triangle;
+      bool operator<(const Keyed &o) const
+      {
+        return key != o.key ? key < o.key : (x != o.x ? x < o.x : y < o.y);
+      }
+    };
+    std::vector<Keyed> keyed(n_triangles);
     for (unsigned c = 0; c < n_triangles; ++c)
       {
         const auto &t = mesh.triangles[c];
         double      centroid[2];
         for (int d = 0; d < 2; ++d)
           centroid[d] = (mesh.vertices[t[0]][d] + mesh.vertices[t[1]][d] + mesh.vertices[t[2]][d]) / 3;
-        keyed[c] = {morton_key((centroid[0] - lo[0]) / extent, (centroid[1] - lo[1]) / extent), c};
+        keyed[c] = {morton_key((centroid[0] - lo[0]) / extent, (centroid[1] - lo[1]) / extent),
+                    centroid[0], centroid[1], c};
       }
-    std::sort(keyed.begin(), keyed.end());
+    // (Two triangles of a valid mesh never share a centroid, so the order is total;
+    // stable_sort keeps even a degenerate file deterministic.)
+    std::stable_sort(keyed.begin(), keyed.end());
     if (spec.random_cell_order)
       std::shuffle(keyed.begin(), keyed.end(), std::mt19937(12345));
     std::vector<unsigned> cell_of_triangle(n_triangles);
@@ -115,8 +148,8 @@ namespace cfm::model
     model.cell_mesh_index.resize(n_triangles);
     for (unsigned c = 0; c < n_triangles; ++c)
       {
-        model.cell_mesh_index[c]              = keyed[c].second;
-        cell_of_triangle[keyed[c].second] = c;
+        model.cell_mesh_index[c]            = keyed[c].triangle;
+        cell_of_triangle[keyed[c].triangle] = c;
       }
 
     // Nodes in cell order: breakable cells own their three nodes; elastic cells
@@ -226,8 +259,17 @@ namespace cfm::model
       }
 
     // Interface points: both vertices of every edge with a breakable cell on a side.
-    const auto all_edges = mesh::edges(mesh);
-    std::vector<std::pair<unsigned, std::size_t>> ordered_edges; // (first cell, edge)
+    auto all_edges = mesh::edges(mesh);
+    // Side A of an inner edge is the cell that comes first in the model.
+    for (auto &edge : all_edges)
+      if (edge.cell[1] != mesh::invalid &&
+          cell_of_triangle[edge.cell[1]] < cell_of_triangle[edge.cell[0]])
+        {
+          std::swap(edge.cell[0], edge.cell[1]);
+          std::swap(edge.local_edge[0], edge.local_edge[1]);
+        }
+    // (first cell, its local edge, edge): the local edge orders a cell's edges.
+    std::vector<std::tuple<unsigned, unsigned, std::size_t>> ordered_edges;
     for (std::size_t e = 0; e < all_edges.size(); ++e)
       {
         const auto &edge = all_edges[e];
@@ -237,12 +279,11 @@ namespace cfm::model
         if (spec.regions[r0].type == RegionType::elastic &&
             spec.regions[r1].type == RegionType::elastic)
           continue;
-        ordered_edges.push_back(
-          {std::min(cell_of_triangle[edge.cell[0]], cell_of_triangle[edge.cell[1]]), e});
+        ordered_edges.emplace_back(cell_of_triangle[edge.cell[0]], edge.local_edge[0], e);
       }
     std::sort(ordered_edges.begin(), ordered_edges.end());
     model.cell_point_begin.assign(n_triangles + 1, 0);
-    for (const auto &[first, e] : ordered_edges)
+    for (const auto &[first, local, e] : ordered_edges)
       {
         model.cell_point_begin[first + 1] += 2;
         const auto    &edge = all_edges[e];
@@ -343,6 +384,16 @@ namespace cfm::model
           }
         b.nodes.assign(nodes.begin(), nodes.end());
         std::sort(b.nodes.begin(), b.nodes.end());
+        // Outer edges by their nodes, each from its smaller node: the file's order
+        // and orientation of the line elements do not matter.
+        std::vector<std::array<unsigned, 2>> outer;
+        for (std::size_t k = 0; k + 1 < b.edge_nodes.size(); k += 2)
+          outer.push_back({std::min(b.edge_nodes[k], b.edge_nodes[k + 1]),
+                           std::max(b.edge_nodes[k], b.edge_nodes[k + 1])});
+        std::sort(outer.begin(), outer.end());
+        b.edge_nodes.clear();
+        for (const auto &e : outer)
+          b.edge_nodes.insert(b.edge_nodes.end(), e.begin(), e.end());
         model.boundaries.push_back(std::move(b));
       }
     return model;

@@ -10,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 using namespace cfm;
 
@@ -90,7 +93,24 @@ TEST(Pile, CrackedPlateFallsAndPilesUpWithoutPassingThrough)
         }
     }
   // No fragment node inside another cell (of the plate or of the base) by more than
-  // 5 % of an edge, and every fragment above the base's top.
+  // 5 % of an edge, and every fragment above the base's top where it is now (the
+  // soft base, E = 0.1 GPa, is indented under the corners that land on it: a
+  // fragment node may sit below the base's undeformed top without being in it).
+  std::vector<std::array<double, 2>> base_top; // current positions, by x
+  for (std::size_t n = 0; n < model.n_nodes; ++n)
+    if (std::abs(model.reference_position[2 * n + 1] - 0.02) < 1e-12) // the base's top
+      base_top.push_back({model.reference_position[2 * n] + u[2 * n],
+                          model.reference_position[2 * n + 1] + u[2 * n + 1]});
+  std::sort(base_top.begin(), base_top.end());
+  auto top_at = [&](const double x) {
+    for (std::size_t i = 0; i + 1 < base_top.size(); ++i)
+      if (x >= base_top[i][0] && x <= base_top[i + 1][0])
+        {
+          const double w = (x - base_top[i][0]) / (base_top[i + 1][0] - base_top[i][0] + 1e-300);
+          return (1 - w) * base_top[i][1] + w * base_top[i + 1][1];
+        }
+    return 0.0; // beside the base: its bottom, the fixed support, is the floor
+  };
   double deepest = 0;
   for (std::size_t n = 0; n < model.n_nodes; ++n)
     {
@@ -98,7 +118,7 @@ TEST(Pile, CrackedPlateFallsAndPilesUpWithoutPassingThrough)
       const double py = model.reference_position[2 * n + 1] + u[2 * n + 1];
       ASSERT_TRUE(std::isfinite(px) && std::isfinite(py));
       if (model.reference_position[2 * n + 1] > 0.025)
-        lowest = std::min(lowest, py);
+        lowest = std::min(lowest, py - top_at(px));
       for (std::size_t c = 0; c < model.n_cells; ++c)
         {
           const unsigned *cn = &model.cell_nodes[3 * c];
@@ -113,14 +133,14 @@ TEST(Pile, CrackedPlateFallsAndPilesUpWithoutPassingThrough)
   const auto *cs = solver.contact_statistics();
   test::report("cracked plate (32 fragments) falling 10 mm onto a base, %zu steps (%.3f s): energy "
                "error <= %.2e, deepest node inside another cell %.2e of an edge, lowest fragment "
-               "node %.2e m above the base, penetration <= %.2e of an edge, %zu interface edges "
+               "node %.2e m above the base's current top, penetration <= %.2e of an edge, %zu interface edges "
                "released to contact, %zu searches, friction + damping work %.3e J, contact %.2f s",
-               steps, solver.time(), max_error, deepest / h, lowest - 0.02,
+               steps, solver.time(), max_error, deepest / h, lowest,
                cs->max_penetration_per_edge, cs->released_edges, cs->searches, cs->friction_work,
                cs->seconds);
   EXPECT_LT(max_error, 0.01);        // the 1 %
   EXPECT_LT(deepest, 0.05 * h);      // no pass-through
-  EXPECT_GT(lowest, 0.02 - 0.05 * h);
+  EXPECT_GT(lowest, -0.05 * h);
   EXPECT_GT(cs->released_edges, 0u); // the pile did break pairs apart
 }
 
