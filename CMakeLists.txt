@@ -36,6 +36,7 @@ add_library(cfm_core STATIC
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
   source/dynamics/contact.cc
+  source/io/checks.cc
   source/io/output.cc
   source/io/picture.cc
   source/mesh/packing.cc

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cfm — Cohesive Fragment Model solver: the one entry point.
-#   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet]   run a scene
+#   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet] [--strict]   run a scene
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
 #   ./cfm reproduce R1 [--quick]                              a thesis reference case
@@ -64,7 +64,26 @@ case "$command" in
     if [ "$ranks" = 1 ]; then
       exec "$build/cfm-solver" run "${args[@]}"
     fi
-    exec mpirun -np "$ranks" --oversubscribe "$build/cfm-solver" run "${args[@]}"
+    # Under mpirun a rank's stdout is a pseudo-terminal even when ours is a file:
+    # tell the solver whether its progress line may redraw itself.
+    if [ -t 1 ]; then export CFM_STDOUT_IS_TERMINAL=1; else export CFM_STDOUT_IS_TERMINAL=0; fi
+    # Ctrl-C: Open MPI's mpirun would SIGTERM the ranks only after
+    # odls_base_sigkill_timeout (1 s) and SIGKILL them as long again later, maybe
+    # while they write. So mpirun runs in its own process group (set -m: the
+    # terminal's Ctrl-C reaches this script only) and gets SIGUSR1, which it
+    # forwards at once; the ranks finish the step, close the output and exit 130,
+    # which mpirun returns. (stdin from /dev/null: a background job reading the
+    # terminal would be stopped.)
+    set -m
+    mpirun -np "$ranks" --oversubscribe "$build/cfm-solver" run "${args[@]}" < /dev/null &
+    pid=$!
+    trap 'kill -USR1 "$pid" 2>/dev/null || true' INT TERM
+    while :; do
+      code=0
+      wait "$pid" || code=$?
+      kill -0 "$pid" 2>/dev/null || break # else wait returned for a signal
+    done
+    exit "$code"
     ;;
   bench)
     ensure_build

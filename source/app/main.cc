@@ -1,11 +1,16 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // The solver executable behind the ./cfm wrapper:
-//   cfm-solver run SCENE.prm [--output DIR] [--quiet]
+//   cfm-solver run SCENE.prm [--output DIR] [--quiet] [--strict]
 //   cfm-solver --help-parameters
 //   cfm-solver mesh-stats MESH.msh|.geo [--unit mm]
-// Exit codes: 0 success, 2 bad input (nothing written), 3 the run went unstable.
+// Exit codes: 0 success; 2 bad input (found before the run: nothing written; an
+// expression that turns NaN during the run: the output so far, status
+// "bad_input"); 3 the run went unstable; 130 interrupted (SIGINT/SIGTERM): the
+// current step finished, the output closed, status "interrupted".
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/parallel.h>
+#include <cfm/dynamics/printing.h>
+#include <cfm/io/checks.h>
 #include <cfm/io/output.h>
 #include <cfm/io/picture.h>
 #include <cfm/io/scene.h>
@@ -14,12 +19,15 @@
 #include <cfm/scenes/reproduce.h>
 
 #include <mpi.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,12 +44,47 @@ namespace
 
   int usage()
   {
-    std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet]\n"
+    std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict]\n"
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n"
                  "       cfm reproduce R1 [--quick] [--output DIR]\n"
                  "       cfm bench [--quick]\n";
     return 2;
+  }
+
+  /// Set by SIGINT, SIGTERM or SIGUSR1; the time loop finishes its step, agrees
+  /// across ranks and stops cleanly. A second Ctrl-C ends the process at once
+  /// (the SIGINT handler resets itself). SIGUSR1 is what ./cfm run -n sends: Open
+  /// MPI's mpirun forwards it to the ranks at once, whereas on Ctrl-C it sends
+  /// SIGTERM after odls_base_sigkill_timeout (1 s) and SIGKILL as long again later.
+  volatile std::sig_atomic_t interrupt_signal = 0;
+
+  extern "C" void on_interrupt(const int signal) { interrupt_signal = signal; }
+
+  void install_interrupt_handler()
+  {
+    struct sigaction action = {};
+    action.sa_handler       = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGUSR1, &action, nullptr);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, nullptr);
+  }
+
+  /// Whether the progress line may redraw itself ('\r', erase to end of line).
+  /// Under an MPI launcher a rank's stdout is a pseudo-terminal even when the
+  /// launcher's own output goes to a file (Open MPI), so isatty says nothing: the
+  /// ./cfm wrapper, which sees the real stdout, passes CFM_STDOUT_IS_TERMINAL.
+  bool progress_redraws()
+  {
+    if (const char *told = std::getenv("CFM_STDOUT_IS_TERMINAL"))
+      return std::string(told) == "1";
+    for (const char *launcher : {"OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMIX_RANK", "MPI_LOCALRANKID"})
+      if (std::getenv(launcher))
+        return false;
+    const char *term = std::getenv("TERM");
+    return isatty(STDOUT_FILENO) && !(term && std::string(term) == "dumb");
   }
 
   std::string format_duration(double s)
@@ -59,13 +102,13 @@ namespace
   }
 
   void print_statistics(const cfm::mesh::MeshStatistics &s, std::size_t interface_points,
-                        double length_unit, std::ostream &out)
+                        double length_unit, std::ostream &out, const char *points_note = "")
   {
-    char buf[256];
+    char buf[512];
     std::snprintf(buf, sizeof buf,
-                  "mesh: %zu cells, %zu vertices, %zu interface points; edge min/mean/max "
+                  "mesh: %zu cells, %zu vertices, %zu interface points%s; edge min/mean/max "
                   "%.4g/%.4g/%.4g (mesh units); smallest angle %.1f deg\n",
-                  s.cells, s.vertices, interface_points, s.edge_min / length_unit,
+                  s.cells, s.vertices, interface_points, points_note, s.edge_min / length_unit,
                   s.edge_mean / length_unit, s.edge_max / length_unit, s.smallest_angle_deg);
     out << buf;
   }
@@ -143,23 +186,48 @@ namespace
     return outline;
   }
 
-  int run(const std::string &prm_file, const std::string &output_override, bool quiet)
+  int run(const std::string &prm_file, const std::string &output_override, bool quiet,
+          const bool strict)
   {
     using namespace cfm;
     const int  rank  = dynamics::mpi_rank();
     const int  ranks = dynamics::mpi_size();
     const bool root  = rank == 0;
     quiet            = quiet || !root; // one voice: rank 0 prints and writes
+    install_interrupt_handler(); // a signal during the setup stops before anything is written
     io::Scene                                 scene;
     mesh::Mesh                                mesh;
     std::unique_ptr<model::Model>             model;
     std::unique_ptr<dynamics::ExplicitSolver> solver;
     std::vector<std::string>                  tool_names; // (scene.solver is moved into the solver)
     double                                    end_time = 0;
+    std::vector<std::string>                  warnings;
+    std::vector<io::WatchedExpression>        expressions;
     // Everything is read and checked before anything is written.
     try
       {
         scene = io::read_scene(prm_file, output_override);
+        // Rank 0 writes: it checks that it can, before anything is written.
+        {
+          std::string failure;
+          if (root)
+            try
+              {
+                io::check_output_directory(scene.output.directory,
+                                           "'" + prm_file + "', " +
+                                             (output_override.empty() ?
+                                                "subsection 'Output', entry 'Directory'" :
+                                                "--output"));
+              }
+            catch (const io::InputError &e)
+              {
+                failure = e.what();
+              }
+          int failed = failure.empty() ? 0 : 1;
+          MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+          if (failed)
+            throw io::InputError(failure);
+        }
         const auto cache =
           (std::filesystem::path(scene.output.directory).parent_path() / ".mesh-cache").string();
         // Rank 0 meshes a .geo first; the others then find it in the cache. A
@@ -188,7 +256,24 @@ namespace
         end_time = scene.solver.end_time;
         for (const auto &t : scene.solver.tools)
           tool_names.push_back(t.name);
-        solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
+        io::check_expressions(*model, scene.solver, scene.length_unit);
+        expressions = io::watched_expressions(scene.solver); // valid after the move
+        try
+          {
+            solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
+          }
+        catch (const std::invalid_argument &e)
+          {
+            // The solver's own words; the step it refuses is this entry's.
+            const std::string what = e.what();
+            if (what.rfind("the time step ", 0) == 0)
+              throw io::InputError("'" + prm_file + "', subsection 'Simulation', entry 'Time step [s]': " + what);
+            throw;
+          }
+        warnings = scene.warnings;
+        for (auto &w : io::plausibility_warnings(
+               {scene, *model, end_time, solver->time_step(), tool_names.size()}))
+          warnings.push_back(std::move(w));
       }
     catch (const io::InputError &e)
       {
@@ -203,17 +288,47 @@ namespace
         return 2;
       }
 
-    const std::string dir = scene.output.directory;
+    {
+      int signalled = interrupt_signal != 0 ? 1 : 0;
+      MPI_Allreduce(MPI_IN_PLACE, &signalled, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+      if (signalled)
+        {
+          if (root)
+            std::cerr << "cfm: interrupted during the setup: nothing written\n";
+          return 130;
+        }
+    }
     if (root)
+      for (const auto &w : warnings)
+        std::cerr << "cfm: warning: " << w << '\n';
+    if (strict && !warnings.empty())
       {
-        std::filesystem::create_directories(dir);
-        std::filesystem::remove_all(dir + "/fields");
-        std::ofstream(dir + "/used.prm") << scene.used_parameters;
+        if (root)
+          std::cerr << "cfm: error: '" << prm_file << "': " << warnings.size() << " warning"
+                    << (warnings.size() > 1 ? "s" : "") << " and --strict: nothing written\n";
+        return 2;
       }
 
-    if (root)
-      for (const auto &w : scene.warnings)
-        std::cerr << "cfm: warning: " << w << '\n';
+    const std::string dir = scene.output.directory;
+    {
+      int failed = 0;
+      if (root)
+        try
+          {
+            std::filesystem::create_directories(dir);
+            std::filesystem::remove_all(dir + "/fields");
+            std::ofstream(dir + "/used.prm") << scene.used_parameters;
+          }
+        catch (const std::filesystem::filesystem_error &e)
+          {
+            std::cerr << "cfm: error: cannot write the output directory '" << dir
+                      << "': " << e.code().message() << '\n';
+            failed = 1;
+          }
+      MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (failed)
+        return 2;
+    }
     const auto stats = mesh::statistics(mesh);
     std::ostream &log = std::cout;
     if (!quiet)
@@ -222,8 +337,9 @@ namespace
             << (ranks > 1 ? " (" + std::to_string(ranks) + " ranks)" : "") << '\n';
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
         char buf[256];
-        std::snprintf(buf, sizeof buf, "time step %.4g s (stable bound %.4g s), %.0f steps\n",
-                      solver->time_step(), solver->stable_time_step(),
+        std::snprintf(buf, sizeof buf, "time step %.4g s (stable bound %s s), %.0f steps\n",
+                      solver->time_step(),
+                      dynamics::number_at_most(solver->stable_time_step()).c_str(),
                       std::ceil(end_time / solver->time_step()));
         log << buf;
       }
@@ -237,18 +353,66 @@ namespace
     if (root && scene.output.write_fields)
       fields = std::make_unique<io::FieldWriter>(dir, *model);
 
-    const bool   terminal = isatty(STDOUT_FILENO) && !quiet;
+    const bool   terminal = progress_redraws() && !quiet;
     const auto   start    = Clock::now();
     auto         last_progress = start;
     double       next_series = 0, next_field = 0, max_energy_error = 0;
     bool         warned = false, unstable = false;
     dynamics::Measurements last;
     std::vector<std::array<double, 2>> peak_force(model->boundaries.size(), {0, 0});
+
+    // Interrupts and expressions that turned NaN, agreed across ranks so that all
+    // stop at the same step: every step on one rank, else every ~1e6 cell-steps
+    // (one small allreduce) and at every measurement.
+    const std::size_t check_every =
+      ranks == 1 ? 1 : std::clamp<std::size_t>((std::size_t(1) << 20) / std::max<std::size_t>(model->n_cells, 1), 1, 1024);
+    bool        interrupted = false, bad_expression = false, last_step = false;
+    std::string stop_message;
+    // Returns true if an expression gave a non-finite value on some rank (and sets
+    // stop_message); sets `interrupted` if some rank caught a signal.
+    auto agree = [&](const double t) {
+      int flags[2] = {interrupt_signal != 0 ? 1 : 0, 0};
+      for (std::size_t i = 0; i < expressions.size() && !flags[1]; ++i)
+        if (expressions[i].status->seen)
+          flags[1] = int(expressions.size() - i); // the first in settings order wins
+      if (ranks > 1)
+        MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+      interrupted = interrupted || flags[0];
+      if (!flags[1])
+        return false;
+      const auto &e = expressions[expressions.size() - flags[1]];
+      // Where and when: from the rank that saw it first.
+      struct
+      {
+        double t;
+        int    rank;
+      } first = {e.status->seen ? e.status->t : 1e300, rank};
+      double where[3] = {e.status->x, e.status->y, e.status->value};
+      if (ranks > 1)
+        {
+          MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_DOUBLE_INT, MPI_MINLOC, MPI_COMM_WORLD);
+          MPI_Bcast(where, 3, MPI_DOUBLE, first.rank, MPI_COMM_WORLD);
+        }
+      std::ostringstream m;
+      m << e.entry << ": '" << e.text << "' became " << (std::isnan(where[2]) ? "NaN" : "infinite")
+        << " at t = " << first.t << " s";
+      if (!e.uniform)
+        m << " (x = " << where[0] << " m, y = " << where[1] << " m)";
+      m << "; the run stopped at t = " << t << " s with the output so far in " << dir;
+      stop_message = m.str();
+      return true;
+    };
     for (std::size_t n = 0; n <= n_steps; ++n)
       {
         const double t       = n * dt;
-        const bool   measure = t >= next_series - 0.5 * dt || n == n_steps;
+        // After an interrupt, one more step measures the state where the run stops.
+        const bool   measure = t >= next_series - 0.5 * dt || n == n_steps || last_step;
         solver->step(measure);
+        if ((n % check_every == 0 || measure) && agree(solver->time()))
+          {
+            bad_expression = true; // before the measurement blames the solution
+            break;
+          }
         if (measure)
           {
             last = solver->measurements();
@@ -297,7 +461,7 @@ namespace
                 if (std::abs(last.boundary_force[b][d]) > std::abs(peak_force[b][d]))
                   peak_force[b][d] = last.boundary_force[b][d];
           }
-        if (scene.output.write_fields && (t >= next_field - 0.5 * dt || n == n_steps))
+        if (scene.output.write_fields && (t >= next_field - 0.5 * dt || n == n_steps || last_step))
           {
             solver->gather_state(); // collective
             if (fields)
@@ -320,13 +484,32 @@ namespace
                           last.broken, model->n_interface_points);
             log << (terminal ? "\r" : "") << buf << (terminal ? "\033[K" : "\n") << std::flush;
           }
+        if (last_step)
+          break;
+        last_step = interrupted;
       }
     if (terminal)
       log << '\n';
+    if (root && bad_expression)
+      std::cerr << "cfm: error: " << stop_message << '\n';
+    if (root && interrupted)
+      std::cerr << "cfm: interrupted ("
+                << (interrupt_signal == SIGTERM ? "SIGTERM" :
+                    interrupt_signal == SIGINT  ? "SIGINT" :
+                    interrupt_signal == SIGUSR1 ? "SIGUSR1" :
+                                                  "a signal to another rank")
+                << ") after step " << solver->steps_done() << " of " << n_steps << " (t = "
+                << solver->time() << " s); the output up to here is in " << dir << '\n';
+    const int exit_code = bad_expression ? 2 : unstable ? 3 : interrupted ? 130 : 0;
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     solver->gather_state(); // collective
+    // All ranks leave together: mpirun ends the job once one rank exits non-zero,
+    // which must not cut rank 0 off while it writes.
     if (!root)
-      return unstable ? 3 : 0;
+      {
+        MPI_Barrier(MPI_COMM_WORLD);
+        return exit_code;
+      }
     if (model->n_interface_points > 0)
       io::write_crack_picture(dir + "/crack.png", *model, *solver);
 
@@ -375,7 +558,10 @@ namespace
       .add("smallest_angle_deg", stats.smallest_angle_deg);
     io::JsonObject summary;
     summary.add("scene", prm_file)
-      .add("status", unstable ? std::string("unstable") : std::string("completed"))
+      .add("status", std::string(bad_expression ? "bad_input" :
+                                 unstable       ? "unstable" :
+                                 interrupted    ? "interrupted" :
+                                                  "completed"))
       .add("steps", (long long)solver->steps_done())
       .add("simulated_time_s", last.time)
       .add("time_step_s", dt)
@@ -389,6 +575,12 @@ namespace
       .add_raw("interfaces", interfaces.str())
       .add_raw("mesh", mesh_json.str())
       .add_raw("boundaries", boundaries);
+    if (!stop_message.empty())
+      summary.add("message", stop_message);
+    std::string warning_list = "[";
+    for (std::size_t i = 0; i < warnings.size(); ++i)
+      warning_list += (i ? ", " : "") + io::json_string(warnings[i]);
+    summary.add_raw("warnings", warning_list + "]");
     if (const auto *cs = solver->contact_statistics())
       summary.add_raw("contact", io::JsonObject()
                                    .add("searches", (long long)cs->searches)
@@ -413,7 +605,8 @@ namespace
                       model->n_interface_points, dir.c_str());
         log << buf;
       }
-    return unstable ? 3 : 0;
+    MPI_Barrier(MPI_COMM_WORLD);
+    return exit_code;
   }
 
   int mesh_stats(const std::string &file, const std::string &unit)
@@ -422,9 +615,30 @@ namespace
       {
         const double scale = unit == "mm" ? 1e-3 : unit == "cm" ? 1e-2 : unit == "um" ? 1e-6 : 1.0;
         const auto   mesh  = cfm::mesh::read_gmsh(resolve_mesh(file, "output/.mesh-cache"), scale);
-        print_statistics(cfm::mesh::statistics(mesh), 0, scale, std::cout);
+        // Interface points as a run makes them (model.cc): both ends of every edge
+        // between two triangles, if a breakable region is on a side. Without a
+        // scene every region counts as breakable (the default Type).
+        std::map<std::pair<int, int>, std::size_t> points_between; // surface tags
+        std::map<int, std::size_t>                  cells_of;
+        std::size_t                                 points = 0;
+        for (const auto &e : cfm::mesh::edges(mesh))
+          if (e.cell[1] != cfm::mesh::invalid)
+            {
+              const int a = mesh.cell_region[e.cell[0]], b = mesh.cell_region[e.cell[1]];
+              points_between[{std::min(a, b), std::max(a, b)}] += 2;
+              points += 2;
+            }
+        for (const int r : mesh.cell_region)
+          ++cells_of[r];
+        print_statistics(cfm::mesh::statistics(mesh), points, scale, std::cout,
+                         " (2 per interior edge, every region breakable)");
         for (const auto &[name, tag] : mesh.surface_tags)
-          std::cout << "  physical surface '" << name << "' (tag " << tag << ")\n";
+          std::cout << "  physical surface '" << name << "' (tag " << tag << "): " << cells_of[tag]
+                    << " cells, " << points_between[{tag, tag}] << " interface points inside\n";
+        for (const auto &[pair, n] : points_between)
+          if (pair.first != pair.second)
+            std::cout << "  between '" << mesh.surface_name(pair.first) << "' and '"
+                      << mesh.surface_name(pair.second) << "': " << n << " interface points\n";
         for (const auto &[name, tag] : mesh.curve_tags)
           std::cout << "  physical curve '" << name << "' (tag " << tag << ")\n";
         return 0;
@@ -463,13 +677,15 @@ int main_without_mpi(int argc, char **argv)
   if (command == "run")
     {
       std::string prm, output;
-      bool        quiet = false;
+      bool        quiet = false, strict = false;
       for (std::size_t i = 1; i < args.size(); ++i)
         {
           if (args[i] == "--output" && i + 1 < args.size())
             output = args[++i];
           else if (args[i] == "--quiet")
             quiet = true;
+          else if (args[i] == "--strict")
+            strict = true;
           else if (!args[i].empty() && args[i][0] != '-' && prm.empty())
             prm = args[i];
           else
@@ -480,7 +696,7 @@ int main_without_mpi(int argc, char **argv)
         }
       if (prm.empty())
         return usage();
-      return run(prm, output, quiet);
+      return run(prm, output, quiet, strict);
     }
   if (command == "bench")
     {

@@ -4,6 +4,7 @@
 // stress -> nodal forces, and each node of a breakable cell at once gathers its
 // interface forces, adds its loads and is advanced (doc/design.md).
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/printing.h>
 #include <cfm/laws/interface_kinematics.h>
 #include <cfm/laws/vector_exp.h>
 #include <cfm/model/fields.h>
@@ -111,12 +112,13 @@ namespace cfm::dynamics
         if (settings.time_step > dt_bound && !settings.force_time_step)
           {
             std::ostringstream msg;
+            msg.precision(10);
             msg << "the time step " << settings.time_step
                 << " s exceeds the stable bound " << dt_bound
                 << " s (Gershgorin bound of M^-1 K incl. interface stiffness"
                 << (settings.local_damping > 0 ? ", divided by sqrt(1 + local damping)" : "")
-                << "); use at most "
-                << dt_bound << " s, or 0 for " << settings.safety_factor << " x the bound";
+                << "); use at most " << number_at_most(dt_bound) << " s, or 0 for "
+                << settings.safety_factor << " x the bound";
             throw std::invalid_argument(msg.str());
           }
         dt = settings.time_step;

@@ -3,17 +3,20 @@
 
 #include <muParser.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace cfm::dynamics
 {
   struct Expression::Impl
   {
-    mu::Parser     parser;
-    mutable double x = 0, y = 0, t = 0;
+    mu::Parser                    parser;
+    mutable double                x = 0, y = 0, t = 0;
+    mutable Expression::NonFinite non_finite;
   };
 
-  Expression::Expression(const std::string &text) : impl(std::make_unique<Impl>()), source(text)
+  Expression::Expression(const std::string &text, std::string entry)
+    : impl(std::make_unique<Impl>()), source(text), where(std::move(entry))
   {
     try
       {
@@ -42,6 +45,11 @@ namespace cfm::dynamics
     impl->x = x;
     impl->y = y;
     impl->t = t;
-    return impl->parser.Eval();
+    const double value = impl->parser.Eval();
+    if (!std::isfinite(value) && !impl->non_finite.seen)
+      impl->non_finite = {true, x, y, t, value};
+    return value;
   }
+
+  const Expression::NonFinite &Expression::first_non_finite() const { return impl->non_finite; }
 } // namespace cfm::dynamics

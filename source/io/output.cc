@@ -220,6 +220,18 @@ namespace cfm::io
     close_collections();
   }
 
+  double FieldWriter::frame_bytes(const model::Model &model)
+  {
+    // Float32 arrays as written above: bulk points, displacement, velocity (3 each)
+    // per node; stress, strain (3), region per cell and 3 + 1 + 1 connectivity,
+    // offset and type words; interfaces: point, displacement and 6 scalars per
+    // point, a line per 2 points.
+    const double bulk      = 36.0 * model.n_nodes + 4.0 * (3 + 3 + 1 + 3 + 1) * model.n_cells +
+                        1.0 * model.n_cells;
+    const double interface = 48.0 * model.n_interface_points + 6.5 * model.n_interface_points;
+    return bulk + interface + 2500; // + XML headers
+  }
+
   void FieldWriter::close_collections()
   {
     write_pvd(directory + "/bulk.pvd", bulk_frames);
@@ -243,6 +255,12 @@ namespace cfm::io
       out << ",tool_force_x_N[" << t << "],tool_force_y_N[" << t << "],tool_disp_x_m[" << t
           << "],tool_disp_y_m[" << t << "],tool_work_J[" << t << "]";
     out << '\n' << std::setprecision(15);
+  }
+
+  double TimeSeriesWriter::row_bytes(const model::Model &model, const std::size_t n_tools)
+  {
+    // "-1.23456789012345e-05," per number.
+    return 22.0 * (11 + 4 * model.boundaries.size() + 1 + 5 * n_tools);
   }
 
   void TimeSeriesWriter::write(const dynamics::Measurements &r)

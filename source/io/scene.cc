@@ -8,8 +8,13 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <numeric>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -196,11 +201,21 @@ namespace cfm::io
         {
           prm.enter_subsection("Interface " + i.name);
           prm.add_parameter("Normal stiffness [MPa/mm]", i.normal_stiffness_MPa_per_mm,
-                            "k_t: initial normal stiffness (Eq 5-3); from the rock by Eq 5-30 "
-                            "(plane stress) or 5-31 (plane strain).",
+                            "k_t: initial normal stiffness (Eq 5-3), a spring per unit "
+                            "interface area: traction [MPa] = k_t x opening [mm] (1 MPa/mm = "
+                            "1e9 Pa/m); from the rock by Eq 5-30 (plane stress) or 5-31 (plane "
+                            "strain). The springs act in series with the fragments: a "
+                            "breakable region of modulus E behaves as 1/E_eff = 1/E + 1/(k_t d), "
+                            "d = 0.59 h the interface spacing, h the mean edge length (measured "
+                            "on Delaunay meshes; './cfm mesh-stats' prints h). k_t d >= 10 E "
+                            "keeps E_eff within 10 % of E; the same k_t on a finer mesh makes "
+                            "the region softer.",
                             Patterns::Double(0, max_double), true);
           prm.add_parameter("Shear stiffness [MPa/mm]", i.shear_stiffness_MPa_per_mm,
-                            "k_s: initial shear stiffness (Eq 5-6); Eq 5-30/5-31.",
+                            "k_s: initial shear stiffness (Eq 5-6), a spring per unit interface "
+                            "area like k_t (shear traction = k_s x slip); Eq 5-30/5-31. It "
+                            "softens the region's shear response in series over the same "
+                            "spacing d.",
                             Patterns::Double(0, max_double), true);
           prm.add_parameter("Tensile strength [MPa]", i.tensile_strength_MPa, "t_c: peak normal traction, reached at delta_ct = e t_c/k_t "
                             "(Eq 5-3, 5-4).",
@@ -293,43 +308,211 @@ namespace cfm::io
         }
     }
 
-    // Top-level "subsection <Kind> <name>" lines of the file.
-    void scan_named_subsections(const std::string &text, Entries &e)
+    std::string trim(const std::string &s)
     {
-      std::istringstream in(text);
-      std::string        line;
-      int                depth = 0;
-      const std::regex   open(R"(^\s*subsection\s+(.*?)\s*$)"), close(R"(^\s*end\s*$)");
-      std::set<std::string> seen;
-      while (std::getline(in, line))
+      const auto first = s.find_first_not_of(" \t\r\n\f\v");
+      if (first == std::string::npos)
+        return "";
+      return s.substr(first, s.find_last_not_of(" \t\r\n\f\v") - first + 1);
+    }
+
+    std::string join_path(const std::vector<std::string> &path)
+    {
+      std::string out;
+      for (const auto &p : path)
+        out += (out.empty() ? "" : " / ") + p;
+      return out;
+    }
+
+    /// The statements of a parameter file as deal.II's ParameterHandler reads
+    /// them (comments cut at '#', lines ending in '\' joined, whitespace made
+    /// blanks, 'subsection'/'end'/'set'/'include' in lower or upper case), each
+    /// with its line and the subsections around it. ParameterHandler itself lets
+    /// a repeated entry or subsection override the first silently and forgets
+    /// where an entry was; this scan is what finds the repeats, the named
+    /// subsections to declare, and the context of an error.
+    struct PrmStatement
+    {
+      enum Kind
+      {
+        set,
+        subsection,
+        end,
+        include,
+        other
+      } kind;
+      std::size_t              line;  ///< 1-based, first line of a joined statement
+      std::string              name;  ///< entry or subsection name
+      std::string              value; ///< of a set
+      std::vector<std::string> path;  ///< enclosing subsections
+    };
+
+    std::vector<PrmStatement> scan_statements(const std::string &text)
+    {
+      std::vector<PrmStatement> out;
+      std::istringstream        in(text);
+      std::string               raw, joined;
+      std::size_t               line = 0, first_line = 0;
+      std::vector<std::string>  path;
+      auto starts = [](const std::string &s, const char *lower, const char *upper) {
+        const std::size_t n = std::strlen(lower);
+        return s.compare(0, n, lower) == 0 || s.compare(0, n, upper) == 0;
+      };
+      while (std::getline(in, raw))
         {
-          const auto hash = line.find('#');
-          if (hash != std::string::npos)
-            line = line.substr(0, hash);
-          std::smatch match;
-          if (std::regex_match(line, match, open))
+          ++line;
+          raw = trim(raw);
+          if (joined.empty())
+            first_line = line;
+          if (!raw.empty() && raw.back() == '\\')
             {
-              if (depth++ == 0)
+              joined += raw.substr(0, raw.size() - 1);
+              continue;
+            }
+          std::string s = joined + raw;
+          joined.clear();
+          const auto hash = s.find('#');
+          if (hash != std::string::npos)
+            s.erase(hash);
+          std::replace_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }, ' ');
+          s = trim(s);
+          if (s.empty())
+            continue;
+          PrmStatement st{PrmStatement::other, first_line, "", "", path};
+          if (starts(s, "subsection ", "SUBSECTION "))
+            {
+              st.kind = PrmStatement::subsection;
+              st.name = trim(s.substr(11));
+              path.push_back(st.name);
+            }
+          else if (starts(s, "end", "END"))
+            {
+              st.kind = PrmStatement::end;
+              if (!path.empty())
+                path.pop_back();
+            }
+          else if (starts(s, "set ", "SET "))
+            {
+              const auto equal = s.find('=');
+              if (equal != std::string::npos)
                 {
-                  const std::string name = match[1];
-                  if (!seen.insert(name).second)
-                    continue;
-                  auto kind = [&](const std::string &k) {
-                    return name.size() > k.size() + 1 && name.compare(0, k.size() + 1, k + " ") == 0;
-                  };
-                  if (kind("Region"))
-                    e.regions.emplace_back().name = name.substr(7);
-                  else if (kind("Interface"))
-                    e.interfaces.emplace_back().name = name.substr(10);
-                  else if (kind("Boundary"))
-                    e.boundaries.emplace_back().name = name.substr(9);
-                  else if (kind("Tool"))
-                    e.tools.emplace_back().name = name.substr(5);
+                  st.kind  = PrmStatement::set;
+                  st.name  = trim(s.substr(4, equal - 4));
+                  st.value = trim(s.substr(equal + 1));
                 }
             }
-          else if (std::regex_match(line, close))
-            --depth;
+          else if (starts(s, "include", "INCLUDE"))
+            st.kind = PrmStatement::include;
+          out.push_back(std::move(st));
         }
+      return out;
+    }
+
+    /// Top-level "subsection <Kind> <name>" statements: the Region, Interface,
+    /// Boundary and Tool subsections to declare.
+    void collect_named_subsections(const std::vector<PrmStatement> &statements, Entries &e)
+    {
+      std::set<std::string> seen;
+      for (const auto &st : statements)
+        {
+          if (st.kind != PrmStatement::subsection || !st.path.empty() || !seen.insert(st.name).second)
+            continue;
+          const auto space = st.name.find(' ');
+          if (space == std::string::npos)
+            continue;
+          const std::string kind = st.name.substr(0, space), name = trim(st.name.substr(space + 1));
+          if (kind == "Region")
+            e.regions.emplace_back().name = name;
+          else if (kind == "Interface")
+            e.interfaces.emplace_back().name = name;
+          else if (kind == "Boundary")
+            e.boundaries.emplace_back().name = name;
+          else if (kind == "Tool")
+            e.tools.emplace_back().name = name;
+        }
+    }
+
+    /// An entry or a subsection given twice is an error: ParameterHandler would
+    /// keep the last silently (a boundary condition or a material replaced by a
+    /// forgotten copy further down).
+    void check_repeats(const std::vector<PrmStatement> &statements, const std::string &prm_file)
+    {
+      std::map<std::pair<std::vector<std::string>, std::string>, std::size_t> entries, sections;
+      for (const auto &st : statements)
+        {
+          if (st.kind != PrmStatement::set && st.kind != PrmStatement::subsection)
+            continue;
+          auto &seen = st.kind == PrmStatement::set ? entries : sections;
+          const auto [it, inserted] = seen.emplace(std::make_pair(st.path, st.name), st.line);
+          if (inserted)
+            continue;
+          const std::string in =
+            st.path.empty() ? "" : " in subsection '" + join_path(st.path) + "'";
+          if (st.kind == PrmStatement::set)
+            throw InputError("'" + prm_file + "', line " + std::to_string(st.line) + ": entry '" +
+                             st.name + "'" + in + " is set a second time (first at line " +
+                             std::to_string(it->second) + "); give each entry once");
+          throw InputError("'" + prm_file + "', line " + std::to_string(st.line) + ": subsection '" +
+                           st.name + "'" + in + " is given a second time (first at line " +
+                           std::to_string(it->second) + "); put all its entries in one subsection");
+        }
+    }
+
+    /// deal.II writes entry paths mangled ("End_20time_20_5bs_5d": every character
+    /// other than a letter or digit as _ and two hex digits); a message shows names.
+    std::string demangle(const std::string &s)
+    {
+      std::string out;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (s[i] == '_' && i + 2 < s.size() && std::isxdigit((unsigned char)s[i + 1]) &&
+            std::isxdigit((unsigned char)s[i + 2]))
+          {
+            out += char(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+          }
+        else
+          out += s[i];
+      return out;
+    }
+
+    /// Every word of deal.II's text that is a mangled name (letters, digits and
+    /// "_xx" codes only, at least one code) shown demangled.
+    std::string demangle_words(const std::string &text)
+    {
+      static const std::regex mangled(R"(\b[A-Za-z0-9]*(?:_[0-9a-f]{2}[A-Za-z0-9]*)+\b)");
+      std::string             out;
+      auto                    begin = std::sregex_iterator(text.begin(), text.end(), mangled);
+      std::size_t             last  = 0;
+      for (auto it = begin; it != std::sregex_iterator(); ++it)
+        {
+          out += text.substr(last, it->position() - last) + demangle(it->str());
+          last = it->position() + it->length();
+        }
+      return out + text.substr(last);
+    }
+
+    /// "[Double 0...MAX_DOUBLE (inclusive)]" and the like as words.
+    std::string allowed_values(const std::string &pattern)
+    {
+      std::smatch m;
+      if (std::regex_match(pattern, m, std::regex(R"(\s*Selection\s+(.*?)\s*)")))
+        return "one of " + std::regex_replace(m[1].str(), std::regex(R"(\|)"), ", ");
+      if (std::regex_match(pattern, m, std::regex(R"(\s*(Double|Integer)\s+(\S+)\.\.\.(\S+).*)")))
+        {
+          const std::string what = m[1] == "Double" ? "a number" : "an integer";
+          const bool        no_lo = m[2].str().find("MAX") != std::string::npos;
+          const bool        no_hi = m[3].str().find("MAX") != std::string::npos;
+          if (no_lo && no_hi)
+            return what;
+          if (no_hi)
+            return what + " >= " + m[2].str();
+          if (no_lo)
+            return what + " <= " + m[3].str();
+          return what + " from " + m[2].str() + " to " + m[3].str();
+        }
+      if (std::regex_match(pattern, std::regex(R"(\s*Bool\s*)")))
+        return "true or false";
+      return pattern;
     }
 
     std::string exception_text(const dealii::ExceptionBase &exc)
@@ -340,6 +523,140 @@ namespace cfm::io
       // deal.II indents and wraps; keep one clean paragraph.
       text = std::regex_replace(text, std::regex(R"(\s+)"), " ");
       return std::regex_replace(text, std::regex(R"(^\s+|\s+$)"), "");
+    }
+
+    /// The candidate nearest to a misspelt name (edit distance at most a third of
+    /// its length), or "".
+    std::string closest(const std::string &name, const std::vector<std::string> &candidates)
+    {
+      std::string best;
+      std::size_t best_distance = name.size() / 3 + 1;
+      for (const auto &c : candidates)
+        {
+          std::vector<std::size_t> row(c.size() + 1);
+          std::iota(row.begin(), row.end(), 0);
+          for (std::size_t i = 1; i <= name.size(); ++i)
+            {
+              std::size_t diagonal = row[0];
+              row[0]               = i;
+              for (std::size_t j = 1; j <= c.size(); ++j)
+                {
+                  const std::size_t up = row[j];
+                  row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                                     diagonal + (std::tolower((unsigned char)name[i - 1]) !=
+                                                 std::tolower((unsigned char)c[j - 1]))});
+                  diagonal = up;
+                }
+            }
+          if (row.back() < best_distance)
+            best_distance = row.back(), best = c;
+        }
+      return best;
+    }
+
+    /// deal.II's parse error, told in cfm's words: file, line, subsection, entry,
+    /// and what is allowed.
+    std::string explain_parse_error(const std::string &deal_text, const std::string &prm_file,
+                                    const std::vector<PrmStatement> &statements,
+                                    const std::string &declared)
+    {
+      std::smatch m;
+      // deal.II: "Line <N> of file <F>: ..." (ExcNoSubsection forgets the '>').
+      std::string where = "'" + prm_file + "'", text = deal_text;
+      const PrmStatement *statement = nullptr;
+      if (std::regex_match(deal_text, m, std::regex(R"(Line <(\d+)> of file <(.*?)>?: (.*))")) &&
+          m[2] == prm_file)
+        {
+          const std::size_t line = std::stoul(m[1]);
+          for (const auto &st : statements)
+            if (st.line <= line)
+              statement = &st;
+          where += ", line " + m[1].str();
+          text = m[3];
+          if (statement && !statement->path.empty())
+            where += ", subsection '" + join_path(statement->path) + "'";
+        }
+      // The entries and subsections that exist, from the declared ones as printed.
+      auto names_in = [&](const std::vector<std::string> &path, const PrmStatement::Kind kind) {
+        std::vector<std::string> names;
+        for (const auto &st : scan_statements(declared))
+          if (st.kind == kind && st.path == path &&
+              std::find(names.begin(), names.end(), st.name) == names.end())
+            names.push_back(st.name);
+        return names;
+      };
+      auto known_in = [&](const std::vector<std::string> &path, const PrmStatement::Kind kind) {
+        std::string list;
+        for (const auto &n : names_in(path, kind))
+          list += (list.empty() ? "'" : ", '") + n + "'";
+        return list;
+      };
+      if (std::regex_match(text, m, std::regex(R"(The entry value (.*) for the entry named (.*) does not match the given pattern: \[(.*)\])")))
+        return where + ", entry '" + m[2].str() + "': '" + m[1].str() + "' is not allowed; allowed: " +
+               allowed_values(m[3]);
+      if (std::regex_match(text, m, std::regex(R"(No entry with name <(.*)> was declared in the current subsection\.)")))
+        {
+          const auto  path    = statement ? statement->path : std::vector<std::string>{};
+          const auto  nearest = closest(m[1].str(), names_in(path, PrmStatement::set));
+          return where + ": there is no entry '" + m[1].str() + "' here" +
+                 (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)") + "; the entries of " +
+                 (path.empty() ? std::string("the top level") :
+                                 "subsection '" + join_path(path) + "'") +
+                 " are " + known_in(path, PrmStatement::set);
+        }
+      if (std::regex_match(text, m, std::regex(R"(There is no such subsection to be entered: (.*))")))
+        {
+          const auto path = statement ? statement->path : std::vector<std::string>{};
+          std::string known = known_in(path, PrmStatement::subsection);
+          if (path.empty())
+            known = "'Simulation', 'Mesh', 'Output', 'Region <physical surface>', 'Interface "
+                    "<region>-<region>', 'Boundary <physical curve>', 'Tool <name>'";
+          const std::string name = statement ? statement->name : m[1].str();
+          const auto nearest = closest(name, names_in(path, PrmStatement::subsection));
+          return where + ": there is no subsection '" + name + "' here" +
+                 (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)") + "; " +
+                 (known.empty() ? "this subsection has none" : "allowed: " + known);
+        }
+      if (text == "There is no subsection to leave here.")
+        return where + ": 'end' without a 'subsection' to close";
+      if (std::regex_match(text, std::regex(R"(There are unequal numbers of 'subsection' and 'end'.*)")))
+        {
+          // The subsections still open at the end of the file.
+          std::vector<const PrmStatement *> open;
+          for (const auto &st : statements)
+            if (st.kind == PrmStatement::subsection)
+              open.push_back(&st);
+            else if (st.kind == PrmStatement::end && !open.empty())
+              open.pop_back();
+          return where + ": " +
+                 (open.empty() ? std::string("unequal numbers of 'subsection' and 'end'") :
+                                 "subsection '" + open.back()->name + "' (line " +
+                                   std::to_string(open.back()->line) + ") has no 'end'");
+        }
+      if (std::regex_match(text, m, std::regex(R"(The line <(.*)> could not be parsed: .*)")))
+        return where + ": '" + m[1].str() + "' is not a statement (allowed: 'set <entry> = <value>', "
+               "'subsection <name>', 'end', 'include <file>', '# comment')";
+      if (std::regex_match(text, m, std::regex(R"(.*The following parameters (.*?) have not been set\..*)")))
+        {
+          std::string        missing;
+          std::istringstream names(m[1].str());
+          std::string        name;
+          while (names >> name)
+            {
+              // "Simulation.End_20time_20_5bs_5d": subsections and the entry, mangled.
+              std::vector<std::string> parts;
+              std::stringstream        split(name);
+              std::string              part;
+              while (std::getline(split, part, '.'))
+                parts.push_back(demangle(part));
+              const std::string entry = parts.back();
+              parts.pop_back();
+              missing += std::string(missing.empty() ? "" : "; ") + "entry '" + entry + "'" +
+                         (parts.empty() ? "" : " in subsection '" + join_path(parts) + "'");
+            }
+          return where + ": " + missing + " must be set (it has no default)";
+        }
+      return where + ": " + demangle_words(text);
     }
 
     std::vector<std::string> split_list(const std::string &s)
@@ -362,28 +679,40 @@ namespace cfm::io
     auto fail = [&](const std::string &where, const std::string &what) -> InputError {
       return InputError("'" + prm_file + "'" + (where.empty() ? "" : ", " + where) + ": " + what);
     };
+    if (std::filesystem::is_directory(prm_file))
+      throw InputError("'" + prm_file + "' is a directory, not a parameter file");
     std::ifstream in(prm_file);
     if (!in)
       throw InputError("cannot open parameter file '" + prm_file + "'");
     std::stringstream text;
     text << in.rdbuf();
 
+    std::string content = text.str();
+    // A UTF-8 byte-order mark (some Windows editors write one) is not text.
+    if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      content.erase(0, 3);
+    const auto statements = scan_statements(content);
+
     Entries e;
-    scan_named_subsections(text.str(), e);
+    collect_named_subsections(statements, e);
     ParameterHandler prm;
     declare(prm, e);
     declare_tools(prm, e);
     try
       {
-        std::istringstream input(text.str());
+        std::istringstream input(content);
         prm.parse_input(input, prm_file, "", false);
         prm.assert_that_entries_have_been_set();
       }
     catch (const dealii::ExceptionBase &exc)
       {
-        throw InputError("'" + prm_file + "': " + exception_text(exc) +
+        std::ostringstream declared;
+        prm.print_parameters(declared, ParameterHandler::ShortPRM);
+        throw InputError(explain_parse_error(exception_text(exc), prm_file, statements,
+                                             declared.str()) +
                          " (run './cfm run --help-parameters' for every entry and its allowed values)");
       }
+    check_repeats(statements, prm_file);
 
     Scene scene;
     scene.prm_file = prm_file;
@@ -433,7 +762,9 @@ namespace cfm::io
       try
         {
           if (!e.initial_velocity[d].empty() && e.initial_velocity[d] != "0")
-            s.initial_velocity[d].emplace(e.initial_velocity[d]);
+            s.initial_velocity[d].emplace(e.initial_velocity[d],
+                                          "'" + prm_file + "', subsection 'Simulation', entry "
+                                          "'Initial velocity " + (d ? "y" : "x") + " [m/s]'");
         }
       catch (const std::invalid_argument &x)
         {
@@ -536,7 +867,8 @@ namespace cfm::io
               throw fail(where, "a pressure boundary takes 'Pressure [Pa]', not x or y");
             try
               {
-                bc.pressure.emplace(b.pressure);
+                bc.pressure.emplace(b.pressure, "'" + prm_file + "', " + where +
+                                                  ", entry 'Pressure [Pa]'");
               }
             catch (const std::invalid_argument &x)
               {
@@ -555,7 +887,8 @@ namespace cfm::io
                            "a " + b.type + " boundary takes no components; leave x and y empty");
               try
                 {
-                  bc.component[d].emplace(*comp[d]);
+                  bc.component[d].emplace(*comp[d], "'" + prm_file + "', " + where +
+                                                        ", entry '" + (d ? "y" : "x") + "'");
                 }
               catch (const std::invalid_argument &x)
                 {
@@ -634,9 +967,11 @@ namespace cfm::io
             try
               {
                 if (!v.empty())
-                  tool.velocity[d].emplace(v);
+                  tool.velocity[d].emplace(v, "'" + prm_file + "', " + where +
+                                                 ", entry 'Velocity " + axis + " [m/s]'");
                 if (!f.empty())
-                  tool.force[d].emplace(f);
+                  tool.force[d].emplace(f, "'" + prm_file + "', " + where + ", entry 'Force " +
+                                              axis + " [N]'");
               }
             catch (const std::invalid_argument &x)
               {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -43,37 +44,48 @@ namespace cfm::mesh
           throw MeshError("cannot open mesh file '" + filename + "'");
       }
 
-      [[noreturn]] void fail(const std::string &what) const
+      [[noreturn]] void fail(const std::string &what) const { fail_at(line_number, what); }
+
+      [[noreturn]] void fail_at(const std::size_t line, const std::string &what) const
       {
-        throw MeshError("mesh file '" + filename + "', line " + std::to_string(line_number) +
-                        ": " + what);
+        throw MeshError("mesh file '" + filename + "', line " + std::to_string(line) + ": " + what);
+      }
+
+      bool get_line(std::string &line)
+      {
+        if (!std::getline(in, line))
+          return false;
+        ++line_number;
+        if (!line.empty() && line.back() == '\r')
+          line.pop_back();
+        // A UTF-8 byte-order mark (written by some editors) is not text.
+        if (line_number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+          line.erase(0, 3);
+        return true;
       }
 
       std::string next_line()
       {
-        std::string line;
-        if (!std::getline(in, line))
-          fail("unexpected end of file");
-        ++line_number;
-        if (!line.empty() && line.back() == '\r')
-          line.pop_back();
-        return line;
+        if (!get_line(current))
+          fail("unexpected end of file" +
+               (section.empty() ? std::string() : " inside $" + section));
+        // A section's header announces its counts; "$End..." before they are read
+        // means the file holds fewer records than it says.
+        if (!current.empty() && current[0] == '$')
+          fail("'" + current + "' where a record of $" + section +
+               " was expected: the section holds fewer records than its header announces");
+        return current;
       }
 
       bool next_section(std::string &name)
       {
         std::string line;
-        while (std::getline(in, line))
-          {
-            ++line_number;
-            if (!line.empty() && line.back() == '\r')
-              line.pop_back();
-            if (!line.empty() && line[0] == '$')
-              {
-                name = line.substr(1);
-                return true;
-              }
-          }
+        while (get_line(line))
+          if (!line.empty() && line[0] == '$')
+            {
+              name = section = line.substr(1);
+              return true;
+            }
         return false;
       }
 
@@ -84,19 +96,84 @@ namespace cfm::mesh
       {
         ((s >> values), ...);
         if (!s)
-          fail("malformed line");
+          fail("malformed line '" + current + "' in $" + section);
       }
 
-      void expect_end(const std::string &section)
+      void expect_end(const std::string &name)
       {
-        if (next_line() != "$End" + section)
-          fail("expected $End" + section);
+        if (!get_line(current))
+          fail("unexpected end of file: $End" + name + " is missing");
+        if (current != "$End" + name)
+          fail("expected $End" + name + ", found '" + current +
+               "': the section holds more records than its header announces");
+        section.clear();
       }
 
       std::string   filename;
       std::ifstream in;
       std::size_t   line_number = 0;
+      std::string   section; ///< the one being read, without '$'
+      std::string   current; ///< the last line read
     };
+  } // namespace
+
+  namespace
+  {
+    /// cfm is 2-D: every node lies in z = 0. And two triangles that meet must share
+    /// their vertices: two distinct nodes at one place (a mesh merged without
+    /// Coherence) would cut the body along a hidden crack with no interface on it.
+    void check_planar_and_coherent(const Mesh &mesh, const std::vector<std::size_t> &node_line,
+                                   const std::pair<double, std::size_t> &max_z,
+                                   const double length_unit)
+    {
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      std::vector<unsigned char> on_triangle(mesh.vertices.size(), 0);
+      for (const auto &t : mesh.triangles)
+        for (const unsigned v : t)
+          {
+            on_triangle[v] = 1;
+            for (int d = 0; d < 2; ++d)
+              lo[d] = std::min(lo[d], mesh.vertices[v][d]), hi[d] = std::max(hi[d], mesh.vertices[v][d]);
+          }
+      const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+      auto         at     = [&](const std::size_t v) {
+        std::ostringstream s;
+        s << "(" << mesh.vertices[v][0] / length_unit << ", " << mesh.vertices[v][1] / length_unit << ")";
+        return s.str();
+      };
+      // Gmsh writes z = 0 exactly for a planar mesh; allow round-off of a rotated plane.
+      if (std::abs(max_z.first) * length_unit > 1e-9 * extent)
+        throw MeshError("mesh file '" + mesh.source + "', line " +
+                        std::to_string(node_line[max_z.second]) + ": a node at " + at(max_z.second) +
+                        " has z = " + [&] { std::ostringstream z; z << max_z.first; return z.str(); }() +
+                        "; cfm is 2-D and needs every node in the plane z = 0");
+      // Coincident nodes: hash the nodes of triangles on a grid of the tolerance.
+      const double tolerance = 1e-10 * extent;
+      std::unordered_map<std::uint64_t, std::vector<unsigned>> grid;
+      auto key = [&](const long i, const long j) {
+        return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
+      };
+      for (unsigned v = 0; v < mesh.vertices.size(); ++v)
+        {
+          if (!on_triangle[v])
+            continue; // a tool curve's nodes may sit on the body's outline
+          const long i = long(std::floor((mesh.vertices[v][0] - lo[0]) / tolerance));
+          const long j = long(std::floor((mesh.vertices[v][1] - lo[1]) / tolerance));
+          for (long di = -1; di <= 1; ++di)
+            for (long dj = -1; dj <= 1; ++dj)
+              if (const auto it = grid.find(key(i + di, j + dj)); it != grid.end())
+                for (const unsigned w : it->second)
+                  if (std::abs(mesh.vertices[w][0] - mesh.vertices[v][0]) <= tolerance &&
+                      std::abs(mesh.vertices[w][1] - mesh.vertices[v][1]) <= tolerance)
+                    throw MeshError(
+                      "mesh file '" + mesh.source + "', lines " + std::to_string(node_line[w]) +
+                      " and " + std::to_string(node_line[v]) + ": two distinct nodes at " + at(v) +
+                      ", both on triangles: the triangles on either side would not be "
+                      "connected (a hidden crack); make the mesh coherent (Gmsh: Coherence Mesh), "
+                      "and give a slit as 'Pre-cracked curves' instead");
+          grid[key(i, j)].push_back(v);
+        }
+    }
   } // namespace
 
   Mesh read_gmsh(const std::string &filename, const double length_unit)
@@ -109,6 +186,8 @@ namespace cfm::mesh
     std::map<std::pair<int, int>, int>  entity_physical;
     std::unordered_map<std::size_t, unsigned> node_index;
     std::vector<int> cell_entity;
+    std::vector<std::size_t> node_line; // where each node was read
+    std::pair<double, std::size_t> max_z{0.0, 0};       // the largest |z| and its vertex
     bool             have_format = false, have_nodes = false, have_elements = false;
 
     std::string section;
@@ -144,10 +223,29 @@ namespace cfm::mesh
                 if (q0 == std::string::npos || q1 <= q0)
                   r.fail("physical name must be quoted");
                 const std::string name = rest.substr(q0 + 1, q1 - q0 - 1);
-                if (dim == 2)
-                  mesh.surface_tags[name] = tag;
-                else if (dim == 1)
-                  mesh.curve_tags[name] = tag;
+                if (dim != 1 && dim != 2)
+                  continue; // points and volumes are not addressed by cfm
+                // The .prm addresses groups by name: a name must mean one group.
+                const char *kind = dim == 2 ? "surface" : "curve";
+                auto       &tags = dim == 2 ? mesh.surface_tags : mesh.curve_tags;
+                const auto &other = dim == 2 ? mesh.curve_tags : mesh.surface_tags;
+                if (const auto it = tags.find(name); it != tags.end())
+                  r.fail("two physical " + std::string(kind) + "s are named '" + name + "' (tags " +
+                         std::to_string(it->second) + " and " + std::to_string(tag) +
+                         "); a parameter file addresses groups by name, so each needs its own "
+                         "(in the .geo: one Physical " + (dim == 2 ? "Surface" : "Curve") +
+                         "(\"" + name + "\") listing all its entities)");
+                if (const auto it = other.find(name); it != other.end())
+                  r.fail(std::string("physical ") + kind + " '" + name + "' (tag " +
+                         std::to_string(tag) + ") has the name of physical " +
+                         (dim == 2 ? "curve" : "surface") + " '" + name + "' (tag " +
+                         std::to_string(it->second) + "); surfaces (regions) and curves "
+                         "(boundaries) need different names");
+                for (const auto &[n, t] : tags)
+                  if (t == tag)
+                    r.fail("physical " + std::string(kind) + " tag " + std::to_string(tag) +
+                           " is named both '" + n + "' and '" + name + "'");
+                tags[name] = tag;
               }
             r.expect_end(section);
           }
@@ -181,7 +279,9 @@ namespace cfm::mesh
             auto        s = r.line_stream();
             std::size_t n_blocks, n_nodes, min_tag, max_tag;
             r.read(s, n_blocks, n_nodes, min_tag, max_tag);
+            const std::size_t header_line = r.line_number;
             mesh.vertices.reserve(n_nodes);
+            node_line.reserve(n_nodes);
             for (std::size_t b = 0; b < n_blocks; ++b)
               {
                 auto        h = r.line_stream();
@@ -201,12 +301,20 @@ namespace cfm::mesh
                     auto   l = r.line_stream();
                     double x, y, z;
                     r.read(l, x, y, z);
-                    if (!std::isfinite(x) || !std::isfinite(y))
+                    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
                       r.fail("node " + std::to_string(t) + " has a non-finite coordinate");
-                    node_index[t] = mesh.vertices.size();
+                    if (!node_index.emplace(t, mesh.vertices.size()).second)
+                      r.fail("node tag " + std::to_string(t) + " is given twice (first at line " +
+                             std::to_string(node_line[node_index[t]]) + ")");
                     mesh.vertices.push_back({x * length_unit, y * length_unit});
+                    node_line.push_back(r.line_number);
+                    if (std::abs(z) > std::abs(max_z.first))
+                      max_z = {z, mesh.vertices.size() - 1};
                   }
               }
+            if (mesh.vertices.size() != n_nodes)
+              r.fail_at(header_line, "the $Nodes header announces " + std::to_string(n_nodes) +
+                     " nodes, its blocks hold " + std::to_string(mesh.vertices.size()));
             r.expect_end(section);
             have_nodes = true;
           }
@@ -217,6 +325,8 @@ namespace cfm::mesh
             auto        s = r.line_stream();
             std::size_t n_blocks, n_elements, min_tag, max_tag;
             r.read(s, n_blocks, n_elements, min_tag, max_tag);
+            const std::size_t header_line = r.line_number;
+            std::size_t       n_read      = 0;
             for (std::size_t b = 0; b < n_blocks; ++b)
               {
                 auto        h = r.line_stream();
@@ -230,6 +340,7 @@ namespace cfm::mesh
                 if (n_vertices < 0)
                   r.fail("element type " + std::to_string(type) +
                          " is not supported (cfm takes 3-node triangles, 2-node lines, points)");
+                n_read += n;
                 for (std::size_t i = 0; i < n; ++i)
                   {
                     auto        l = r.line_stream();
@@ -258,6 +369,9 @@ namespace cfm::mesh
                       mesh.boundary_edges.push_back({{idx[0], idx[1]}, physical});
                   }
               }
+            if (n_read != n_elements)
+              r.fail_at(header_line, "the $Elements header announces " + std::to_string(n_elements) +
+                     " elements, its blocks hold " + std::to_string(n_read));
             r.expect_end(section);
             have_elements = true;
           }
@@ -267,6 +381,7 @@ namespace cfm::mesh
                       "' is not a complete Gmsh file (needs $MeshFormat, $Nodes, $Elements)");
     if (mesh.triangles.empty())
       throw MeshError("mesh file '" + filename + "' has no triangles");
+    check_planar_and_coherent(mesh, node_line, max_z, length_unit);
 
     // Orientation: per Gmsh surface entity, all triangles must agree; a surface
     // meshed clockwise is flipped as a whole. A lone disagreeing triangle means a

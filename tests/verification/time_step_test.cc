@@ -1,13 +1,15 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // Verification (f): the stable time step bound. 0.9 x the bound stays bounded for
 // 1e5 steps from a rough initial velocity that excites the highest modes; a step
-// of 1.5 x the bound is refused with the bound in the message.
+// of 1.5 x the bound is refused with the bound in the message, and the value the
+// message says to use is accepted.
 #include "../support/run_helpers.h"
 #include "../support/test_meshes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 using namespace cfm;
 
@@ -75,9 +77,14 @@ TEST(StableTimeStep, AStepAboveTheBoundIsRefusedWithTheBound)
     {
       const std::string what = e.what();
       EXPECT_NE(what.find("exceeds the stable bound"), std::string::npos) << what;
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%g", bound);
-      EXPECT_NE(what.find(buf), std::string::npos) << "the message must give the bound: " << what;
+      // "use at most X s": X is the bound to 6 digits, rounded down, so that the
+      // printed value is accepted when typed back (issue 8).
+      const auto at = what.find("use at most ");
+      ASSERT_NE(at, std::string::npos) << what;
+      const double printed = std::strtod(what.c_str() + at + 12, nullptr);
+      EXPECT_LE(printed, bound) << what;
+      EXPECT_GT(printed, bound * (1 - 1e-5)) << what;
+      EXPECT_NO_THROW(dynamics::ExplicitSolver(model, settings(printed))) << what;
     }
 }
 

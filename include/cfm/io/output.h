@@ -22,6 +22,10 @@ namespace cfm::io
     void write(const dynamics::ExplicitSolver &solver, double time);
     ~FieldWriter();
 
+    /// Bytes of one frame (bulk and interface VTU) of `model`, for the size of a
+    /// run's output before it starts.
+    static double frame_bytes(const model::Model &model);
+
   private:
     void close_collections();
     std::string                               directory;
@@ -39,6 +43,9 @@ namespace cfm::io
     TimeSeriesWriter(const std::string &file, const model::Model &model,
                      const std::vector<std::string> &tool_names = {});
     void write(const dynamics::Measurements &m);
+
+    /// Bytes of one row at most (15 significant digits per number).
+    static double row_bytes(const model::Model &model, std::size_t n_tools);
 
   private:
     std::ofstream out;
