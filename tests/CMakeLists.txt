@@ -20,7 +20,9 @@ add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inp
 add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_scene.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
 add_test(NAME double_tooth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/double_tooth.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/double_tooth.prm)
 add_test(NAME tool_curve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tool_curve.sh $<TARGET_FILE:cfm-solver>)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve PROPERTIES LABELS verification)
+add_test(NAME input_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/input_checks.sh $<TARGET_FILE:cfm-solver>)
+add_test(NAME interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 1)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt PROPERTIES LABELS verification)
 # The Quick-start scene's output opens in ParaView's readers, where ParaView is
 # installed (not a build dependency: apt-get install python3-paraview enables it).
 find_program(PVBATCH NAMES pvbatch pvbatch3.11)
@@ -41,6 +43,8 @@ foreach(scene wave vibration interface_pull)
 endforeach()
 add_test(NAME mpi_default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
-set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene PROPERTIES
+add_test(NAME mpi_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2)
+set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene mpi_interrupt PROPERTIES
   LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
