@@ -4,6 +4,7 @@
 // stress -> nodal forces, and each node of a breakable cell at once gathers its
 // interface forces, adds its loads and is advanced (doc/design.md).
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/printing.h>
 #include <cfm/laws/interface_kinematics.h>
 #include <cfm/laws/vector_exp.h>
 #include <cfm/model/fields.h>
@@ -129,12 +130,13 @@ namespace cfm::dynamics
         if (settings.time_step > dt_bound && !settings.force_time_step)
           {
             std::ostringstream msg;
+            msg.precision(10);
             msg << "the time step " << settings.time_step
                 << " s exceeds the stable bound " << dt_bound
                 << " s (Gershgorin bound of M^-1 K incl. interface stiffness"
                 << (settings.local_damping > 0 ? ", divided by sqrt(1 + local damping)" : "")
-                << "); use at most "
-                << dt_bound << " s, or 0 for " << safety << " x the bound";
+                << "); use at most " << number_at_most(dt_bound) << " s, or 0 for "
+                << safety << " x the bound";
             throw std::invalid_argument(msg.str());
           }
         dt = settings.time_step;
@@ -393,36 +395,39 @@ namespace cfm::dynamics
       return;
     const double length = std::sqrt(volume / m.thickness), T = settings.end_time;
     double       u_max = 0, v_max = 0, s_max = 0, f_max = 0; // this rank's constraints
-    auto         times = [&](auto &&visit) {
+    // (A value that is not finite at some sampled instant is skipped: the run
+    // itself reports an expression that turns NaN when it gets there.)
+    auto times = [&](auto &&visit) {
       for (int k = 0; k <= 64; ++k)
         visit(T * k / 64.0);
+    };
+    auto larger = [](double &to, const double value) {
+      if (std::isfinite(value))
+        to = std::max(to, std::abs(value));
     };
     const std::size_t c_stride = std::max<std::size_t>(1, constraints.size() / 2000);
     for (std::size_t i = 0; i < constraints.size(); i += c_stride)
       if (const auto &c = constraints[i]; c.value)
-        times([&](double t) {
-          const double value = std::abs((*c.value)(c.x, c.y, t));
-          (c.is_velocity ? v_max : u_max) = std::max(c.is_velocity ? v_max : u_max, value);
-        });
+        times([&](double t) { larger(c.is_velocity ? v_max : u_max, (*c.value).probe(c.x, c.y, t)); });
     const std::size_t t_stride = std::max<std::size_t>(1, traction_edges.size() / 2000);
     for (std::size_t i = 0; i < traction_edges.size(); i += t_stride)
       {
         const auto &e = traction_edges[i];
         times([&](double t) {
           if (e.bc->pressure)
-            s_max = std::max(s_max, std::abs((*e.bc->pressure)(e.x, e.y, t)));
+            larger(s_max, (*e.bc->pressure).probe(e.x, e.y, t));
           for (int d = 0; d < 2; ++d)
             if (e.bc->component[d])
-              s_max = std::max(s_max, std::abs((*e.bc->component[d])(e.x, e.y, t)));
+              larger(s_max, (*e.bc->component[d]).probe(e.x, e.y, t));
         });
       }
     for (const auto &tool : settings.tools)
       for (int d = 0; d < 2; ++d)
         times([&](double t) {
           if (tool.velocity[d])
-            v_max = std::max(v_max, std::abs((*tool.velocity[d])(0, 0, t)));
+            larger(v_max, (*tool.velocity[d]).probe(0, 0, t));
           if (tool.force[d])
-            f_max = std::max(f_max, std::abs((*tool.force[d])(0, 0, t)));
+            larger(f_max, (*tool.force[d]).probe(0, 0, t));
         });
     double initial = 0;
     for (std::size_t n = 0; n < m.n_nodes; ++n)
