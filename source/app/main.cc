@@ -591,6 +591,7 @@ namespace
                                    .add("max_penetration_per_edge", cs->max_penetration_per_edge)
                                    .add("friction_work_J", cs->friction_work)
                                    .add("released_interface_edges", (long long)cs->released_edges)
+                                   .add("released_interface_energy_J", solver->released_interface_energy())
                                    .add("seconds", cs->seconds)
                                    .str());
     std::ofstream(dir + "/summary.json") << summary.str() << '\n';

@@ -139,6 +139,9 @@ namespace cfm::dynamics
     {
       return contact ? &contact->statistics() : nullptr;
     }
+    /// Energy the law still held in interface edges when they were handed to
+    /// contact, booked as dissipated [J] (this rank's edges).
+    double released_interface_energy() const { return released_energy; }
     std::size_t n_tools() const { return tool_state.size(); }
     /// Tool t's outline where it is now [m] (closed: the last vertex joins the first).
     std::vector<std::array<double, 2>> tool_outline(std::size_t t) const
