@@ -14,7 +14,7 @@ build="$root/build"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 packages=(cmake make g++ libdeal.ii-dev libgtest-dev libmuparser-dev libeigen3-dev libsuitesparse-dev zlib1g-dev gmsh
-          numdiff openmpi-bin libopenmpi-dev)
+          numdiff openmpi-bin libopenmpi-dev python3)
 
 ensure_packages() {
   local missing=()
