@@ -352,3 +352,38 @@ TEST(CfmLaw, DamagedBondClosesWithoutTractionOrEnergyJump)
         EXPECT_GT(jump, 0.1);
     }
 }
+
+TEST(CfmLaw, FrictionBooksTheTrapezoidalWorkWhenThePressureChanges)
+{
+  // A broken point slides back and forth while its pressure rises and falls, then
+  // its faces separate. Central differences do the trapezoidal work of the traction
+  // (issue 8); the books -- the friction spring's stored energy plus the booked
+  // dissipation -- must equal it to round-off on every step, also with coarse
+  // steps. (The old booking, limit x plastic slip, missed (T - T_old)/2 x plastic
+  // slip per sliding step: 1.4 % of the external work in a fragmenting plate.)
+  const auto       p = unit_law();
+  InterfaceHistory h;
+  h.broken      = 1;
+  h.max_opening = p.ultimate_opening;
+  double dn = -1, ds = 0, t_old = 0, shear_work = 0;
+  evaluate(p, dn, ds, h);
+  double worst = 0;
+  for (int i = 1; i <= 400; ++i)
+    {
+      const double dn_new = -1.0 - 0.8 * std::sin(0.05 * i); // pressure 0.2 ... 1.8
+      const double ds_new = 3.0 * std::sin(0.031 * i);       // slides both ways
+      const double t      = evaluate(p, dn_new, ds_new, h).shear;
+      shear_work += 0.5 * (t + t_old) * (ds_new - ds);
+      t_old = t, dn = dn_new, ds = ds_new;
+      const double books = 0.5 * h.shear_traction * h.shear_traction / p.shear_stiffness +
+                           h.shear_dissipated;
+      worst = std::max(worst, std::abs(books - shear_work) / std::max(shear_work, 1e-300));
+    }
+  EXPECT_GT(h.shear_dissipated, 1.0); // it did slide a lot
+  EXPECT_LT(worst, 1e-12);
+  // The faces separate: the spring lets go and what it held is dissipated.
+  const double t = evaluate(p, 0.5, ds + 0.01, h).shear;
+  shear_work += 0.5 * (t + t_old) * 0.01;
+  EXPECT_EQ(t, 0.0);
+  EXPECT_NEAR(h.shear_dissipated, shear_work, 1e-12 * shear_work);
+}
