@@ -264,13 +264,11 @@ namespace
           {
             solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
           }
-        catch (const std::invalid_argument &e)
+        catch (const dynamics::TimeStepAboveBound &e)
           {
             // The solver's own words; the step it refuses is this entry's.
-            const std::string what = e.what();
-            if (what.rfind("the time step ", 0) == 0)
-              throw io::InputError("'" + prm_file + "', subsection 'Simulation', entry 'Time step [s]': " + what);
-            throw;
+            throw io::InputError("'" + prm_file +
+                                 "', subsection 'Simulation', entry 'Time step [s]': " + e.what());
           }
         warnings = scene.warnings;
         for (auto &w : io::plausibility_warnings(

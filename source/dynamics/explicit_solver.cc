@@ -137,7 +137,7 @@ namespace cfm::dynamics
                 << (settings.local_damping > 0 ? ", divided by sqrt(1 + local damping)" : "")
                 << "); use at most " << number_at_most(dt_bound) << " s, or 0 for "
                 << safety << " x the bound";
-            throw std::invalid_argument(msg.str());
+            throw TimeStepAboveBound(msg.str());
           }
         dt = settings.time_step;
       }

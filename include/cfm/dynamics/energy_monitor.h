@@ -47,7 +47,7 @@ namespace cfm::dynamics
       if (!std::isnan(largest) && s.energy_error > largest)
         largest = s.energy_error;
       if (s.energy_error < sound_level)
-        sound = s, have_sound = true;
+        sound = s;
       if (s.energy_error > stop_level)
         {
           text = "energy balance error " + number(s.energy_error) + " at t = " + number(s.time) +
@@ -81,39 +81,33 @@ namespace cfm::dynamics
     /// changed by ... J": the term that grew most since the last sound sample.
     std::string since_sound(const Measurements &s) const
     {
+      // (Before any sound sample, `sound` is the zero state at t = 0.)
       const Measurements &r = sound;
-      const double        t0 = have_sound ? r.time : 0.0;
       struct Term
       {
         const char *name;
         double      now, then;
-      } terms[] = {{"kinetic energy", s.kinetic, have_sound ? r.kinetic : 0.0},
-                   {"bulk elastic energy", s.bulk_elastic, have_sound ? r.bulk_elastic : 0.0},
-                   {"interface elastic energy", s.interface_elastic,
-                    have_sound ? r.interface_elastic : 0.0},
-                   {"contact elastic energy", s.contact_elastic, have_sound ? r.contact_elastic : 0.0},
-                   {"interface dissipation", s.interface_dissipated,
-                    have_sound ? r.interface_dissipated : 0.0},
-                   {"damping dissipation", s.damping_dissipated,
-                    have_sound ? r.damping_dissipated : 0.0}};
-      const Term *grown = nullptr;
+      } terms[] = {{"kinetic energy", s.kinetic, r.kinetic},
+                   {"bulk elastic energy", s.bulk_elastic, r.bulk_elastic},
+                   {"interface elastic energy", s.interface_elastic, r.interface_elastic},
+                   {"contact elastic energy", s.contact_elastic, r.contact_elastic},
+                   {"interface dissipation", s.interface_dissipated, r.interface_dissipated},
+                   {"damping dissipation", s.damping_dissipated, r.damping_dissipated}};
+      const Term *grown = &terms[0]; // a non-finite term is the one to name
       for (const auto &t : terms)
-        if (!std::isfinite(t.now) || !grown || t.now - t.then > grown->now - grown->then)
-          {
-            grown = &t;
-            if (!std::isfinite(t.now))
-              break;
-          }
-      const double input_now  = s.initial_energy + s.external_work;
-      const double input_then = have_sound ? r.initial_energy + r.external_work : 0.0;
-      return "; since t = " + number(t0) + " s the " + grown->name + " went from " +
+        if (!std::isfinite(grown->now))
+          break;
+        else if (!std::isfinite(t.now) || t.now - t.then > grown->now - grown->then)
+          grown = &t;
+      return "; since t = " + number(r.time) + " s the " + grown->name + " went from " +
              number(grown->then) + " to " + number(grown->now) +
-             " J while the external work went from " + number(input_then) + " to " +
-             number(input_now) + " J";
+             " J while the external work went from " +
+             number(r.initial_energy + r.external_work) + " to " +
+             number(s.initial_energy + s.external_work) + " J";
     }
 
     Measurements sound;
-    bool         have_sound = false, warned = false;
+    bool         warned = false;
     double       largest    = 0;
     std::string  text;
   };

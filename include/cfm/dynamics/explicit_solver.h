@@ -10,6 +10,7 @@
 
 #include <array>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,12 @@ namespace cfm::dynamics
     std::vector<std::array<double, 2>> tool_force;        ///< the tool's push on the bodies [N]
     std::vector<std::array<double, 2>> tool_displacement; ///< [m]
     std::vector<double>                tool_work;         ///< work done on the bodies [J]
+  };
+
+  /// A prescribed time step above the stable bound (the message gives the bound).
+  struct TimeStepAboveBound : std::invalid_argument
+  {
+    using std::invalid_argument::invalid_argument;
   };
 
   class ExplicitSolver

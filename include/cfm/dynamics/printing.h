@@ -2,6 +2,7 @@
 // Numbers in messages.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -17,16 +18,9 @@ namespace cfm::dynamics
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     if (std::strtod(buf, nullptr) <= x)
       return buf;
-    // Rounded up: take the next lower value of the last digit.
-    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, x); // d.ddddde±XX
-    std::string       text(buf);
-    const std::size_t e = text.find('e');
-    std::string       mantissa = text.substr(0, e);
-    mantissa.erase(mantissa.find('.'), 1);
-    const long long lower    = std::atoll(mantissa.c_str()) - (x > 0 ? 1 : -1);
-    const int       exponent = std::atoi(text.c_str() + e + 1) - (digits - 1);
-    std::snprintf(buf, sizeof buf, "%lldE%d", lower, exponent);
-    std::snprintf(buf, sizeof buf, "%.*g", digits, std::strtod(buf, nullptr));
+    // Rounded up: truncate the mantissa to `digits` digits instead.
+    const double unit = std::pow(10.0, std::floor(std::log10(std::abs(x))) - (digits - 1));
+    std::snprintf(buf, sizeof buf, "%.*g", digits, std::floor(x / unit) * unit);
     if (std::strtod(buf, nullptr) <= x)
       return buf;
     std::snprintf(buf, sizeof buf, "%.17g", x); // exact: always accepted
