@@ -27,6 +27,7 @@ find_path(EIGEN_INCLUDE_DIR Eigen/Sparse PATH_SUFFIXES eigen3 REQUIRED)
 # The core: no deal.II header in these sources (fast to compile, hot loop inside).
 add_library(cfm_core STATIC
   source/laws/cfm_law.cc
+  source/laws/mixed_mode_potential.cc
   source/laws/micro_parameters.cc
   source/mesh/gmsh_reader.cc
   source/model/model.cc

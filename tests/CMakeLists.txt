@@ -1,6 +1,7 @@
 # Unit tests (label unit): laws, geometry, parameters.
 add_executable(cfm_unit_tests
   laws/cfm_law_test.cc
+  laws/mixed_mode_potential_test.cc
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc)
 target_link_libraries(cfm_unit_tests PRIVATE cfm_core GTest::gtest_main)
@@ -37,7 +38,9 @@ add_test(NAME held_default_scene COMMAND bash ${held} $<TARGET_FILE:cfm-solver> 
 add_test(NAME held_plate400 COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3)
 add_test(NAME held_plate400_contact COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3 1 contact)
 add_test(NAME held_plate400_2_ranks COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3 2)
-set_tests_properties(held_default_scene held_plate400 held_plate400_contact PROPERTIES LABELS verification)
+# k_s = 0.1 k_t, c_c = 3.1 t_c (Augig granite's ratios) with the mixed-mode potential.
+add_test(NAME held_granite400_potential COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/granite400_potential.prm 2e-3)
+set_tests_properties(held_default_scene held_plate400 held_plate400_contact held_granite400_potential PROPERTIES LABELS verification)
 set_tests_properties(held_plate400_2_ranks PROPERTIES LABELS "verification;mpi" PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The Quick-start scene's output opens in ParaView's readers, where ParaView is

@@ -164,7 +164,10 @@ namespace cfm::dynamics
                                                 m.laws[m.point_law[p]], state.get(p));
     for (const auto &law : m.laws)
       {
-        const bool common = !law.unbreakable && law.cohesion > 0 && law.critical_opening > 0 &&
+        // The mixed-mode potential has no vector path yet: all its points take the
+        // scalar law.
+        const bool common = !law.unbreakable && !law.mixed_mode_potential &&
+                            law.cohesion > 0 && law.critical_opening > 0 &&
                             law.critical_slip > 0;
         kernel_laws.push_back({law.normal_stiffness, law.shear_stiffness, law.shear_weight,
                                common ? law.critical_opening : -1.0, law.inv_critical_opening,
@@ -1163,6 +1166,7 @@ namespace cfm::dynamics
     gather_segments(state.shear_traction, 1, partition.point_begin, partition);
     gather_segments(state.previous_slip, 1, partition.point_begin, partition);
     gather_segments(state.shear_dissipated, 1, partition.point_begin, partition);
+    gather_segments(state.previous_opening, 1, partition.point_begin, partition);
     gather_bytes(state.broken.data(), 1, partition.point_begin, partition);
   }
 

@@ -50,6 +50,7 @@ namespace cfm::io
       bool        unbreakable                 = false;
       std::string open_shear                  = "k_t";
       std::string damaged_closure             = "secant";
+      std::string mixed_mode                  = "thesis";
     };
 
     struct BoundaryEntries
@@ -255,6 +256,17 @@ namespace cfm::io
                             "cohesion: Eq 5-6 with c_c(1-D), which creates energy at every "
                             "closure (doc/model-notes.md).",
                             Patterns::Selection("secant|scaled cohesion"));
+          prm.add_parameter("Mixed mode", i.mixed_mode,
+                            "How opening and sliding combine. thesis: Eq 5-2..5-10 as "
+                            "printed, with the two options above. potential: one "
+                            "normalised opening drives both modes from a potential; the "
+                            "pure-mode curves are the thesis's (Eq 5-3/5-5 in opening, "
+                            "same G_f; Eq 5-6 then friction in shear), and traction and "
+                            "energy are continuous for any k_s/k_t and c_c/t_c, so "
+                            "undamped runs with k_s != k_t conserve energy. Needs "
+                            "Cohesion > 0; the two options above must stay at their "
+                            "defaults (doc/model-notes.md).",
+                            Patterns::Selection("thesis|potential"));
           prm.leave_subsection();
         }
       for (auto &b : e.boundaries)
@@ -821,6 +833,15 @@ namespace cfm::io
         law.unbreakable      = i.unbreakable;
         law.orthotropic_tension = i.open_shear == "k_s";
         law.secant_closure      = i.damaged_closure == "secant";
+        law.mixed_mode_potential = i.mixed_mode == "potential";
+        if (law.mixed_mode_potential && !i.unbreakable &&
+            (i.open_shear != "k_t" || i.damaged_closure != "secant"))
+          throw fail(where, "'Mixed mode = potential' has its own open shear and damaged "
+                            "closure: remove 'Open shear stiffness' and 'Damaged closure' "
+                            "(or use 'Mixed mode = thesis')");
+        if (law.mixed_mode_potential && !i.unbreakable && !(law.cohesion > 0))
+          throw fail(where + ", entry 'Cohesion [MPa]'",
+                     "must be > 0 with 'Mixed mode = potential'");
         if (!i.unbreakable)
           {
             if (!(law.tensile_strength > 0))
@@ -843,13 +864,13 @@ namespace cfm::io
           {
             throw fail(where, x.what());
           }
-        if (!law.unbreakable && !law.orthotropic_tension &&
+        if (!law.unbreakable && !law.orthotropic_tension && !law.mixed_mode_potential &&
             std::abs(law.shear_stiffness - law.normal_stiffness) > 1e-6 * law.normal_stiffness &&
             e.local_damping == 0)
           scene.warnings.push_back(
             "'" + prm_file + "', " + where + ": k_s != k_t with 'Open shear stiffness = k_t' "
             "and no damping: closing at non-zero slip creates energy in an undamped run "
-            "(doc/model-notes.md); watch the energy balance, or use 'Open shear stiffness = k_s'");
+            "(doc/model-notes.md); watch the energy balance, or use 'Mixed mode = potential'");
         scene.model.interface_materials.push_back({a, b, law});
       }
 

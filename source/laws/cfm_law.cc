@@ -22,6 +22,7 @@ namespace cfm::laws
     require(shear_stiffness > 0, "shear stiffness k_s must be > 0");
     friction_coefficient = std::tan(friction_angle);
     shear_weight         = orthotropic_tension ? shear_stiffness / normal_stiffness : 1.0;
+    stiffness_bound      = std::max(normal_stiffness, shear_stiffness);
     if (unbreakable)
       return;
     require(tensile_strength > 0, "tensile strength t_c must be > 0");
@@ -36,6 +37,15 @@ namespace cfm::laws
               " m) must exceed delta_ct = e t_c/k_t (" + std::to_string(critical_opening) +
               " m); raise the fracture energy or the stiffness");
     inv_softening_length = 1.0 / (ultimate_opening - critical_opening);
+    inv_critical_slip    = cohesion > 0 ? 1.0 / critical_slip : 0.0;
+    if (mixed_mode_potential)
+      {
+        require(!orthotropic_tension && secant_closure,
+                "the mixed-mode potential has its own open shear and damaged closure: "
+                "leave 'Open shear stiffness' and 'Damaged closure' at their defaults");
+        require(cohesion > 0, "the mixed-mode potential needs a cohesion c_c > 0");
+        stiffness_bound = std::max(stiffness_bound, mixed_mode_stiffness_bound(*this));
+      }
   }
 
   double ultimate_opening_from_fracture_energy(const double fracture_energy,
@@ -55,8 +65,8 @@ namespace cfm::laws
 
   double tensile_dissipated_energy(const CfmLawParameters &p, const InterfaceHistory &h)
   {
-    if (p.unbreakable)
-      return 0.0;
+    if (p.unbreakable || p.mixed_mode_potential)
+      return 0.0; // the potential books all its dissipation step by step
     if (h.broken == 1 || h.max_opening >= p.ultimate_opening)
       return fracture_energy(p);
     if (h.max_opening <= p.critical_opening)
@@ -78,6 +88,8 @@ namespace cfm::laws
     if (p.unbreakable)
       return 0.5 * (p.normal_stiffness * delta_n * delta_n +
                     p.shear_stiffness * delta_s * delta_s);
+    if (p.mixed_mode_potential && !h.broken)
+      return mixed_mode_stored_energy(p, delta_n, delta_s, h);
     if (delta_n >= 0.0)
       {
         if (h.broken)

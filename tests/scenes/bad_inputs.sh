@@ -110,6 +110,10 @@ check tool_region_friction "not 'region: angle'"  "${on}${tool}  set Vertices = 
 check tool_curve_and_vertices "not both"            "${on}${tool}  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\n  set Curve = top\nend"
 check tool_curve_on_mesh   "touches the mesh"       "${on}${tool}  set Curve = top\nend"
 check tool_velocity_on_fixed "only Motion = velocity" "${on}\$a subsection Tool platen\n  set Motion = fixed\n  set Velocity y [m/s] = -0.1\n  set Vertices = 0, 1; 1, 1; 1, 1.1; 0, 1.1\nend"
+# The mixed-mode potential has its own open shear and closure, and needs c_c > 0.
+check potential_with_open_shear "Mixed mode = potential.*Open shear stiffness" 's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 50\n  set Mixed mode = potential\n  set Open shear stiffness = k_s/'
+check potential_without_cohesion "Cohesion.*Mixed mode = potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 0\n  set Mixed mode = potential/'
+check mixed_mode_value "Mixed mode.*allowed: one of thesis, potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 5\n  set Mixed mode = smooth/'
 
 # deal.II's mangled names ("End_20time_20_5bs_5d") never reach a message.
 if grep -lE '_(20|5b|5d|27|2f)' "$work"/*.log; then

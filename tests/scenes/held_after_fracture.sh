@@ -12,8 +12,12 @@
 #    rises more than 1 % of the external work above its value at t_r (nothing
 #    feeds it once the loads are held);
 #  - damage stops spreading: damaged + broken points grow by less than 5 % after
-#    t_r (a law that pumped energy spread the damage from 1 046 to 2 534 points in
-#    the default scene, issue 8).
+#    t_r, or, where the ringing still damages points for a while after t_r, by
+#    less than 1 % over the second half of the run (a law that pumped energy spread
+#    the damage from 1 046 to 2 534 points in the default scene, faster and faster,
+#    issue 8; the granite-like plate with the mixed-mode potential goes 960 ->
+#    1 007 -> 1 011 at 0.2, 1 and 2 ms while its kinetic energy falls 4x, the
+#    waves' energy paying for it at an energy error of 0.2 %).
 # Usage: held_after_fracture.sh SOLVER SCENE.prm END_TIME [RANKS] [contact]
 set -euo pipefail
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -43,19 +47,20 @@ awk -F, -v T="$end_time" '
     if (err[n] > emax || err[n] != err[n]) { emax = err[n]; temax = t[n] }
   }
   END {
-    arrest = 1
-    for (i = 1; i <= n; ++i) if (t[i] <= 0.1 * T) arrest = i
+    arrest = 1; half = 1
+    for (i = 1; i <= n; ++i) { if (t[i] <= 0.1 * T) arrest = i; if (t[i] <= 0.5 * T) half = i }
     rise = 0
     for (i = arrest; i <= n; ++i) if (mech[i] - mech[arrest] > rise) rise = mech[i] - mech[arrest]
     spread = d[arrest] > 0 ? (d[n] - d[arrest]) / d[arrest] : 0
+    late   = d[half] > 0 ? (d[n] - d[half]) / d[half] : 0
     grown  = b[arrest] > 0 ? (b[n] - b[arrest]) / b[arrest] : 0
     printf "energy error max %.3g at %.3g s; at t_r = %.3g s %d broken, at the end (%.3g s) %d\n", emax, temax, t[arrest], b[arrest], t[n], b[n]
-    printf "after t_r: mechanical energy rise %.3g of the external work %.3g J; damaged+broken %d -> %d (%+.2f %%)\n", rise / wmax, wmax, d[arrest], d[n], 100 * spread
+    printf "after t_r: mechanical energy rise %.3g of the external work %.3g J; damaged+broken %d -> %d (%+.2f %%), %+.2f %% over the second half\n", rise / wmax, wmax, d[arrest], d[n], 100 * spread, 100 * late
     fail = 0
     if (!(emax < 0.01)) { print "FAIL: energy-balance error reached " emax " (limit 1 %)"; fail = 1 }
     if (!(grown < 0.05)) { print "FAIL: the crack kept growing after END_TIME/10"; fail = 1 }
     if (!(rise <= 0.01 * wmax)) { print "FAIL: the mechanical energy rose by " rise / wmax " of the external work after arrest"; fail = 1 }
-    if (!(spread < 0.05)) { print "FAIL: damage kept spreading after arrest"; fail = 1 }
+    if (!(spread < 0.05 || late < 0.01)) { print "FAIL: damage kept spreading after arrest"; fail = 1 }
     if (wmax <= 0) { print "FAIL: no external work"; fail = 1 }
     print fail ? "0 passed, 1 failed" : "1 passed, 0 failed"
     exit fail

@@ -18,7 +18,8 @@ namespace
     double drift, max_deviation, balance_error;
   };
 
-  Drift vibrate(const double shear_to_normal_stiffness, const bool orthotropic)
+  Drift vibrate(const double shear_to_normal_stiffness, const bool orthotropic,
+                const bool potential = false, const double cohesion_to_strength = 1.0)
   {
     constexpr double E = 25.8e9, rho = 2650, L = 1.0, H = 0.1;
     const unsigned   nx = 40, ny = 4;
@@ -29,8 +30,10 @@ namespace
     const double k_t = 100 * E / h, t_c = 10e6;
     // c_c = t_c: with k_s = k_t the tension and compression-shear branches of an
     // intact point meet at delta_n = 0 (doc/model-notes.md).
-    auto law = test::cfm_law(k_t, shear_to_normal_stiffness * k_t, t_c, t_c, 30, 100);
-    law.orthotropic_tension = orthotropic;
+    auto law = test::cfm_law(k_t, shear_to_normal_stiffness * k_t, t_c,
+                             cohesion_to_strength * t_c, 30, 100);
+    law.orthotropic_tension  = orthotropic;
+    law.mixed_mode_potential = potential;
     law.finalize();
     spec.interface_materials = {{"body", "body", law}};
     const auto model = model::build_model(mesh, spec);
@@ -54,7 +57,7 @@ namespace
           {
             const auto &m = solver.measurements();
             energy.push_back(m.kinetic + m.bulk_elastic + m.interface_elastic);
-            if (orthotropic || shear_to_normal_stiffness == 1.0)
+            if (orthotropic || potential || shear_to_normal_stiffness == 1.0)
               {
                 EXPECT_EQ(m.damaged + m.broken, 0u) << "the vibration must stay in hardening";
               }
@@ -87,6 +90,18 @@ TEST(UndampedVibration, EnergyDoesNotDriftThroughTheReversibleLaw)
       EXPECT_LT(r.drift, 1e-4); // the bound
       EXPECT_LT(r.balance_error, 1e-4);
     }
+}
+
+TEST(UndampedVibration, MixedModePotentialConservesEnergyForAnyStiffnessRatio)
+{
+  // 'Mixed mode = potential' with Augig granite's ratios (k_s = 0.1 k_t, c_c = 3.1
+  // t_c), where the thesis's law gains energy (below): same bound as above.
+  const auto r = vibrate(0.1, false, true, 3.1);
+  test::report("undamped vibration, mixed-mode potential, k_s/k_t = 0.1, c_c/t_c = 3.1, "
+               "1e4 steps: drift %.3e, max deviation %.3e, balance error %.3e",
+               r.drift, r.max_deviation, r.balance_error);
+  EXPECT_LT(r.drift, 1e-4);
+  EXPECT_LT(r.balance_error, 1e-4);
 }
 
 TEST(UndampedVibration, ThesisOpenShearPumpsEnergyWhenShearStiffnessDiffers)

@@ -16,13 +16,14 @@ namespace cfm::dynamics
     std::vector<double>        shear_traction;   ///< friction memory T_s [Pa]
     std::vector<double>        previous_slip;    ///< delta_s of the last evaluation [m]
     std::vector<double>        shear_dissipated; ///< [J/m^2]
+    std::vector<double>        previous_opening; ///< delta_n of the last evaluation [m]
     std::vector<unsigned char> broken;           ///< 0, 1 (tension), 2 (shear)
 
     explicit InterfaceState(const std::vector<laws::InterfaceHistory> &initial = {})
     {
       const std::size_t n = initial.size();
       max_opening.resize(n), shear_traction.resize(n), previous_slip.resize(n);
-      shear_dissipated.resize(n), broken.resize(n);
+      shear_dissipated.resize(n), previous_opening.resize(n), broken.resize(n);
       for (std::size_t p = 0; p < n; ++p)
         set(p, initial[p]);
     }
@@ -36,6 +37,7 @@ namespace cfm::dynamics
       h.shear_traction   = shear_traction[p];
       h.previous_slip    = previous_slip[p];
       h.shear_dissipated = shear_dissipated[p];
+      h.previous_opening = previous_opening[p];
       h.broken           = broken[p];
       return h;
     }
@@ -46,6 +48,7 @@ namespace cfm::dynamics
       shear_traction[p]   = h.shear_traction;
       previous_slip[p]    = h.previous_slip;
       shear_dissipated[p] = h.shear_dissipated;
+      previous_opening[p] = h.previous_opening;
       broken[p]           = h.broken;
     }
   };

@@ -33,6 +33,14 @@ namespace cfm::laws
     /// creates no energy; the open shear strength becomes sqrt(k_s/k_t) t_c.
     /// Pure opening and k_s = k_t are the same in both (doc/model-notes.md).
     bool   orthotropic_tension = false;
+    /// The mixed-mode potential (`Mixed mode = potential`, doc/model-notes.md):
+    /// one normalised opening lambda = sqrt((<delta_n>/delta_ct)^2 + (delta_s/delta_cs)^2)
+    /// drives both modes, the elastic range derives from a potential, and traction
+    /// and stored energy are continuous at delta_n = 0 and at the onset of damage
+    /// for any k_s/k_t and c_c/t_c. Pure opening is Eq 5-3/5-5 (same G_f), closed
+    /// or pure shear is Eq 5-6 then residual friction (Eq 5-8), as the thesis.
+    /// The two options above do not apply to it. Needs c_c > 0.
+    bool   mixed_mode_potential = false;
 
     // Derived, filled by finalize().
     double critical_opening     = 0; ///< delta_ct = e t_c / k_t       (Eq 5-4)
@@ -41,18 +49,21 @@ namespace cfm::laws
     double inv_softening_length = 0; ///< 1 / (delta_ut - delta_ct)
     double friction_coefficient = 0; ///< tan(phi_c)
     double shear_weight         = 1; ///< k_s/k_t if orthotropic_tension, else 1
+    double inv_critical_slip    = 0; ///< 1 / delta_cs (0 without cohesion)
+    double stiffness_bound      = 0; ///< see max_stiffness()
 
     /// Computes the derived constants and throws std::invalid_argument with a
     /// message naming the offending quantity if the set is inconsistent.
     void finalize();
 
-    /// The largest tangent stiffness the law can show in any state [Pa/m]: every
-    /// branch has a secant and tangent bounded by k_t (tension, compression normal)
-    /// or k_s (compression shear). Used by the stable time step bound.
-    double max_stiffness() const
-    {
-      return std::max(normal_stiffness, shear_stiffness);
-    }
+    /// The largest tangent stiffness the law can show in any state [Pa/m], used by
+    /// the stable time step bound. For the thesis's law every branch has a secant
+    /// and tangent bounded by k_t (tension, compression normal) or k_s
+    /// (compression shear). The mixed-mode potential couples the modes: where
+    /// k_t delta_ct^2 and k_s delta_cs^2 differ much, opening lowers the shear
+    /// energy fast and the normal tangent exceeds k_t (1.2 k_t for Augig
+    /// granite's k_s = 0.1 k_t, c_c = 3.1 t_c); finalize() finds it by a scan.
+    double max_stiffness() const { return stiffness_bound; }
   };
 
   /// delta_ut from the fracture energy by Eq 5-11 (with the erratum delta_ca = delta_ct):
@@ -70,7 +81,10 @@ namespace cfm::laws
     double max_opening      = 0; ///< delta_max: largest delta_eff in tension so far
     double shear_traction   = 0; ///< T_s carried by residual friction (Eq 5-8)
     double previous_slip    = 0; ///< delta_s of the previous evaluation
-    double shear_dissipated = 0; ///< energy/area dissipated in compression-shear [J/m^2]
+    /// Energy/area dissipated in compression-shear [J/m^2]; under the mixed-mode
+    /// potential, in every mode (its damage depends on the path's mixity).
+    double shear_dissipated = 0;
+    double previous_opening = 0; ///< delta_n of the previous evaluation (potential only)
     unsigned char broken    = 0; ///< 1: failed in tension (D=1), 2: failed in shear
   };
 
@@ -133,6 +147,23 @@ namespace cfm::laws
     return Traction{secant * delta_n, secant * w * delta_s};
   }
 
+  /// The mixed-mode potential's law for a point that is not broken (the broken
+  /// point's penalty and friction are the thesis's, in evaluate()).
+  /// source/laws/mixed_mode_potential.cc.
+  Traction evaluate_mixed_mode_potential(const CfmLawParameters &p,
+                                         double                  delta_n,
+                                         double                  delta_s,
+                                         InterfaceHistory       &h);
+
+  /// Its stored energy per unit area for a point that is not broken [J/m^2].
+  double mixed_mode_stored_energy(const CfmLawParameters &p,
+                                  double                  delta_n,
+                                  double                  delta_s,
+                                  const InterfaceHistory &h);
+
+  /// Its largest tangent stiffness over the reversible range [Pa/m] (a scan).
+  double mixed_mode_stiffness_bound(const CfmLawParameters &p);
+
   /// Evaluates the law for the jump (delta_n, delta_s) and advances the history.
   /// Branches (spec §3):
   ///  tension (delta_n >= 0): exponential hardening up to delta_ct (reversible),
@@ -158,6 +189,8 @@ namespace cfm::laws
         h.previous_slip = delta_s;
         return t;
       }
+    if (p.mixed_mode_potential && !h.broken)
+      return evaluate_mixed_mode_potential(p, delta_n, delta_s, h);
 
     if (delta_n >= 0.0)
       {
