@@ -54,7 +54,7 @@ add_library(cfm_input STATIC source/io/scene.cc)
 target_include_directories(cfm_input SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 
-add_executable(cfm-solver source/app/main.cc source/app/bench.cc)
+add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)
 target_link_libraries(cfm-solver PRIVATE cfm_input)
 
 enable_testing()

@@ -37,6 +37,7 @@
 namespace cfm::app
 {
   int bench(bool quick, int only_mesh, const std::string &output);
+  int params(const std::string &rock_prm, std::string output);
 }
 
 namespace
@@ -49,6 +50,7 @@ namespace
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n"
                  "       cfm reproduce R1 [--quick] [--output DIR]\n"
+                 "       cfm params ROCK.prm [--output DIR]\n"
                  "       cfm bench [--quick]\n";
     return 2;
   }
@@ -729,6 +731,8 @@ int main_without_mpi(int argc, char **argv)
       std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
       return report.all_pass() ? 0 : 1;
     }
+  if (command == "params" && (args.size() == 2 || (args.size() == 4 && args[2] == "--output")))
+    return cfm::app::params(args[1], args.size() == 4 ? args[3] : "");
   if (command == "mesh-stats" && args.size() >= 2)
     return mesh_stats(args[1], args.size() >= 4 && args[2] == "--unit" ? args[3] : "m");
   return usage();

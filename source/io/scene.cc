@@ -1030,6 +1030,81 @@ namespace cfm::io
     return scene;
   }
 
+  RockInput read_rock(const std::string &prm_file)
+  {
+    std::ifstream in(prm_file);
+    if (!in || std::filesystem::is_directory(prm_file))
+      throw InputError("cannot open parameter file '" + prm_file + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string content = text.str();
+    if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      content.erase(0, 3);
+    const auto statements = scan_statements(content);
+
+    double           E_GPa = 0, nu = 0, sigma_t_MPa = 0, KI = 0, KII = 0, beta = 0.25;
+    double           t_c_MPa = 0, c_c_MPa = 0;
+    ParameterHandler prm;
+    prm.enter_subsection("Rock");
+    prm.add_parameter("Young's modulus [GPa]", E_GPa, "E of the rock (Table 6-1).",
+                      Patterns::Double(0, max_double), true);
+    prm.add_parameter("Poisson's ratio", nu, "nu of the rock.", Patterns::Double(0, 0.5), true);
+    prm.add_parameter("Tensile strength [MPa]", sigma_t_MPa,
+                      "sigma_t of the rock in Eq 5-25/5-30: the thesis uses the Brazilian "
+                      "tensile strength (Table 6-7).",
+                      Patterns::Double(0, max_double), true);
+    prm.add_parameter("Mode I toughness [MPa m^0.5]", KI, "K_IC.",
+                      Patterns::Double(0, max_double), true);
+    prm.add_parameter("Mode II toughness [MPa m^0.5]", KII, "K_IIC.",
+                      Patterns::Double(0, max_double), true);
+    prm.add_parameter("Beta", beta,
+                      "beta of Eq 5-25/5-26 (Table 5-2 for the Lennard-Jones exponents; 0.25 "
+                      "as the thesis).",
+                      Patterns::Double(0, max_double));
+    prm.add_parameter("Interface tensile strength [MPa]", t_c_MPa,
+                      "t_c, from calibration (chapters 6, 7); gives delta_ct and delta_ut. "
+                      "0: not given.",
+                      Patterns::Double(0, max_double));
+    prm.add_parameter("Interface cohesion [MPa]", c_c_MPa,
+                      "c_c, from calibration; gives delta_cs. 0: not given.",
+                      Patterns::Double(0, max_double));
+    prm.leave_subsection();
+    try
+      {
+        std::istringstream input(content);
+        prm.parse_input(input, prm_file, "", false);
+        prm.assert_that_entries_have_been_set();
+      }
+    catch (const dealii::ExceptionBase &exc)
+      {
+        std::ostringstream declared;
+        prm.print_parameters(declared, ParameterHandler::ShortPRM);
+        throw InputError(explain_parse_error(exception_text(exc), prm_file, statements,
+                                             declared.str()));
+      }
+    check_repeats(statements, prm_file);
+    const auto positive = [&](const double v, const std::string &entry) {
+      if (!(v > 0))
+        throw InputError("'" + prm_file + "', subsection 'Rock', entry '" + entry +
+                         "': must be > 0");
+    };
+    positive(E_GPa, "Young's modulus [GPa]");
+    positive(sigma_t_MPa, "Tensile strength [MPa]");
+    positive(KI, "Mode I toughness [MPa m^0.5]");
+    positive(KII, "Mode II toughness [MPa m^0.5]");
+    positive(beta, "Beta");
+    if (!(nu < 0.5))
+      throw InputError("'" + prm_file + "', subsection 'Rock', entry 'Poisson's ratio': "
+                       "must be < 0.5");
+    RockInput r;
+    r.prm_file                   = prm_file;
+    r.rock                       = {E_GPa * 1e9, nu, sigma_t_MPa * 1e6, KI * 1e6, KII * 1e6};
+    r.beta                       = beta;
+    r.interface_tensile_strength = t_c_MPa * 1e6;
+    r.interface_cohesion         = c_c_MPa * 1e6;
+    return r;
+  }
+
   std::string documented_parameters()
   {
     Entries e;

@@ -18,9 +18,11 @@ namespace cfm::laws
                          (rock.mode_I_toughness * rock.mode_I_toughness) / plane_factor;
     m.shear_stiffness = 3.0 * beta * G * E * rock.tensile_strength /
                         (rock.mode_II_toughness * rock.mode_II_toughness) / plane_factor;
-    m.fracture_energy = (rock.mode_I_toughness * rock.mode_I_toughness +
-                         rock.mode_II_toughness * rock.mode_II_toughness) /
-                        E * plane_factor;
+    m.mode_I_energy  = rock.mode_I_toughness * rock.mode_I_toughness / E * plane_factor;
+    m.mode_II_energy = rock.mode_II_toughness * rock.mode_II_toughness / E * plane_factor;
+    m.fracture_energy = m.mode_I_energy + m.mode_II_energy;
+    m.thickness_I     = m.mode_I_energy / (3.0 * beta * rock.tensile_strength);
+    m.thickness_II    = m.mode_II_energy / (3.0 * beta * rock.tensile_strength);
     return m;
   }
 } // namespace cfm::laws

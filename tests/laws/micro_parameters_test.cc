@@ -57,3 +57,21 @@ TEST(MicroParameters, LaurentianGraniteUltimateOpening)
   const double d = ultimate_opening_from_fracture_energy(25.1, 13.2e6, 3.63e7 * MPa_per_mm);
   EXPECT_LT(rel(d, 3.805e-6), 1e-3);
 }
+
+TEST(MicroParameters, ThicknessGivesTheStiffnesses)
+{
+  // Eq 5-12 with Eq 5-25: k_t = E/w_I, k_s = G/w_II, w = G_mode/(3 beta sigma_t),
+  // in both plane states (Eq 5-31's 1/(1 - nu^2) comes through E_bar in G).
+  for (const auto plane : {PlaneState::stress, PlaneState::strain})
+    {
+      const auto   m = micro_parameters(augig(8.8e6), plane);
+      const double E = 25.8e9, G = E / (2 * 1.23);
+      EXPECT_LT(rel(E / m.thickness_I, m.normal_stiffness), 1e-12);
+      EXPECT_LT(rel(G / m.thickness_II, m.shear_stiffness), 1e-12);
+      EXPECT_LT(rel(m.mode_I_energy + m.mode_II_energy, m.fracture_energy), 1e-12);
+    }
+  // Granite, plane stress: G_I = 1.5^2 1e12 / 25.8e9 = 87.2 J/m^2, w_I = 13.2 um.
+  const auto m = micro_parameters(augig(8.8e6), PlaneState::stress);
+  EXPECT_LT(rel(m.mode_I_energy, 2.25e12 / 25.8e9), 1e-12);
+  EXPECT_LT(rel(m.thickness_I, 2.25e12 / 25.8e9 / (0.75 * 8.8e6)), 1e-12);
+}

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/laws/micro_parameters.h>
 #include <cfm/model/model.h>
 
 #include <stdexcept>
@@ -41,6 +42,19 @@ namespace cfm::io
 
   /// Reads and validates a scene; throws InputError.
   Scene read_scene(const std::string &prm_file, const std::string &output_override = "");
+
+  /// A rock's laboratory properties, for `cfm params` (subsection Rock).
+  struct RockInput
+  {
+    std::string          prm_file;
+    laws::RockProperties rock;
+    double               beta = 0.25;           ///< Eq 5-26, Table 5-2
+    double               interface_tensile_strength = 0; ///< t_c [Pa], 0: not given
+    double               interface_cohesion         = 0; ///< c_c [Pa], 0: not given
+  };
+
+  /// Reads subsection Rock of a parameter file; throws InputError.
+  RockInput read_rock(const std::string &prm_file);
 
   /// The whole documented parameter file, with example Region/Interface/Boundary
   /// subsections.

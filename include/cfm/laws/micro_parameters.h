@@ -23,7 +23,13 @@ namespace cfm::laws
   {
     double normal_stiffness; ///< k_t [Pa/m]
     double shear_stiffness;  ///< k_s [Pa/m]
-    double fracture_energy;  ///< G_f, mixed mode [J/m^2]
+    double fracture_energy;  ///< G_f = G_I + G_II, mixed mode [J/m^2] (Eq 5-27)
+    double mode_I_energy;    ///< G_I = K_IC^2 / E_bar [J/m^2]
+    double mode_II_energy;   ///< G_II = K_IIC^2 / E_bar [J/m^2]
+    /// Cohesive-zone thickness w = G/(3 beta sigma_t) (Eq 5-25) of each mode: k_t =
+    /// E/w_I, k_s = G/w_II (Eq 5-12) [m].
+    double thickness_I;
+    double thickness_II;
   };
 
   /// Eq 5-30 (plane stress) / 5-31 (plane strain): k_t = 3 beta E^2 sigma_t / K_IC^2,

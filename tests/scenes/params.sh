@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# `cfm params ROCK.prm` (issue 9, item 3): Augig granite's laboratory properties
+# (Table 6-1) must give Table 6-7's micro-parameters in both plane states. The
+# thesis prints 3 significant digits: tolerance 0.5 % (half a unit in the last
+# digit is 0.25-0.5 %). A rock file without K_IIC is refused, naming the entry.
+# Usage: params.sh SOLVER ROCK.prm
+set -u
+solver="$1" rock="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+passed=0 failed=0
+result() { if [ "$2" = 0 ]; then echo "ok   $1: $3"; passed=$((passed + 1)); else echo "FAIL $1: $3"; failed=$((failed + 1)); fi; }
+
+"$solver" params "$rock" --output "$work/out" > "$work/log" 2>&1
+result runs $? "$(head -3 "$work/log")"
+python3 - "$work/out/micro_parameters.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+# Table 6-7: k_t 1.95e6 / 2.06e6 MPa/mm (BTS, plane stress / compression, plane
+# strain), k_s 1.98e5 / 2.10e5 MPa/mm, G_f 436 / 413 J/m^2.
+want = {"plane_stress": (1.95e15, 1.98e14, 436), "plane_strain": (2.06e15, 2.10e14, 413)}
+bad = 0
+for plane, (kt, ks, gf) in want.items():
+    got = m[plane]
+    for name, ref, val in (("k_t", kt, got["normal_stiffness_Pa_per_m"]),
+                           ("k_s", ks, got["shear_stiffness_Pa_per_m"]),
+                           ("G_f", gf, got["fracture_energy_J_per_m2"])):
+        err = abs(val - ref) / ref
+        print(f"{plane} {name}: {val:.4g} vs Table 6-7 {ref:.4g} ({100 * err:.2f} %)")
+        bad |= err > 5e-3
+    # Eq 5-12 with 5-25: k_t = E / w_I (the JSON carries 6 digits).
+    bad |= abs(25.8e9 / got["thickness_I_m"] - got["normal_stiffness_Pa_per_m"]) > 1e-5 * kt
+sys.exit(bad)
+PY
+result table_6_7 $? "k_t, k_s, G_f in both plane states"
+[ -s "$work/out/interface_plane_stress.prm" ] && grep -q "Normal stiffness \[MPa/mm\] = 1.95" "$work/out/interface_plane_stress.prm"
+result snippet $? "$(sed -n 3p "$work/out/interface_plane_stress.prm")"
+
+grep -v "Mode II" "$rock" > "$work/no_kii.prm"
+"$solver" params "$work/no_kii.prm" --output "$work/out2" > "$work/log2" 2>&1
+code=$?
+result missing_entry "$([ $code = 2 ] && grep -q "Mode II toughness" "$work/log2" && grep -q "no_kii.prm" "$work/log2" && echo 0 || echo 1)" "exit $code: $(head -c 300 "$work/log2")"
+echo "$passed passed, $failed failed"
+[ "$failed" = 0 ]
