@@ -51,6 +51,11 @@ namespace cfm::io
       std::string open_shear                  = "k_t";
       std::string damaged_closure             = "secant";
       std::string mixed_mode                  = "thesis";
+      std::string micro_parameters            = "given";
+      double      rock_tensile_strength_MPa   = 0;
+      double      mode_I_toughness            = 0;
+      double      mode_II_toughness           = 0;
+      double      beta                        = 0.25;
     };
 
     struct BoundaryEntries
@@ -215,14 +220,14 @@ namespace cfm::io
                             "d = 0.59 h the interface spacing, h the mean edge length (measured "
                             "on Delaunay meshes; './cfm mesh-stats' prints h). k_t d >= 10 E "
                             "keeps E_eff within 10 % of E; the same k_t on a finer mesh makes "
-                            "the region softer.",
-                            Patterns::Double(0, max_double), true);
+                            "the region softer. Required unless Micro-parameters = from rock.",
+                            Patterns::Double(0, max_double));
           prm.add_parameter("Shear stiffness [MPa/mm]", i.shear_stiffness_MPa_per_mm,
                             "k_s: initial shear stiffness (Eq 5-6), a spring per unit interface "
                             "area like k_t (shear traction = k_s x slip); Eq 5-30/5-31. It "
                             "softens the region's shear response in series over the same "
-                            "spacing d.",
-                            Patterns::Double(0, max_double), true);
+                            "spacing d. Required unless Micro-parameters = from rock.",
+                            Patterns::Double(0, max_double));
           prm.add_parameter("Tensile strength [MPa]", i.tensile_strength_MPa, "t_c: peak normal traction, reached at delta_ct = e t_c/k_t "
                             "(Eq 5-3, 5-4).",
                             Patterns::Double(0, max_double));
@@ -267,6 +272,28 @@ namespace cfm::io
                             "Cohesion > 0; the two options above must stay at their "
                             "defaults (doc/model-notes.md).",
                             Patterns::Selection("thesis|potential"));
+          prm.add_parameter("Micro-parameters", i.micro_parameters,
+                            "given: k_t, k_s and G_f (or delta_ut) as entered. from rock: "
+                            "computed from the regions' E and nu, the scene's Plane state "
+                            "and the rock's sigma_t, K_IC, K_IIC below: k_t, k_s by Eq 5-30 "
+                            "(plane stress) or 5-31 (plane strain), G_f = (K_IC^2 + "
+                            "K_IIC^2)/E_bar (Eq 5-27); written into used.prm. './cfm params' "
+                            "prints the same for a rock file.",
+                            Patterns::Selection("given|from rock"));
+          prm.add_parameter("Rock tensile strength [MPa]", i.rock_tensile_strength_MPa,
+                            "sigma_t of the rock in Eq 5-25/5-30 (the thesis uses its "
+                            "Brazilian strength); with Micro-parameters = from rock.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Mode I toughness [MPa m^0.5]", i.mode_I_toughness,
+                            "K_IC of the rock; with Micro-parameters = from rock.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Mode II toughness [MPa m^0.5]", i.mode_II_toughness,
+                            "K_IIC of the rock; with Micro-parameters = from rock.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Beta", i.beta,
+                            "beta of Eq 5-25/5-26 (Table 5-2; 0.25 as the thesis); with "
+                            "Micro-parameters = from rock.",
+                            Patterns::Double(0, max_double));
           prm.leave_subsection();
         }
       for (auto &b : e.boundaries)
@@ -824,9 +851,69 @@ namespace cfm::io
           }
         if (a.empty())
           throw fail(where, "the name must be '<region>-<region>' with two declared regions");
+        // Micro-parameters from the rock (Eq 5-27, 5-30, 5-31), written back into the
+        // parameter handler so that used.prm shows what the run used.
+        double fracture_energy = i.fracture_energy;
+        double k_t_MPa_per_mm = i.normal_stiffness_MPa_per_mm,
+               k_s_MPa_per_mm = i.shear_stiffness_MPa_per_mm;
+        if (i.micro_parameters == "from rock")
+          {
+            for (const auto &[entry, value] :
+                 {std::pair<std::string, double>{"Normal stiffness [MPa/mm]", k_t_MPa_per_mm},
+                  {"Shear stiffness [MPa/mm]", k_s_MPa_per_mm},
+                  {"Fracture energy [J/m^2]", i.fracture_energy},
+                  {"Ultimate opening [um]", i.ultimate_opening_um}})
+              if (value != 0)
+                throw fail(where + ", entry '" + entry + "'",
+                           "computed with 'Micro-parameters = from rock': remove it (or use "
+                           "'Micro-parameters = given')");
+            for (const auto &[entry, value] :
+                 {std::pair<std::string, double>{"Rock tensile strength [MPa]", i.rock_tensile_strength_MPa},
+                  {"Mode I toughness [MPa m^0.5]", i.mode_I_toughness},
+                  {"Mode II toughness [MPa m^0.5]", i.mode_II_toughness},
+                  {"Beta", i.beta}})
+              if (!(value > 0))
+                throw fail(where + ", entry '" + entry + "'",
+                           "must be > 0 with 'Micro-parameters = from rock'");
+            const RegionEntries *ra = nullptr, *rb = nullptr;
+            for (const auto &reg : e.regions)
+              {
+                if (reg.name == a)
+                  ra = &reg;
+                if (reg.name == b)
+                  rb = &reg;
+              }
+            if (ra->youngs_modulus_GPa != rb->youngs_modulus_GPa ||
+                ra->poissons_ratio != rb->poissons_ratio)
+              throw fail(where, "'Micro-parameters = from rock' needs the same Young's modulus "
+                                "and Poisson's ratio in regions '" + a + "' and '" + b +
+                                "'; give k_t, k_s and G_f instead");
+            const auto m = laws::micro_parameters(
+              {ra->youngs_modulus_GPa * 1e9, ra->poissons_ratio, i.rock_tensile_strength_MPa * 1e6,
+               i.mode_I_toughness * 1e6, i.mode_II_toughness * 1e6},
+              e.plane == "plane strain" ? laws::PlaneState::strain : laws::PlaneState::stress,
+              i.beta);
+            k_t_MPa_per_mm  = m.normal_stiffness * 1e-9;
+            k_s_MPa_per_mm  = m.shear_stiffness * 1e-9;
+            fracture_energy = m.fracture_energy;
+            prm.enter_subsection("Interface " + i.name);
+            prm.set("Normal stiffness [MPa/mm]", k_t_MPa_per_mm);
+            prm.set("Shear stiffness [MPa/mm]", k_s_MPa_per_mm);
+            prm.set("Fracture energy [J/m^2]", fracture_energy);
+            prm.leave_subsection();
+          }
+        else
+          {
+            if (!(k_t_MPa_per_mm > 0))
+              throw fail(where + ", entry 'Normal stiffness [MPa/mm]'",
+                         "must be set and > 0 (or 'Micro-parameters = from rock')");
+            if (!(k_s_MPa_per_mm > 0))
+              throw fail(where + ", entry 'Shear stiffness [MPa/mm]'",
+                         "must be set and > 0 (or 'Micro-parameters = from rock')");
+          }
         laws::CfmLawParameters law{};
-        law.normal_stiffness = i.normal_stiffness_MPa_per_mm * 1e9; // MPa/mm -> Pa/m
-        law.shear_stiffness  = i.shear_stiffness_MPa_per_mm * 1e9;
+        law.normal_stiffness = k_t_MPa_per_mm * 1e9; // MPa/mm -> Pa/m
+        law.shear_stiffness  = k_s_MPa_per_mm * 1e9;
         law.tensile_strength = i.tensile_strength_MPa * 1e6;
         law.cohesion         = i.cohesion_MPa * 1e6;
         law.friction_angle   = i.friction_angle_deg * M_PI / 180;
@@ -846,13 +933,13 @@ namespace cfm::io
           {
             if (!(law.tensile_strength > 0))
               throw fail(where + ", entry 'Tensile strength [MPa]'", "must be > 0");
-            const bool energy = i.fracture_energy > 0, opening = i.ultimate_opening_um > 0;
+            const bool energy = fracture_energy > 0, opening = i.ultimate_opening_um > 0;
             if (energy == opening)
               throw fail(where, "give exactly one of 'Fracture energy [J/m^2]' and "
                                 "'Ultimate opening [um]' (> 0)");
             law.ultimate_opening =
               opening ? i.ultimate_opening_um * 1e-6 :
-                        laws::ultimate_opening_from_fracture_energy(i.fracture_energy,
+                        laws::ultimate_opening_from_fracture_energy(fracture_energy,
                                                                     law.tensile_strength,
                                                                     law.normal_stiffness);
           }

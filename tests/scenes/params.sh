@@ -40,5 +40,34 @@ grep -v "Mode II" "$rock" > "$work/no_kii.prm"
 "$solver" params "$work/no_kii.prm" --output "$work/out2" > "$work/log2" 2>&1
 code=$?
 result missing_entry "$([ $code = 2 ] && grep -q "Mode II toughness" "$work/log2" && grep -q "no_kii.prm" "$work/log2" && echo 0 || echo 1)" "exit $code: $(head -c 300 "$work/log2")"
+# A scene may give the rock instead of k_t, k_s, G_f: good.prm's body (E 10 GPa,
+# nu 0.25 by default, plane stress) with sigma_t 5 MPa, K_IC 1, K_IIC 2 MPa m^0.5:
+# k_t = 0.75 E^2 sigma_t/K_IC^2 = 3.75e5 MPa/mm, k_s = 0.75 G E sigma_t/K_IIC^2 =
+# 3.75e4 MPa/mm, G_f = (1 + 4) 1e12/1e10 = 500 J/m^2 (Eq 5-27, 5-30), in used.prm.
+scenes="$(cd "$(dirname "$0")" && pwd)"
+cp -r "$scenes/data" "$work/"
+from_rock='/Normal stiffness/d; /Shear stiffness/d; /Fracture energy/d; s/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 5\n  set Micro-parameters = from rock\n  set Rock tensile strength [MPa] = 5\n  set Mode I toughness [MPa m^0.5] = 1\n  set Mode II toughness [MPa m^0.5] = 2/'
+sed -e "$from_rock" "$scenes/good.prm" > "$work/from_rock.prm"
+"$solver" run "$work/from_rock.prm" --output "$work/out-rock" --quiet > "$work/rock.log" 2>&1
+code=$?
+python3 - "$work/out-rock/used.prm" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+want = {"Normal stiffness [MPa/mm]": 3.75e5, "Shear stiffness [MPa/mm]": 3.75e4,
+        "Fracture energy [J/m^2]": 500}
+bad = 0
+for entry, ref in want.items():
+    m = re.search(r"set " + re.escape(entry) + r"\s*=\s*([-+0-9.eE]+)", text)
+    val = float(m.group(1)) if m else float("nan")
+    print(f"used.prm {entry} = {val:g} (want {ref:g})")
+    bad |= not abs(val - ref) <= 1e-6 * ref
+sys.exit(bad)
+PY
+used=$?
+result scene_from_rock "$([ $code = 0 ] && [ $used = 0 ] && echo 0 || echo 1)" "exit $code $(head -c 300 "$work/rock.log")"
+sed -e "$from_rock" -e 's/  set Tensile strength \[MPa\]    = 5/  set Tensile strength [MPa] = 5\n  set Normal stiffness [MPa\/mm] = 1e5/' "$scenes/good.prm" > "$work/both.prm"
+"$solver" run "$work/both.prm" --output "$work/out-both" --quiet > "$work/both.log" 2>&1
+code=$?
+result scene_from_rock_and_given "$([ $code = 2 ] && grep -q "entry 'Normal stiffness \[MPa/mm\]': computed with 'Micro-parameters = from rock'" "$work/both.log" && echo 0 || echo 1)" "exit $code: $(head -c 300 "$work/both.log")"
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]
