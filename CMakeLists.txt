@@ -42,7 +42,8 @@ add_library(cfm_core STATIC
   source/io/picture.cc
   source/mesh/packing.cc
   source/scenes/report.cc
-  source/scenes/r1_mode_one_plate.cc)
+  source/scenes/r1_mode_one_plate.cc
+  source/monitors/registry.cc)
 target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.
@@ -54,12 +55,20 @@ add_library(cfm_input STATIC source/io/scene.cc)
 target_include_directories(cfm_input SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 
+# Monitors register themselves at static initialisation: an object library, linked
+# directly into each executable that runs scenes (a static archive would drop them).
+add_library(cfm_monitors OBJECT
+  source/monitors/energy.cc
+  source/monitors/boundary_forces.cc
+  source/monitors/tool_forces.cc)
+target_link_libraries(cfm_monitors PUBLIC cfm_core)
+
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)
-target_link_libraries(cfm-solver PRIVATE cfm_input)
+target_link_libraries(cfm-solver PRIVATE cfm_input cfm_monitors)
 
 enable_testing()
 add_subdirectory(tests)
 
 # Diagnostic: per-state energy audit of a scene's interface points (not run by CI).
 add_executable(cfm-energy-audit EXCLUDE_FROM_ALL benchmarks/energy_audit.cc)
-target_link_libraries(cfm-energy-audit PRIVATE cfm_input)
+target_link_libraries(cfm-energy-audit PRIVATE cfm_input cfm_monitors)

@@ -22,6 +22,12 @@ target_link_libraries(verify_numbering PRIVATE cfm_input GTest::gtest_main)
 target_compile_definitions(verify_numbering PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(verify_numbering PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
+# Measurements as an extension point: a test monitor registers itself here.
+add_executable(verify_monitors verification/monitors_test.cc)
+target_link_libraries(verify_monitors PRIVATE cfm_input cfm_monitors GTest::gtest_main)
+target_compile_definitions(verify_monitors PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(verify_monitors PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+
 # Scene-level checks through the executable.
 add_test(NAME bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad_inputs.sh $<TARGET_FILE:cfm-solver>)
 add_test(NAME default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/default_scene.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)

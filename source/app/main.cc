@@ -17,6 +17,7 @@
 #include <cfm/io/scene.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
+#include <cfm/monitors/monitor.h>
 #include <cfm/scenes/reproduce.h>
 
 #include <mpi.h>
@@ -206,6 +207,8 @@ namespace
     double                                    end_time = 0, local_damping = 0;
     std::vector<std::string>                  warnings;
     std::vector<io::WatchedExpression>        expressions;
+    std::vector<std::unique_ptr<monitors::Monitor>> run_monitors;
+    std::vector<std::string>                  series_columns;
     // Everything is read and checked before anything is written.
     try
       {
@@ -272,9 +275,17 @@ namespace
             throw io::InputError("'" + prm_file +
                                  "', subsection 'Simulation', entry 'Time step [s]': " + e.what());
           }
+        for (const auto &request : scene.monitors)
+          {
+            const monitors::Setup setup{*model, tool_names, scene.model.thickness, request.values,
+                                        prm_file};
+            run_monitors.push_back(monitors::find_monitor(request.name)->create(setup));
+            for (auto &c : run_monitors.back()->columns())
+              series_columns.push_back(std::move(c));
+          }
         warnings = scene.warnings;
         for (auto &w : io::plausibility_warnings(
-               {scene, *model, end_time, solver->time_step(), tool_names.size()}))
+               {scene, *model, end_time, solver->time_step(), series_columns.size()}))
           warnings.push_back(std::move(w));
       }
     catch (const io::InputError &e)
@@ -352,7 +363,9 @@ namespace
     std::unique_ptr<io::TimeSeriesWriter> series;
     std::unique_ptr<io::FieldWriter>      fields;
     if (root)
-      series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", *model, tool_names);
+      series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", series_columns);
+    std::vector<double> row;
+    row.reserve(series_columns.size());
     if (root && scene.output.write_fields)
       fields = std::make_unique<io::FieldWriter>(dir, *model);
 
@@ -371,7 +384,6 @@ namespace
                     "run then gains energy at every closure with slip (doc/model-notes.md); "
                     "use 'Mixed mode = potential', or damping. ";
     dynamics::Measurements last;
-    std::vector<std::array<double, 2>> peak_force(model->boundaries.size(), {0, 0});
 
     // Interrupts and expressions that turned NaN, agreed across ranks so that all
     // stop at the same step: every step on one rank, else every ~1e6 cell-steps
@@ -428,8 +440,11 @@ namespace
         if (measure)
           {
             last = solver->measurements();
+            row.clear();
+            for (const auto &mon : run_monitors)
+              mon->measure({*model, *solver, last}, row);
             if (series)
-              series->write(last);
+              series->write(last.step, last.time, row);
             next_series += scene.output.series_interval;
             // Every sample is judged, from the first step (the error is measured
             // against the largest energy so far or the scene's energy floor).
@@ -453,10 +468,6 @@ namespace
               }
             if (verdict == dynamics::EnergyMonitor::Verdict::warn && root)
               std::cerr << "\ncfm: warning: " << monitor.message() << '\n';
-            for (std::size_t b = 0; b < peak_force.size(); ++b)
-              for (int d = 0; d < 2; ++d)
-                if (std::abs(last.boundary_force[b][d]) > std::abs(peak_force[b][d]))
-                  peak_force[b][d] = last.boundary_force[b][d];
           }
         if (scene.output.write_fields && (t >= next_field - 0.5 * dt || n == n_steps || last_step))
           {
@@ -514,42 +525,13 @@ namespace
     if (model->n_interface_points > 0)
       io::write_crack_picture(dir + "/crack.png", *model, *solver);
 
-    io::JsonObject interfaces;
-    interfaces.add("total", (long long)model->n_interface_points)
-      .add("damaged", (long long)last.damaged)
-      .add("broken", (long long)last.broken);
-    io::JsonObject energy;
-    energy.add("external_work_J", last.external_work + last.initial_energy)
-      .add("bulk_elastic_J", last.bulk_elastic)
-      .add("interface_elastic_J", last.interface_elastic)
-      .add("kinetic_J", last.kinetic)
-      .add("contact_elastic_J", last.contact_elastic)
-      .add("interface_dissipated_J", last.interface_dissipated)
-      .add("damping_dissipated_J", last.damping_dissipated);
-    std::string boundaries = "{";
-    for (std::size_t b = 0; b < model->boundaries.size(); ++b)
-      {
-        io::JsonObject o;
-        o.add("final_force_x_N", last.boundary_force[b][0])
-          .add("final_force_y_N", last.boundary_force[b][1])
-          .add("peak_force_x_N", peak_force[b][0])
-          .add("peak_force_y_N", peak_force[b][1])
-          .add("final_displacement_x_m", last.boundary_displacement[b][0])
-          .add("final_displacement_y_m", last.boundary_displacement[b][1]);
-        boundaries += (b ? ", " : "") + io::json_string(model->boundaries[b].name) + ": " + o.str();
-      }
-    for (std::size_t t = 0; t < last.tool_force.size(); ++t)
-      {
-        io::JsonObject o;
-        o.add("final_force_x_N", last.tool_force[t][0])
-          .add("final_force_y_N", last.tool_force[t][1])
-          .add("final_displacement_x_m", last.tool_displacement[t][0])
-          .add("final_displacement_y_m", last.tool_displacement[t][1])
-          .add("work_J", last.tool_work[t]);
-        boundaries += (model->boundaries.empty() && t == 0 ? "" : ", ") +
-                      io::json_string("tool " + tool_names[t]) + ": " + o.str();
-      }
-    boundaries += "}";
+    // A stop before the first sample: the monitors see the solver's own record.
+    if (row.empty() && !run_monitors.empty())
+      for (const auto &mon : run_monitors)
+        mon->measure({*model, *solver, last}, row);
+    monitors::SummaryEntries measured;
+    for (const auto &mon : run_monitors)
+      mon->summarize(measured);
     io::JsonObject mesh_json;
     mesh_json.add("cells", (long long)stats.cells)
       .add("vertices", (long long)stats.vertices)
@@ -572,10 +554,9 @@ namespace
       .add("energy_balance_error", last.energy_error)
       .add("energy_balance_error_max", monitor.largest_error())
       .add("ranks", (long long)ranks)
-      .add_raw("energy", energy.str())
-      .add_raw("interfaces", interfaces.str())
-      .add_raw("mesh", mesh_json.str())
-      .add_raw("boundaries", boundaries);
+      .add_raw("mesh", mesh_json.str());
+    for (const auto &[key, json] : measured)
+      summary.add_raw(key, json);
     if (!stop_message.empty())
       summary.add("message", stop_message);
     std::string warning_list = "[";

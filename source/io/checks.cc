@@ -314,7 +314,7 @@ namespace cfm::io
         0;
     const double rows = std::min(std::floor(in.end_time / scene.output.series_interval) + 2, n_steps + 1);
     const double bytes  = frames * FieldWriter::frame_bytes(model) +
-                         rows * TimeSeriesWriter::row_bytes(model, in.n_tools);
+                         rows * TimeSeriesWriter::row_bytes(in.n_series_columns);
     if (bytes > 10e9)
       warnings.push_back(file + "subsection 'Output': the run would write about " + bytes_text(bytes) +
                          " (" + number(frames, 3) + " field frames of " +

@@ -241,41 +241,28 @@ namespace cfm::io
       write_pvd(directory + "/tools.pvd", tool_frames);
   }
 
-  TimeSeriesWriter::TimeSeriesWriter(const std::string &file, const model::Model &model,
-                                     const std::vector<std::string> &tool_names)
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &file,
+                                     const std::vector<std::string> &columns)
     : out(file)
   {
-    out << "step,time_s,external_work_J,bulk_elastic_J,interface_elastic_J,kinetic_J,"
-           "interface_dissipated_J,damping_dissipated_J,energy_error,damaged,broken";
-    for (const auto &b : model.boundaries)
-      out << ",force_x_N[" << b.name << "],force_y_N[" << b.name << "],disp_x_m[" << b.name
-          << "],disp_y_m[" << b.name << "]";
-    out << ",contact_elastic_J";
-    for (const auto &t : tool_names)
-      out << ",tool_force_x_N[" << t << "],tool_force_y_N[" << t << "],tool_disp_x_m[" << t
-          << "],tool_disp_y_m[" << t << "],tool_work_J[" << t << "]";
+    out << "step,time_s";
+    for (const auto &c : columns)
+      out << ',' << c;
     out << '\n' << std::setprecision(15);
   }
 
-  double TimeSeriesWriter::row_bytes(const model::Model &model, const std::size_t n_tools)
+  double TimeSeriesWriter::row_bytes(const std::size_t n_columns)
   {
     // "-1.23456789012345e-05," per number.
-    return 22.0 * (11 + 4 * model.boundaries.size() + 1 + 5 * n_tools);
+    return 22.0 * (2 + n_columns);
   }
 
-  void TimeSeriesWriter::write(const dynamics::Measurements &r)
+  void TimeSeriesWriter::write(const std::size_t step, const double time,
+                               const std::vector<double> &values)
   {
-    out << r.step << ',' << r.time << ',' << r.external_work + r.initial_energy << ','
-        << r.bulk_elastic << ',' << r.interface_elastic << ',' << r.kinetic << ','
-        << r.interface_dissipated << ',' << r.damping_dissipated << ',' << r.energy_error << ','
-        << r.damaged << ',' << r.broken;
-    for (std::size_t b = 0; b < r.boundary_force.size(); ++b)
-      out << ',' << r.boundary_force[b][0] << ',' << r.boundary_force[b][1] << ','
-          << r.boundary_displacement[b][0] << ',' << r.boundary_displacement[b][1];
-    out << ',' << r.contact_elastic;
-    for (std::size_t t = 0; t < r.tool_force.size(); ++t)
-      out << ',' << r.tool_force[t][0] << ',' << r.tool_force[t][1] << ','
-          << r.tool_displacement[t][0] << ',' << r.tool_displacement[t][1] << ',' << r.tool_work[t];
+    out << step << ',' << time;
+    for (const double v : values)
+      out << ',' << v;
     out << '\n';
     out.flush();
   }

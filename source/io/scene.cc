@@ -5,6 +5,7 @@
 // after Gmsh physical groups; the file is scanned for them before it is parsed so
 // that every entry is still declared and checked.
 #include <cfm/io/scene.h>
+#include <cfm/monitors/monitor.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -82,6 +83,7 @@ namespace cfm::io
     struct Entries
     {
       std::string title          = "";
+      std::string monitors       = monitors::default_monitor_list();
       std::string plane          = "plane stress";
       double      thickness      = 1;
       double      end_time       = 0;
@@ -190,6 +192,11 @@ namespace cfm::io
                         "Interval of VTU frames; 0: End time/20.",
                         Patterns::Double(0, max_double));
       prm.add_parameter("Write fields", e.write_fields, "Write VTU/PVD fields.");
+      prm.add_parameter("Monitors", e.monitors,
+                        "The measurements written to time_series.csv and summary.json, "
+                        "comma-separated, in column order: any of " + monitors::monitor_names() +
+                          " (each described in its 'subsection Monitor <name>').",
+                        Patterns::Anything());
       prm.leave_subsection();
 
       for (auto &r : e.regions)
@@ -718,6 +725,41 @@ namespace cfm::io
     }
   } // namespace
 
+  namespace
+  {
+    /// A monitor parameter's pattern, from its declared text (monitors/monitor.h).
+    std::unique_ptr<Patterns::PatternBase> monitor_pattern(const std::string &p)
+    {
+      if (p == "double")
+        return std::make_unique<Patterns::Double>();
+      if (p == "double >= 0")
+        return std::make_unique<Patterns::Double>(0);
+      if (p == "integer")
+        return std::make_unique<Patterns::Integer>();
+      if (p == "bool")
+        return std::make_unique<Patterns::Bool>();
+      if (p.rfind("selection ", 0) == 0)
+        return std::make_unique<Patterns::Selection>(p.substr(10));
+      return std::make_unique<Patterns::Anything>();
+    }
+
+    /// `subsection Monitor <name>` for every registered monitor with parameters,
+    /// so that --help-parameters documents them all.
+    void declare_monitors(ParameterHandler &prm)
+    {
+      for (const auto *r : monitors::registered_monitors())
+        {
+          if (r->parameters.empty())
+            continue;
+          prm.enter_subsection("Monitor " + r->name);
+          for (const auto &par : r->parameters)
+            prm.declare_entry(par.name, par.default_value, *monitor_pattern(par.pattern),
+                              par.documentation);
+          prm.leave_subsection();
+        }
+    }
+  } // namespace
+
   Scene read_scene(const std::string &prm_file, const std::string &output_override)
   {
     auto fail = [&](const std::string &where, const std::string &what) -> InputError {
@@ -742,6 +784,7 @@ namespace cfm::io
     ParameterHandler prm;
     declare(prm, e);
     declare_tools(prm, e);
+    declare_monitors(prm);
     try
       {
         std::istringstream input(content);
@@ -1111,6 +1154,27 @@ namespace cfm::io
     o.field_interval  = e.field_interval > 0 ? e.field_interval : e.end_time / 20;
     o.write_fields    = e.write_fields;
 
+    // Monitors: registered names, each once, with their parameters.
+    for (const auto &name : split_list(e.monitors))
+      {
+        const auto *r = monitors::find_monitor(name);
+        if (!r)
+          throw fail("subsection 'Output', entry 'Monitors'",
+                     "'" + name + "' is not a monitor; allowed: " + monitors::monitor_names());
+        for (const auto &m : scene.monitors)
+          if (m.name == name)
+            throw fail("subsection 'Output', entry 'Monitors'", "'" + name + "' is listed twice");
+        MonitorRequest request{name, {}};
+        if (!r->parameters.empty())
+          {
+            prm.enter_subsection("Monitor " + name);
+            for (const auto &par : r->parameters)
+              request.values[par.name] = prm.get(par.name);
+            prm.leave_subsection();
+          }
+        scene.monitors.push_back(std::move(request));
+      }
+
     std::ostringstream used;
     prm.print_parameters(used, ParameterHandler::PRM);
     scene.used_parameters = used.str();
@@ -1202,6 +1266,7 @@ namespace cfm::io
     ParameterHandler prm;
     declare(prm, e);
     declare_tools(prm, e);
+    declare_monitors(prm);
     std::ostringstream out;
     out << "# cfm parameter file: every entry, its default and its documentation.\n"
            "# Region, Interface and Boundary subsections repeat, one per physical group;\n"

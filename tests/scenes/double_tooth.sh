@@ -13,7 +13,7 @@ python3 - "$out/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 c = s["contact"]
-shear = s["boundaries"]["tool pusher"]["final_displacement_x_m"]
+shear = s["tools"]["pusher"]["final_displacement_x_m"]
 checks = [
     ("status", s["status"] == "completed", s["status"]),
     ("pusher travel >= 10 mm", shear >= 0.00999, "%.4f mm" % (1e3 * shear)),

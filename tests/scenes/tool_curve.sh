@@ -18,7 +18,7 @@ echo "ok   tools.pvd: $frames frames"
 python3 - "$out/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-t = s["boundaries"]["tool platen"]
+t = s["tools"]["platen"]
 checks = [
     ("status", s["status"] == "completed", s["status"]),
     ("platen travel 5 um", abs(t["final_displacement_y_m"] + 5e-6) < 5e-9, "%.6e m" % t["final_displacement_y_m"]),

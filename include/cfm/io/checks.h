@@ -42,7 +42,7 @@ namespace cfm::io
     const Scene        &scene;
     const model::Model &model;
     double              end_time, time_step;
-    std::size_t         n_tools;
+    std::size_t         n_series_columns; ///< time_series.csv columns (the monitors')
   };
 
   /// Legal values that are probably a mistake (a unit off by 1000, a mesh in the

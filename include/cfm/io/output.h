@@ -33,19 +33,17 @@ namespace cfm::io
     std::vector<std::pair<double, std::string>> bulk_frames, interface_frames, tool_frames;
   };
 
-  /// time_series.csv: time, energies, error, counts, force and displacement per
-  /// named boundary.
+  /// time_series.csv: step, time_s, then the columns of the run's monitors
+  /// (source/monitors/).
   class TimeSeriesWriter
   {
   public:
-    /// Columns: energies, counts, each boundary's force and mean displacement, and
-    /// each tool's push, displacement and work (tool_names in settings order).
-    TimeSeriesWriter(const std::string &file, const model::Model &model,
-                     const std::vector<std::string> &tool_names = {});
-    void write(const dynamics::Measurements &m);
+    TimeSeriesWriter(const std::string &file, const std::vector<std::string> &columns);
+    /// One row: the step, the time and a value per column.
+    void write(std::size_t step, double time, const std::vector<double> &values);
 
     /// Bytes of one row at most (15 significant digits per number).
-    static double row_bytes(const model::Model &model, std::size_t n_tools);
+    static double row_bytes(std::size_t n_columns);
 
   private:
     std::ofstream out;

@@ -7,6 +7,7 @@
 #include <cfm/laws/micro_parameters.h>
 #include <cfm/model/model.h>
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,6 +28,14 @@ namespace cfm::io
     bool        write_fields    = true;
   };
 
+  /// A monitor the scene lists (`subsection Output`, `Monitors`) with its
+  /// parameters (`subsection Monitor <name>`), every declared one by value.
+  struct MonitorRequest
+  {
+    std::string                        name;
+    std::map<std::string, std::string> values;
+  };
+
   struct Scene
   {
     std::string prm_file;
@@ -38,6 +47,7 @@ namespace cfm::io
     OutputSettings            output;
     std::string               used_parameters; ///< the full parameter file as used
     std::vector<std::string>  warnings;        ///< legal but doubtful choices, printed
+    std::vector<MonitorRequest> monitors;      ///< in the order listed
   };
 
   /// Reads and validates a scene; throws InputError.
