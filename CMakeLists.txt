@@ -19,6 +19,7 @@ include(${DEAL_II_TARGET_CONFIG}) # defines the imported deal.ii target
 find_package(GTest REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_package(ZLIB REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -41,6 +42,7 @@ add_library(cfm_core STATIC
   source/io/output.cc
   source/io/picture.cc
   source/mesh/packing.cc
+  source/mesh/particles.cc
   source/scenes/report.cc
   source/scenes/r1_mode_one_plate.cc
   source/monitors/registry.cc)
@@ -48,7 +50,7 @@ target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.
 set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
+target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
 
 # The parameter file, through deal.II's ParameterHandler (one deal.II unit).
 add_library(cfm_input STATIC source/io/scene.cc)

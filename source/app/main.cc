@@ -17,6 +17,7 @@
 #include <cfm/io/scene.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
+#include <cfm/mesh/particles.h>
 #include <cfm/monitors/monitor.h>
 #include <cfm/scenes/reproduce.h>
 
@@ -33,6 +34,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <numeric>
 #include <sstream>
 
 namespace cfm::app
@@ -49,7 +52,7 @@ namespace
   {
     std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict]\n"
                  "       cfm run --help-parameters\n"
-                 "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um]\n"
+                 "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um] [--particles D_L [--seed N]]\n"
                  "       cfm reproduce R1 [--quick] [--output DIR]\n"
                  "       cfm params ROCK.prm [--output DIR]\n"
                  "       cfm bench [--quick]\n";
@@ -239,7 +242,7 @@ namespace
         // Rank 0 meshes a .geo first; the others then find it in the cache. A
         // failure on rank 0 is shared, so that no rank waits for it forever.
         std::string mesh_file, failure;
-        if (root)
+        if (root && scene.particle_spacing == 0)
           try
             {
               mesh_file = resolve_mesh(scene.mesh_file, cache);
@@ -252,9 +255,15 @@ namespace
         MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
         if (failed)
           throw mesh::MeshError(root ? failure : "meshing failed on rank 0");
-        if (!root)
-          mesh_file = resolve_mesh(scene.mesh_file, cache);
-        mesh   = mesh::read_gmsh(mesh_file, scene.length_unit);
+        if (scene.particle_spacing > 0) // deterministic: every rank makes the same mesh
+          mesh = mesh::generate_particles(scene.mesh_file,
+                                          {scene.particle_spacing, scene.mesh_seed, scene.length_unit});
+        else
+          {
+            if (!root)
+              mesh_file = resolve_mesh(scene.mesh_file, cache);
+            mesh = mesh::read_gmsh(mesh_file, scene.length_unit);
+          }
         for (auto &tool : scene.solver.tools)
           if (!tool.curve.empty())
             tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
@@ -592,12 +601,45 @@ namespace
     return exit_code;
   }
 
-  int mesh_stats(const std::string &file, const std::string &unit)
+  /// Edge lengths normalised by `scale`: min/mean/max and a histogram in bins of
+  /// 0.1 (the thesis's Fig 4-9), with the share inside [low, high].
+  void print_edge_histogram(const cfm::mesh::Mesh &mesh, const double scale, const char *by)
+  {
+    std::vector<double> len;
+    for (const auto &e : cfm::mesh::edges(mesh))
+      {
+        const auto &p = mesh.vertices[e.vertex[0]], &q = mesh.vertices[e.vertex[1]];
+        len.push_back(std::hypot(q[0] - p[0], q[1] - p[1]) / scale);
+      }
+    if (len.empty())
+      return;
+    const double lo = *std::min_element(len.begin(), len.end());
+    const double hi = *std::max_element(len.begin(), len.end());
+    const double mean = std::accumulate(len.begin(), len.end(), 0.0) / len.size();
+    std::printf("edges / %s: min %.4f, mean %.4f, max %.4f (%zu edges)\n", by, lo, mean, hi,
+                len.size());
+    std::map<long, std::size_t> bins;
+    for (const double l : len)
+      ++bins[long(std::floor(l * 10))];
+    std::size_t most = 0;
+    for (const auto &[b, n] : bins)
+      most = std::max(most, n);
+    for (const auto &[b, n] : bins)
+      std::printf("  %4.1f-%4.1f %6.2f %% %s\n", b / 10.0, (b + 1) / 10.0, 100.0 * n / len.size(),
+                  std::string(std::size_t(40.0 * n / most), '#').c_str());
+  }
+
+  int mesh_stats(const std::string &file, const std::string &unit, const double spacing,
+                 const unsigned long seed)
   {
     try
       {
         const double scale = unit == "mm" ? 1e-3 : unit == "cm" ? 1e-2 : unit == "um" ? 1e-6 : 1.0;
-        const auto   mesh  = cfm::mesh::read_gmsh(resolve_mesh(file, "output/.mesh-cache"), scale);
+        cfm::mesh::ParticleStatistics particles;
+        const auto   mesh =
+          spacing > 0 ?
+            cfm::mesh::generate_particles(file, {spacing, seed, scale}, &particles) :
+            cfm::mesh::read_gmsh(resolve_mesh(file, "output/.mesh-cache"), scale);
         // Interface points as a run makes them (model.cc): both ends of every edge
         // between two triangles, if a breakable region is on a side. Without a
         // scene every region counts as breakable (the default Type).
@@ -624,6 +666,19 @@ namespace
                       << mesh.surface_name(pair.second) << "': " << n << " interface points\n";
         for (const auto &[name, tag] : mesh.curve_tags)
           std::cout << "  physical curve '" << name << "' (tag " << tag << ")\n";
+        std::cout << std::flush;
+        if (spacing > 0)
+          {
+            std::printf("particles (thesis 4.4.1): d_l %g, seed %lu: n_insert %zu (%zu on the "
+                        "boundary), n_max %.1f (Eq 4-24: S_D %.6g, P_D %.6g), n_insert/n_max "
+                        "%.3f\n",
+                        spacing, seed, particles.n_insert, particles.n_boundary, particles.n_max,
+                        particles.area, particles.perimeter,
+                        double(particles.n_insert) / particles.n_max);
+            print_edge_histogram(mesh, spacing * scale, "d_l");
+          }
+        else
+          print_edge_histogram(mesh, cfm::mesh::statistics(mesh).edge_mean, "mean edge");
         return 0;
       }
     catch (const std::exception &e)
@@ -715,6 +770,22 @@ int main_without_mpi(int argc, char **argv)
   if (command == "params" && (args.size() == 2 || (args.size() == 4 && args[2] == "--output")))
     return cfm::app::params(args[1], args.size() == 4 ? args[3] : "");
   if (command == "mesh-stats" && args.size() >= 2)
-    return mesh_stats(args[1], args.size() >= 4 && args[2] == "--unit" ? args[3] : "m");
+    {
+      std::string   unit = "m";
+      double        spacing = 0;
+      unsigned long seed    = 1;
+      for (std::size_t i = 2; i + 1 < args.size(); i += 2)
+        if (args[i] == "--unit")
+          unit = args[i + 1];
+        else if (args[i] == "--particles")
+          spacing = std::atof(args[i + 1].c_str());
+        else if (args[i] == "--seed")
+          seed = std::strtoul(args[i + 1].c_str(), nullptr, 10);
+        else
+          return usage();
+      if ((args.size() % 2) != 0 || (spacing <= 0 && std::find(args.begin(), args.end(), "--particles") != args.end()))
+        return usage();
+      return mesh_stats(args[1], unit, spacing, seed);
+    }
   return usage();
 }

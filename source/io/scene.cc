@@ -99,6 +99,9 @@ namespace cfm::io
       std::string initial_velocity[2] = {"0", "0"};
       std::string mesh_file;
       std::string length_unit    = "m";
+      std::string generator      = "gmsh";
+      double      minimum_spacing = 0;
+      long        mesh_seed      = 1;
       std::string precracked;
       std::string output_directory;
       double      series_interval = 0;
@@ -176,6 +179,21 @@ namespace cfm::io
                         Patterns::Anything(), true);
       prm.add_parameter("Length unit", e.length_unit, "Unit of the mesh coordinates.",
                         Patterns::Selection("m|cm|mm|um"));
+      prm.add_parameter("Generator", e.generator,
+                        "gmsh: the File as it is (.msh), or meshed by Gmsh (.geo). particles: "
+                        "the thesis's particle generator (4.4.1) fills the surfaces of the .geo "
+                        "with random points at least 'Minimum spacing' apart and "
+                        "Delaunay-triangulates them (mean edge about 1.35 d_l; d_l = 0.75 d_p "
+                        "for a mean particle edge d_p). './cfm mesh-stats FILE.geo --particles "
+                        "D_L' shows what it makes.",
+                        Patterns::Selection("gmsh|particles"));
+      prm.add_parameter("Minimum spacing", e.minimum_spacing,
+                        "d_l of the particle generator, in the Length unit.",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("Mesh seed", e.mesh_seed,
+                        "Seed of the particle generator: the same seed, the same mesh; "
+                        "another seed, another assemblage of the same statistics.",
+                        Patterns::Integer(0));
       prm.add_parameter("Pre-cracked curves", e.precracked,
                         "Comma-separated physical curves whose interfaces start broken "
                         "(slits, notches, the zero-strength crack of R1).");
@@ -820,6 +838,21 @@ namespace cfm::io
       throw fail("subsection 'Mesh', entry 'File'",
                  "'" + mesh_path.string() + "' is neither a .msh nor a .geo file");
     scene.mesh_file   = mesh_path.string();
+    if (e.generator == "particles")
+      {
+        if (mesh_path.extension() != ".geo")
+          throw fail("subsection 'Mesh', entry 'File'",
+                     "'Generator = particles' fills the surfaces of a .geo geometry; '" +
+                       e.mesh_file + "' is not one");
+        if (!(e.minimum_spacing > 0))
+          throw fail("subsection 'Mesh', entry 'Minimum spacing'",
+                     "must be > 0 with 'Generator = particles'");
+        scene.particle_spacing = e.minimum_spacing;
+        scene.mesh_seed        = (unsigned long)e.mesh_seed;
+      }
+    else if (e.minimum_spacing > 0)
+      throw fail("subsection 'Mesh', entry 'Minimum spacing'",
+                 "is for 'Generator = particles' (the Generator is gmsh)");
     scene.length_unit = e.length_unit == "m" ? 1 : e.length_unit == "cm" ? 1e-2 :
                         e.length_unit == "mm" ? 1e-3 : 1e-6;
     scene.model.precracked_curves = split_list(e.precracked);

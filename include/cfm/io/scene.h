@@ -42,6 +42,8 @@ namespace cfm::io
     std::string title;
     std::string mesh_file;    ///< .msh or .geo, resolved relative to the prm file
     double      length_unit = 1;
+    double      particle_spacing = 0; ///< > 0: the particle generator (d_l, mesh units)
+    unsigned long mesh_seed     = 1;
     model::ModelSpec          model;
     dynamics::SolverSettings  solver;
     OutputSettings            output;
