@@ -22,6 +22,11 @@ target_link_libraries(verify_numbering PRIVATE cfm_input GTest::gtest_main)
 target_compile_definitions(verify_numbering PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(verify_numbering PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
+# The particle generator: spacing, saturation, seeds, coverage, boundary groups.
+add_executable(verify_particles verification/particles_test.cc)
+target_link_libraries(verify_particles PRIVATE cfm_core GTest::gtest_main)
+gtest_discover_tests(verify_particles PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+
 # Measurements as an extension point: a test monitor registers itself here.
 add_executable(verify_monitors verification/monitors_test.cc)
 target_link_libraries(verify_monitors PRIVATE cfm_input cfm_monitors GTest::gtest_main)
@@ -61,7 +66,8 @@ endif()
 
 # Reference cases of the thesis, small versions (label reference).
 add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R1)
-set_tests_properties(reproduce_R1_quick PROPERTIES LABELS reference)
+add_test(NAME reproduce_R2 COMMAND cfm-solver reproduce R2 --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R2)
+set_tests_properties(reproduce_R1_quick reproduce_R2 PROPERTIES LABELS reference)
 
 # The same answers on 2 MPI ranks as on 1 (label mpi).
 foreach(scene wave vibration interface_pull)

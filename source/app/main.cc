@@ -53,7 +53,7 @@ namespace
     std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict]\n"
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um] [--particles D_L [--seed N]]\n"
-                 "       cfm reproduce R1 [--quick] [--output DIR]\n"
+                 "       cfm reproduce R1|R2 [--quick] [--output DIR]\n"
                  "       cfm params ROCK.prm [--output DIR]\n"
                  "       cfm bench [--quick]\n";
     return 2;
@@ -755,13 +755,14 @@ int main_without_mpi(int argc, char **argv)
           quick = true;
         else if (args[i] == "--output" && i + 1 < args.size())
           output = args[++i];
-      if (args[1] != "R1")
+      if (args[1] != "R1" && args[1] != "R2")
         {
-          std::cerr << "cfm reproduce: unknown case '" << args[1] << "' (available: R1)\n";
+          std::cerr << "cfm reproduce: unknown case '" << args[1] << "' (available: R1, R2)\n";
           return 2;
         }
-      const auto report = cfm::scenes::reproduce_r1(quick);
       const auto dir    = output.empty() ? "output/reproduce/" + args[1] : output;
+      const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
+                                            cfm::scenes::reproduce_r2(dir);
       report.write(dir);
       std::ifstream md(dir + "/report.md");
       std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";

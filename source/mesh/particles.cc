@@ -218,8 +218,9 @@ namespace cfm::mesh
           perimeter += length;
         const bool closed = std::hypot(xyz[0] - xyz[3 * samples], xyz[1] - xyz[3 * samples + 1]) < snap;
         long       n      = std::max<long>(closed ? 3 : 1, std::lround(std::ceil(length / (1.3 * d))));
-        if (length / double(n) < d && n > (closed ? 3 : 1))
-          n = std::max<long>(closed ? 3 : 1, long(std::floor(length / d)));
+        // (Within round-off: the length is a sum of chords.)
+        if (length / double(n) < d * (1 - 1e-9) && n > (closed ? 3 : 1))
+          n = std::max<long>(closed ? 3 : 1, long(std::floor(length / d + 1e-9)));
         std::vector<double> at(n + 1);
         for (long k = 0; k <= n; ++k)
           {
@@ -373,6 +374,22 @@ namespace cfm::mesh
         m.triangles.push_back(v);
         m.cell_region.push_back(physical_of_surface[region_surface[r]]);
       }
+
+    // Gmsh returns the triangles in an order of its own, not always the same: a
+    // canonical order (each from its smallest vertex, then sorted), so that a seed
+    // gives the same mesh in every run and on every rank.
+    {
+      std::vector<std::pair<std::array<unsigned, 3>, int>> cells;
+      for (std::size_t c = 0; c < m.triangles.size(); ++c)
+        {
+          auto t = m.triangles[c];
+          std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+          cells.push_back({t, m.cell_region[c]});
+        }
+      std::sort(cells.begin(), cells.end());
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        m.triangles[c] = cells[c].first, m.cell_region[c] = cells[c].second;
+    }
 
     // Boundary edges of the physical curves; each segment must be a mesh edge.
     std::set<std::pair<unsigned, unsigned>> mesh_edges;

@@ -30,4 +30,8 @@ namespace cfm::scenes
 
   /// R1: Mode-I plate, crack-tip interface forces against LEFM (thesis §6.1.1).
   Report reproduce_r1(bool quick);
+
+  /// R2: the particle generator's statistics against Table 4-1 (thesis §4.4.1);
+  /// writes its domain's .geo into `directory`.
+  Report reproduce_r2(const std::string &directory);
 } // namespace cfm::scenes
