@@ -63,7 +63,9 @@ target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 add_library(cfm_monitors OBJECT
   source/monitors/energy.cc
   source/monitors/boundary_forces.cc
-  source/monitors/tool_forces.cc)
+  source/monitors/tool_forces.cc
+  source/monitors/failure_modes.cc
+  source/monitors/brazilian.cc)
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)

@@ -1084,7 +1084,8 @@ namespace cfm::dynamics
       {
         // Sums over this rank's cells, points and nodes, then over ranks in one call.
         const std::size_t nb = m.boundaries.size();
-        std::vector<double> sums(8 + 5 * nb, 0.0);
+        std::vector<double> sums(8 + 5 * nb + 2, 0.0); // + broken in tension, in shear
+        const std::size_t   by_mode = 8 + 5 * nb;
         sums[0] = kinetic, sums[1] = bulk_energy, sums[2] = interface_energy;
         sums[3] = external_work, sums[4] = -damping_work;
         for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
@@ -1093,7 +1094,7 @@ namespace cfm::dynamics
             const auto  h  = state.get(p);
             sums[5] += m.point_area[p] * (laws::tensile_dissipated_energy(lp, h) + h.shear_dissipated);
             if (h.broken)
-              sums[7] += 1;
+              sums[7] += 1, sums[by_mode + (h.broken == 1 ? 0 : 1)] += 1;
             else if (!lp.unbreakable && h.max_opening > lp.critical_opening)
               sums[6] += 1;
           }
@@ -1127,6 +1128,8 @@ namespace cfm::dynamics
                                  (contact ? contact->friction_work() + released_energy : 0.0);
         r.damaged              = std::size_t(sums[6] + 0.5);
         r.broken               = std::size_t(sums[7] + 0.5);
+        r.broken_in_tension    = std::size_t(sums[by_mode] + 0.5);
+        r.broken_in_shear      = std::size_t(sums[by_mode + 1] + 0.5);
         const double input  = r.initial_energy + r.external_work;
         const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic + r.contact_elastic;
         const double lost   = r.interface_dissipated + r.damping_dissipated;

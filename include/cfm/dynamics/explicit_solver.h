@@ -104,6 +104,10 @@ namespace cfm::dynamics
     double      damping_dissipated = 0;    ///< [J]
     double      energy_error = 0;          ///< |in - stored - dissipated| / the largest of |in|, stored + dissipated so far
     std::size_t damaged = 0, broken = 0;   ///< interface points
+    /// Broken points by the mode they failed in: tension (D reached 1) or shear
+    /// (slip past delta_cs, in compression or, with the mixed-mode potential, in a
+    /// shear-dominated opening). Pre-cracked points count as tension.
+    std::size_t broken_in_tension = 0, broken_in_shear = 0;
     std::vector<std::array<double, 2>> boundary_force;        ///< per boundary [N]
     std::vector<std::array<double, 2>> boundary_displacement; ///< mean, per boundary [m]
     std::vector<std::array<double, 2>> tool_force;        ///< the tool's push on the bodies [N]

@@ -1,0 +1,76 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Monitor "brazilian": the Brazilian (indirect tensile) test of a disc of diameter
+// D and thickness t between two platens. The tensile stress at the disc's centre
+// is sigma_t = 2 F/(pi t D) (Eq 6-16) for the platen force F; the Brazilian
+// tensile strength BTS is its value at the peak force.
+#include <cfm/io/output.h>
+#include <cfm/monitors/monitor.h>
+
+#include <cmath>
+
+namespace cfm::monitors
+{
+  namespace
+  {
+    class Brazilian : public Monitor
+    {
+    public:
+      explicit Brazilian(const Setup &s)
+        : thickness(s.thickness), diameter(s.number("Diameter [m]")), name(s.text("Platen"))
+      {
+        while (tool < s.tool_names.size() && s.tool_names[tool] != name)
+          ++tool;
+        if (tool == s.tool_names.size())
+          s.fail("brazilian", "Platen", "'" + name + "' is not a tool of the scene");
+        if (!(diameter > 0))
+          s.fail("brazilian", "Diameter [m]", "must be > 0");
+      }
+
+      std::vector<std::string> columns() const override
+      {
+        return {"brazilian_stress_Pa", "platen_displacement_m"};
+      }
+
+      void measure(const State &s, std::vector<double> &row) override
+      {
+        const auto  &m      = s.measurements;
+        const double force  = std::hypot(m.tool_force[tool][0], m.tool_force[tool][1]);
+        const double stress = 2 * force / (M_PI * thickness * diameter); // Eq 6-16
+        const double disp   = std::hypot(m.tool_displacement[tool][0], m.tool_displacement[tool][1]);
+        if (force > peak_force)
+          peak_force = force, peak_time = m.time, peak_disp = disp;
+        row.insert(row.end(), {stress, disp});
+      }
+
+      void summarize(SummaryEntries &out) const override
+      {
+        io::JsonObject o;
+        o.add("platen", name)
+          .add("diameter_m", diameter)
+          .add("thickness_m", thickness)
+          .add("peak_force_N", peak_force)
+          .add("peak_time_s", peak_time)
+          .add("platen_displacement_at_peak_m", peak_disp)
+          .add("BTS_Pa", 2 * peak_force / (M_PI * thickness * diameter));
+        out.emplace_back("brazilian", o.str());
+      }
+
+    private:
+      double      thickness, diameter;
+      std::string name;
+      std::size_t tool = 0;
+      double      peak_force = 0, peak_time = 0, peak_disp = 0;
+    };
+  } // namespace
+} // namespace cfm::monitors
+
+CFM_REGISTER_MONITOR(brazilian,
+                     {"brazilian",
+                      "The Brazilian test of a disc between platens: sigma_t = 2 F/(pi t D) "
+                      "(Eq 6-16) from one platen's force; its peak is the BTS.",
+                      false,
+                      {{"Platen", "", "anything", "The tool whose push is the load F."},
+                       {"Diameter [m]", "0", "double >= 0", "The disc's diameter D."}},
+                      [](const cfm::monitors::Setup &s) {
+                        return std::make_unique<cfm::monitors::Brazilian>(s);
+                      }})
