@@ -65,7 +65,8 @@ add_library(cfm_monitors OBJECT
   source/monitors/boundary_forces.cc
   source/monitors/tool_forces.cc
   source/monitors/failure_modes.cc
-  source/monitors/brazilian.cc)
+  source/monitors/brazilian.cc
+  source/monitors/compression.cc)
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)

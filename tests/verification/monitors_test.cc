@@ -95,7 +95,8 @@ namespace
 TEST(Monitors, RegistryListsEveryMonitorAndTheDefaults)
 {
   EXPECT_EQ(monitors::monitor_names(),
-            "boundary forces, brazilian, energy, failure modes, probe, tool forces");
+            "boundary forces, brazilian, compression, energy, failure modes, probe, "
+            "tool forces");
   EXPECT_EQ(monitors::default_monitor_list(), "energy, boundary forces, tool forces");
 }
 
@@ -153,7 +154,7 @@ TEST(Monitors, BadNamesAndValuesNameTheFileAndEntry)
   auto e = error_of(write_scene("unknown", "  set Monitors = energy, strain gauge\n"));
   EXPECT_NE(e.find("unknown.prm"), std::string::npos) << e;
   EXPECT_NE(e.find("entry 'Monitors': 'strain gauge' is not a monitor; allowed: boundary "
-                   "forces, brazilian, energy, failure modes, probe, tool forces"),
+                   "forces, brazilian, compression, energy, failure modes, probe, tool forces"),
             std::string::npos)
     << e;
   e = error_of(write_scene("twice", "  set Monitors = energy, energy\n"));

@@ -1,0 +1,123 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Monitor "compression": a uniaxial or triaxial compression test of a W x H
+// specimen between two platens. Axial stress sigma_a = F/(W t) from the platens'
+// mean push, axial strain eps_a = (platens' approach)/H, lateral strain eps_l =
+// (mean x displacement of the right side - of the left side)/W; the peak stress
+// (UCS, or sigma_1 under confinement), and E and nu by the tangent method between
+// the start and 50 % of the peak (Table 6-8's definition): the least-squares slopes
+// of sigma_a against eps_a and of -eps_l against eps_a over the samples with
+// sigma_a <= peak/2 before the peak.
+#include <cfm/io/output.h>
+#include <cfm/monitors/monitor.h>
+
+#include <cmath>
+
+namespace cfm::monitors
+{
+  namespace
+  {
+    std::size_t index_of(const std::vector<std::string> &names, const std::string &name)
+    {
+      std::size_t i = 0;
+      while (i < names.size() && names[i] != name)
+        ++i;
+      return i;
+    }
+
+    class Compression : public Monitor
+    {
+    public:
+      explicit Compression(const Setup &s)
+        : thickness(s.thickness), width(s.number("Width [m]")), height(s.number("Height [m]")),
+          confinement(s.number("Confining pressure [Pa]"))
+      {
+        top    = index_of(s.tool_names, s.text("Top platen"));
+        bottom = index_of(s.tool_names, s.text("Bottom platen"));
+        if (top == s.tool_names.size())
+          s.fail("compression", "Top platen", "'" + s.text("Top platen") + "' is not a tool of the scene");
+        if (bottom == s.tool_names.size())
+          s.fail("compression", "Bottom platen", "'" + s.text("Bottom platen") + "' is not a tool of the scene");
+        std::vector<std::string> curves;
+        for (const auto &b : s.model.boundaries)
+          curves.push_back(b.name);
+        left  = index_of(curves, s.text("Left side"));
+        right = index_of(curves, s.text("Right side"));
+        if (left == curves.size())
+          s.fail("compression", "Left side", "'" + s.text("Left side") + "' is not a physical curve of the mesh");
+        if (right == curves.size())
+          s.fail("compression", "Right side", "'" + s.text("Right side") + "' is not a physical curve of the mesh");
+        if (!(width > 0))
+          s.fail("compression", "Width [m]", "must be > 0");
+        if (!(height > 0))
+          s.fail("compression", "Height [m]", "must be > 0");
+      }
+
+      std::vector<std::string> columns() const override
+      {
+        return {"axial_stress_Pa", "axial_strain", "lateral_strain"};
+      }
+
+      void measure(const State &s, std::vector<double> &row) override
+      {
+        const auto  &m = s.measurements;
+        // Compression positive: the platens push the specimen together.
+        const double force  = 0.5 * (-m.tool_force[top][1] + m.tool_force[bottom][1]);
+        const double stress = force / (width * thickness);
+        const double strain = (m.tool_displacement[bottom][1] - m.tool_displacement[top][1]) / height;
+        const double lateral =
+          (m.boundary_displacement[right][0] - m.boundary_displacement[left][0]) / width;
+        samples.push_back({stress, strain, lateral});
+        if (stress > samples[peak][0])
+          peak = samples.size() - 1;
+        row.insert(row.end(), {stress, strain, lateral});
+      }
+
+      void summarize(SummaryEntries &out) const override
+      {
+        // Least squares through the samples up to half the peak, before it.
+        double sx = 0, sy = 0, sl = 0, sxx = 0, sxy = 0, sxl = 0, n = 0;
+        const double half = 0.5 * (samples.empty() ? 0.0 : samples[peak][0]);
+        for (std::size_t i = 0; i <= peak && i < samples.size(); ++i)
+          if (samples[i][0] <= half)
+            {
+              const double x = samples[i][1], y = samples[i][0], l = -samples[i][2];
+              sx += x, sy += y, sl += l, sxx += x * x, sxy += x * y, sxl += x * l, n += 1;
+            }
+        const double den = n * sxx - sx * sx;
+        const double E   = n >= 3 && den > 0 ? (n * sxy - sx * sy) / den : std::nan("");
+        const double nu  = n >= 3 && den > 0 ? (n * sxl - sx * sl) / den : std::nan("");
+        io::JsonObject o;
+        o.add("confining_pressure_Pa", confinement)
+          .add("peak_axial_stress_Pa", samples.empty() ? 0.0 : samples[peak][0])
+          .add("axial_strain_at_peak", samples.empty() ? 0.0 : samples[peak][1])
+          .add("youngs_modulus_Pa", E)
+          .add("poissons_ratio", nu)
+          .add("samples_in_fit", (long long)n);
+        out.emplace_back("compression", o.str());
+      }
+
+    private:
+      double                             thickness, width, height, confinement;
+      std::size_t                        top = 0, bottom = 0, left = 0, right = 0, peak = 0;
+      std::vector<std::array<double, 3>> samples; ///< stress, axial strain, lateral strain
+    };
+  } // namespace
+} // namespace cfm::monitors
+
+CFM_REGISTER_MONITOR(compression,
+                     {"compression",
+                      "Uniaxial/triaxial compression between two platens: axial stress "
+                      "F/(W t), axial and lateral strain; peak stress, E and nu by the "
+                      "tangent method from the start to 50 % of the peak (Table 6-8).",
+                      false,
+                      {{"Top platen", "", "anything", "The tool above the specimen."},
+                       {"Bottom platen", "", "anything", "The tool below it."},
+                       {"Left side", "left", "anything", "Physical curve of the left side."},
+                       {"Right side", "right", "anything", "Physical curve of the right side."},
+                       {"Width [m]", "0", "double >= 0", "Specimen width W."},
+                       {"Height [m]", "0", "double >= 0", "Specimen height H."},
+                       {"Confining pressure [Pa]", "0", "double >= 0",
+                        "For the summary only: the pressure the scene applies on the sides."}},
+                      [](const cfm::monitors::Setup &s) {
+                        return std::make_unique<cfm::monitors::Compression>(s);
+                      }})
