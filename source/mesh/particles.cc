@@ -186,6 +186,29 @@ namespace cfm::mesh
           }
       }
 
+    // A physical curve that bounds no surface (embedded in one, or free) is not
+    // followed by the generator: refuse it rather than lose it.
+    {
+      gmsh::vectorpair groups;
+      gmsh::model::getPhysicalGroups(groups, 1);
+      for (const auto &[dim, tag] : groups)
+        {
+          std::vector<int> entities;
+          gmsh::model::getEntitiesForPhysicalGroup(1, tag, entities);
+          for (const int c : entities)
+            if (!surfaces_on_curve.count(std::abs(c)))
+              {
+                std::string name;
+                gmsh::model::getPhysicalName(1, tag, name);
+                throw fail("physical curve '" + (name.empty() ? std::to_string(tag) : name) +
+                           "' (curve " + std::to_string(c) +
+                           ") bounds no surface; the particle generator follows only the "
+                           "surfaces' boundaries (split the surface along it instead of "
+                           "embedding it)");
+              }
+        }
+    }
+
     // Points on every curve at equal arc length, spacing in [d, 1.3 d] where the
     // curve allows; shared end points merged.
     std::vector<Point>                  points;

@@ -6,7 +6,9 @@
 // (UCS, or sigma_1 under confinement), and E and nu by the tangent method between
 // the start and 50 % of the peak (Table 6-8's definition): the least-squares slopes
 // of sigma_a against eps_a and of -eps_l against eps_a over the samples with
-// sigma_a <= peak/2 before the peak.
+// sigma_a <= peak/2 before the peak (axial strain positive in compression, lateral
+// positive in expansion, so nu > 0). In plane strain these are the apparent values
+// E' = E/(1 - nu^2) and nu' = nu/(1 - nu) of the specimen; summary.json gives both.
 #include <cfm/io/output.h>
 #include <cfm/monitors/monitor.h>
 
@@ -28,7 +30,7 @@ namespace cfm::monitors
     {
     public:
       explicit Compression(const Setup &s)
-        : thickness(s.thickness), width(s.number("Width [m]")), height(s.number("Height [m]")),
+        : plane_strain(s.model.plane_strain), thickness(s.thickness), width(s.number("Width [m]")), height(s.number("Height [m]")),
           confinement(s.number("Confining pressure [Pa]"))
       {
         top    = index_of(s.tool_names, s.text("Top platen"));
@@ -80,23 +82,29 @@ namespace cfm::monitors
         for (std::size_t i = 0; i <= peak && i < samples.size(); ++i)
           if (samples[i][0] <= half)
             {
-              const double x = samples[i][1], y = samples[i][0], l = -samples[i][2];
+              const double x = samples[i][1], y = samples[i][0], l = samples[i][2];
               sx += x, sy += y, sl += l, sxx += x * x, sxy += x * y, sxl += x * l, n += 1;
             }
         const double den = n * sxx - sx * sx;
-        const double E   = n >= 3 && den > 0 ? (n * sxy - sx * sy) / den : std::nan("");
-        const double nu  = n >= 3 && den > 0 ? (n * sxl - sx * sl) / den : std::nan("");
+        const double E_app  = n >= 3 && den > 0 ? (n * sxy - sx * sy) / den : std::nan("");
+        const double nu_app = n >= 3 && den > 0 ? (n * sxl - sx * sl) / den : std::nan("");
+        // Plane strain: nu = nu'/(1 + nu'), E = E' (1 - nu^2).
+        const double nu = plane_strain ? nu_app / (1 + nu_app) : nu_app;
+        const double E  = plane_strain ? E_app * (1 - nu * nu) : E_app;
         io::JsonObject o;
         o.add("confining_pressure_Pa", confinement)
           .add("peak_axial_stress_Pa", samples.empty() ? 0.0 : samples[peak][0])
           .add("axial_strain_at_peak", samples.empty() ? 0.0 : samples[peak][1])
           .add("youngs_modulus_Pa", E)
           .add("poissons_ratio", nu)
+          .add("apparent_modulus_Pa", E_app)
+          .add("apparent_poissons_ratio", nu_app)
           .add("samples_in_fit", (long long)n);
         out.emplace_back("compression", o.str());
       }
 
     private:
+      bool                               plane_strain;
       double                             thickness, width, height, confinement;
       std::size_t                        top = 0, bottom = 0, left = 0, right = 0, peak = 0;
       std::vector<std::array<double, 3>> samples; ///< stress, axial strain, lateral strain

@@ -181,5 +181,21 @@ TEST(Particles, BadInputsNameTheFile)
       EXPECT_NE(std::string(e.what()).find("no physical group"), std::string::npos) << e.what();
     }
   EXPECT_THROW(mesh::generate_particles(unnamed, {0.0, 1, 1.0}), mesh::MeshError);
+  // A crack embedded in a surface is not followed: refused, naming it.
+  const auto embedded = write_geo("embedded", "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0};\n"
+                                              "Point(4) = {0,1,0}; Point(5) = {0.3,0.5,0}; Point(6) = {0.7,0.5,0};\n"
+                                              "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,4}; Line(4) = {4,1};\n"
+                                              "Line(5) = {5,6}; Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
+                                              "Curve{5} In Surface{1}; Physical Surface(\"rock\") = {1};\n"
+                                              "Physical Curve(\"crack\") = {5};\n");
+  try
+    {
+      mesh::generate_particles(embedded, {0.1, 1, 1.0});
+      ADD_FAILURE() << "no error";
+    }
+  catch (const mesh::MeshError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("physical curve 'crack'"), std::string::npos) << e.what();
+    }
   EXPECT_THROW(mesh::generate_particles("/nonexistent.geo", {0.1, 1, 1.0}), mesh::MeshError);
 }
