@@ -41,6 +41,7 @@ add_library(cfm_core STATIC
   source/io/checks.cc
   source/io/output.cc
   source/io/picture.cc
+  source/io/plot.cc
   source/mesh/packing.cc
   source/mesh/particles.cc
   source/scenes/report.cc

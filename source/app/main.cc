@@ -540,7 +540,10 @@ namespace
         mon->measure({*model, *solver, last}, row);
     monitors::SummaryEntries measured;
     for (const auto &mon : run_monitors)
-      mon->summarize(measured);
+      {
+        mon->summarize(measured);
+        mon->plot(dir);
+      }
     io::JsonObject mesh_json;
     mesh_json.add("cells", (long long)stats.cells)
       .add("vertices", (long long)stats.vertices)

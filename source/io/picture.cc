@@ -50,8 +50,10 @@ namespace cfm::io
       out.write(reinterpret_cast<const char *>(c.data()), std::streamsize(c.size()));
     }
 
-    void write_png(const std::string &file, unsigned w, unsigned h, const std::vector<std::uint8_t> &rgb)
-    {
+  } // namespace
+
+  void write_png(const std::string &file, unsigned w, unsigned h, const std::vector<std::uint8_t> &rgb)
+  {
       std::vector<std::uint8_t> raw; // filter byte 0 + RGB per row
       raw.reserve((3 * w + 1) * h);
       for (unsigned y = 0; y < h; ++y)
@@ -73,8 +75,7 @@ namespace cfm::io
       chunk(out, "IHDR", header);
       chunk(out, "IDAT", z);
       chunk(out, "IEND", std::vector<std::uint8_t>());
-    }
-  } // namespace
+  }
 
   void write_crack_picture(const std::string &file, const model::Model &m,
                            const dynamics::ExplicitSolver &solver, const unsigned width)

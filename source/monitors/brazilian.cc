@@ -4,6 +4,7 @@
 // is sigma_t = 2 F/(pi t D) (Eq 6-16) for the platen force F; the Brazilian
 // tensile strength BTS is its value at the peak force.
 #include <cfm/io/output.h>
+#include <cfm/io/plot.h>
 #include <cfm/monitors/monitor.h>
 
 #include <cmath>
@@ -39,7 +40,18 @@ namespace cfm::monitors
         const double disp   = std::hypot(m.tool_displacement[tool][0], m.tool_displacement[tool][1]);
         if (force > peak_force)
           peak_force = force, peak_time = m.time, peak_disp = disp;
+        curve.x.push_back(disp * 1e3);
+        curve.y.push_back(stress * 1e-6);
         row.insert(row.end(), {stress, disp});
+      }
+
+      void plot(const std::string &directory) const override
+      {
+        io::write_plot(directory + "/brazilian.png",
+                       "Brazilian test: BTS " + std::to_string(2 * peak_force /
+                                                               (M_PI * thickness * diameter) * 1e-6)
+                                                  .substr(0, 5) + " MPa",
+                       "platen displacement [mm]", "2F/(pi t D) [MPa]", {curve});
       }
 
       void summarize(SummaryEntries &out) const override
@@ -60,6 +72,7 @@ namespace cfm::monitors
       std::string name;
       std::size_t tool = 0;
       double      peak_force = 0, peak_time = 0, peak_disp = 0;
+      io::Curve   curve;
     };
   } // namespace
 } // namespace cfm::monitors

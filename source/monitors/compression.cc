@@ -10,9 +10,11 @@
 // positive in expansion, so nu > 0). In plane strain these are the apparent values
 // E' = E/(1 - nu^2) and nu' = nu/(1 - nu) of the specimen; summary.json gives both.
 #include <cfm/io/output.h>
+#include <cfm/io/plot.h>
 #include <cfm/monitors/monitor.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace cfm::monitors
 {
@@ -101,6 +103,24 @@ namespace cfm::monitors
           .add("apparent_poissons_ratio", nu_app)
           .add("samples_in_fit", (long long)n);
         out.emplace_back("compression", o.str());
+      }
+
+      void plot(const std::string &directory) const override
+      {
+        // Axial stress against axial strain (right) and lateral strain (left), in
+        // per cent, as a rock-mechanics stress-strain figure.
+        io::Curve axial, lateral;
+        axial.label = "axial", lateral.label = "lateral", lateral.colour = {214, 39, 40};
+        for (const auto &s : samples)
+          {
+            axial.x.push_back(100 * s[1]), axial.y.push_back(s[0] * 1e-6);
+            lateral.x.push_back(-100 * s[2]), lateral.y.push_back(s[0] * 1e-6);
+          }
+        char title[160];
+        std::snprintf(title, sizeof title, "Compression, confinement %.3g MPa: peak %.4g MPa",
+                      confinement * 1e-6, samples.empty() ? 0.0 : samples[peak][0] * 1e-6);
+        io::write_plot(directory + "/stress_strain.png", title,
+                       "strain [%] (lateral < 0 < axial)", "axial stress [MPa]", {axial, lateral});
       }
 
     private:

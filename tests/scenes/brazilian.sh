@@ -9,7 +9,8 @@
 #    0.5 t_c, a guard against failure by crushing under the platens alone (the
 #    seed-1 disc splits at 0.81 t_c);
 #  - the split is tensile: points failed in tension > 0;
-#  - the energy balance holds within 1 % (mixed-mode potential, local damping).
+#  - the energy balance holds within 1 % (mixed-mode potential, local damping);
+#  - the curve is drawn (brazilian.png).
 # Usage: brazilian.sh SOLVER SCENE.prm
 set -u
 solver="$1" scene="$2"
@@ -36,7 +37,8 @@ checks = [(k < len(rows) - 5, "the peak comes before the end"),
           (bts >= 0.5 * t_c, "BTS >= 0.5 t_c"),
           (fm["failed_in_tension"] > 0, "tensile failures"),
           (s["energy_balance_error_max"] < 0.01, "energy error < 1 %"),
-          (abs(bts - 2 * s["brazilian"]["peak_force_N"] / (3.141592653589793 * 0.01 * 0.08)) <= 1e-9 * bts, "Eq 6-16")]
+          (abs(bts - 2 * s["brazilian"]["peak_force_N"] / (3.141592653589793 * 0.01 * 0.08)) <= 1e-9 * bts, "Eq 6-16"),
+          (open(os.path.join(out, "brazilian.png"), "rb").read(8) == b"\x89PNG\r\n\x1a\n", "brazilian.png is a PNG")]
 bad = [n for ok, n in checks if not ok]
 for n in bad:
     print("FAIL:", n)

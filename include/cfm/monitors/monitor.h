@@ -66,6 +66,9 @@ namespace cfm::monitors
     /// Adds its entries to summary.json at the end of the run (every rank calls
     /// measure; only rank 0 writes).
     virtual void summarize(SummaryEntries &) const {}
+    /// Writes its pictures (PNG curves, io/plot.h) into the output directory at the
+    /// end of the run (rank 0).
+    virtual void plot(const std::string & /*directory*/) const {}
   };
 
   struct Registration
