@@ -40,6 +40,7 @@ namespace cfm::monitors
         const double disp   = std::hypot(m.tool_displacement[tool][0], m.tool_displacement[tool][1]);
         if (force > peak_force)
           peak_force = force, peak_time = m.time, peak_disp = disp;
+        last_force = force;
         curve.x.push_back(disp * 1e3);
         curve.y.push_back(stress * 1e-6);
         row.insert(row.end(), {stress, disp});
@@ -63,7 +64,9 @@ namespace cfm::monitors
           .add("peak_force_N", peak_force)
           .add("peak_time_s", peak_time)
           .add("platen_displacement_at_peak_m", peak_disp)
-          .add("BTS_Pa", 2 * peak_force / (M_PI * thickness * diameter));
+          .add("BTS_Pa", 2 * peak_force / (M_PI * thickness * diameter))
+          // The BTS is a strength only once the force has fallen 1 % below its peak.
+          .add_raw("peak_reached", last_force < 0.99 * peak_force ? "true" : "false");
         out.emplace_back("brazilian", o.str());
       }
 
@@ -71,7 +74,7 @@ namespace cfm::monitors
       double      thickness, diameter;
       std::string name;
       std::size_t tool = 0;
-      double      peak_force = 0, peak_time = 0, peak_disp = 0;
+      double      peak_force = 0, peak_time = 0, peak_disp = 0, last_force = 0;
       io::Curve   curve;
     };
   } // namespace

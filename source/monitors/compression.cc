@@ -101,7 +101,11 @@ namespace cfm::monitors
           .add("poissons_ratio", nu)
           .add("apparent_modulus_Pa", E_app)
           .add("apparent_poissons_ratio", nu_app)
-          .add("samples_in_fit", (long long)n);
+          .add("samples_in_fit", (long long)n)
+          // A peak is reached when the stress has fallen 1 % below it since; else
+          // the run ended while the specimen was still taking load.
+          .add_raw("peak_reached", !samples.empty() && samples.back()[0] < 0.99 * samples[peak][0] ?
+                                     "true" : "false");
         out.emplace_back("compression", o.str());
       }
 

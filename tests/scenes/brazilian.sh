@@ -36,6 +36,7 @@ checks = [(k < len(rows) - 5, "the peak comes before the end"),
           (bts <= 1.05 * t_c, "BTS <= 1.05 t_c"),
           (bts >= 0.5 * t_c, "BTS >= 0.5 t_c"),
           (fm["failed_in_tension"] > 0, "tensile failures"),
+          (s["brazilian"]["peak_reached"] is True, "summary says the peak was reached"),
           (s["energy_balance_error_max"] < 0.01, "energy error < 1 %"),
           (abs(bts - 2 * s["brazilian"]["peak_force_N"] / (3.141592653589793 * 0.01 * 0.08)) <= 1e-9 * bts, "Eq 6-16"),
           (open(os.path.join(out, "brazilian.png"), "rb").read(8) == b"\x89PNG\r\n\x1a\n", "brazilian.png is a PNG")]
