@@ -745,6 +745,47 @@ namespace cfm::io
 
   namespace
   {
+    /// The text of a parameter file (a UTF-8 byte-order mark, which some Windows
+    /// editors write, removed).
+    std::string read_parameter_text(const std::string &prm_file)
+    {
+      if (std::filesystem::is_directory(prm_file))
+        throw InputError("'" + prm_file + "' is a directory, not a parameter file");
+      std::ifstream in(prm_file);
+      if (!in)
+        throw InputError("cannot open parameter file '" + prm_file + "'");
+      std::stringstream text;
+      text << in.rdbuf();
+      std::string content = text.str();
+      if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        content.erase(0, 3);
+      return content;
+    }
+
+    /// Parses `content` into the declared handler; a deal.II error becomes an
+    /// InputError with the line and the entry (explain_parse_error), then `hint`.
+    /// Entries and subsections given twice are refused (check_repeats).
+    void parse_parameters(ParameterHandler &prm, const std::string &content,
+                          const std::string &prm_file, const std::vector<PrmStatement> &statements,
+                          const std::string &hint)
+    {
+      try
+        {
+          std::istringstream input(content);
+          prm.parse_input(input, prm_file, "", false);
+          prm.assert_that_entries_have_been_set();
+        }
+      catch (const dealii::ExceptionBase &exc)
+        {
+          std::ostringstream declared;
+          prm.print_parameters(declared, ParameterHandler::ShortPRM);
+          throw InputError(explain_parse_error(exception_text(exc), prm_file, statements,
+                                               declared.str()) +
+                           hint);
+        }
+      check_repeats(statements, prm_file);
+    }
+
     /// A monitor parameter's pattern, from its declared text (monitors/monitor.h).
     std::unique_ptr<Patterns::PatternBase> monitor_pattern(const std::string &p)
     {
@@ -783,19 +824,8 @@ namespace cfm::io
     auto fail = [&](const std::string &where, const std::string &what) -> InputError {
       return InputError("'" + prm_file + "'" + (where.empty() ? "" : ", " + where) + ": " + what);
     };
-    if (std::filesystem::is_directory(prm_file))
-      throw InputError("'" + prm_file + "' is a directory, not a parameter file");
-    std::ifstream in(prm_file);
-    if (!in)
-      throw InputError("cannot open parameter file '" + prm_file + "'");
-    std::stringstream text;
-    text << in.rdbuf();
-
-    std::string content = text.str();
-    // A UTF-8 byte-order mark (some Windows editors write one) is not text.
-    if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
-      content.erase(0, 3);
-    const auto statements = scan_statements(content);
+    const std::string content    = read_parameter_text(prm_file);
+    const auto        statements = scan_statements(content);
 
     Entries e;
     collect_named_subsections(statements, e);
@@ -803,21 +833,8 @@ namespace cfm::io
     declare(prm, e);
     declare_tools(prm, e);
     declare_monitors(prm);
-    try
-      {
-        std::istringstream input(content);
-        prm.parse_input(input, prm_file, "", false);
-        prm.assert_that_entries_have_been_set();
-      }
-    catch (const dealii::ExceptionBase &exc)
-      {
-        std::ostringstream declared;
-        prm.print_parameters(declared, ParameterHandler::ShortPRM);
-        throw InputError(explain_parse_error(exception_text(exc), prm_file, statements,
-                                             declared.str()) +
-                         " (run './cfm run --help-parameters' for every entry and its allowed values)");
-      }
-    check_repeats(statements, prm_file);
+    parse_parameters(prm, content, prm_file, statements,
+                     " (run './cfm run --help-parameters' for every entry and its allowed values)");
 
     Scene scene;
     scene.prm_file = prm_file;
@@ -1216,15 +1233,8 @@ namespace cfm::io
 
   RockInput read_rock(const std::string &prm_file)
   {
-    std::ifstream in(prm_file);
-    if (!in || std::filesystem::is_directory(prm_file))
-      throw InputError("cannot open parameter file '" + prm_file + "'");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string content = text.str();
-    if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
-      content.erase(0, 3);
-    const auto statements = scan_statements(content);
+    const std::string content    = read_parameter_text(prm_file);
+    const auto        statements = scan_statements(content);
 
     double           E_GPa = 0, nu = 0, sigma_t_MPa = 0, KI = 0, KII = 0, beta = 0.25;
     double           t_c_MPa = 0, c_c_MPa = 0;
@@ -1253,20 +1263,7 @@ namespace cfm::io
                       "c_c, from calibration; gives delta_cs. 0: not given.",
                       Patterns::Double(0, max_double));
     prm.leave_subsection();
-    try
-      {
-        std::istringstream input(content);
-        prm.parse_input(input, prm_file, "", false);
-        prm.assert_that_entries_have_been_set();
-      }
-    catch (const dealii::ExceptionBase &exc)
-      {
-        std::ostringstream declared;
-        prm.print_parameters(declared, ParameterHandler::ShortPRM);
-        throw InputError(explain_parse_error(exception_text(exc), prm_file, statements,
-                                             declared.str()));
-      }
-    check_repeats(statements, prm_file);
+    parse_parameters(prm, content, prm_file, statements, "");
     const auto positive = [&](const double v, const std::string &entry) {
       if (!(v > 0))
         throw InputError("'" + prm_file + "', subsection 'Rock', entry '" + entry +

@@ -148,9 +148,11 @@ namespace cfm::laws
     // (what central differences integrate) less the change of the stored energy,
     // as for friction (doc/model-notes.md, "Friction dissipation"); a negative
     // amount is the scheme's creation and is left for the balance to show.
-    const auto book = [&](const Traction &t1, const double energy1) {
-      const Response r0 = response(p, before.previous_opening, before.previous_slip,
-                                   was_damaged, r_old);
+    // r0: the response at the previous jump with the previous state.
+    const auto before_step = [&] {
+      return response(p, before.previous_opening, before.previous_slip, was_damaged, r_old);
+    };
+    const auto book = [&](const Response &r0, const Traction &t1, const double energy1) {
       const double work = 0.5 * ((r0.t.normal + t1.normal) * (dn - before.previous_opening) +
                                  (r0.t.shear + t1.shear) * (ds - before.previous_slip));
       h.shear_dissipated += std::max(0.0, work - (energy1 - r0.energy));
@@ -160,8 +162,7 @@ namespace cfm::laws
       {
         // Failed: from now on the thesis's broken point (penalty + friction from
         // the shear traction carried, or nothing while open).
-        const Response r0 = response(p, before.previous_opening, before.previous_slip,
-                                     was_damaged, r_old);
+        const Response r0 = before_step();
         h.broken         = (dn > 0.0 && a * a >= b * b) ? 1 : 2;
         h.max_opening    = p.ultimate_opening;
         h.shear_traction = dn < 0.0 ? r0.t.shear : 0.0;
@@ -170,7 +171,7 @@ namespace cfm::laws
         const Traction t        = evaluate(p, dn, ds, h); // broken: thesis path
         h.shear_dissipated      = dissipated;
         h.previous_opening      = dn;
-        book(t, stored_energy(p, dn, ds, h));
+        book(r0, t, stored_energy(p, dn, ds, h));
         return t;
       }
 
@@ -178,7 +179,7 @@ namespace cfm::laws
     if (grows)
       {
         h.max_opening = equivalent_max_opening(p, r);
-        book(now.t, now.energy);
+        book(before_step(), now.t, now.energy);
       }
     h.previous_opening = dn;
     h.previous_slip    = ds;

@@ -10,17 +10,6 @@ namespace cfm::monitors
 {
   namespace
   {
-    /// The signed value of largest magnitude seen so far, and when.
-    struct Peak
-    {
-      double value = 0, time = 0;
-      void   update(const double v, const double t)
-      {
-        if (std::abs(v) > std::abs(value))
-          value = v, time = t;
-      }
-    };
-
     class BoundaryForces : public Monitor
     {
     public:

@@ -17,12 +17,9 @@ namespace cfm::monitors
     {
     public:
       explicit Brazilian(const Setup &s)
-        : thickness(s.thickness), diameter(s.number("Diameter [m]")), name(s.text("Platen"))
+        : thickness(s.thickness), diameter(s.number("Diameter [m]")), name(s.text("Platen")),
+          tool(s.tool("brazilian", "Platen"))
       {
-        while (tool < s.tool_names.size() && s.tool_names[tool] != name)
-          ++tool;
-        if (tool == s.tool_names.size())
-          s.fail("brazilian", "Platen", "'" + name + "' is not a tool of the scene");
         if (!(diameter > 0))
           s.fail("brazilian", "Diameter [m]", "must be > 0");
       }
@@ -73,7 +70,7 @@ namespace cfm::monitors
     private:
       double      thickness, diameter;
       std::string name;
-      std::size_t tool = 0;
+      std::size_t tool;
       double      peak_force = 0, peak_time = 0, peak_disp = 0, last_force = 0;
       io::Curve   curve;
     };

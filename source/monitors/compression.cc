@@ -20,36 +20,15 @@ namespace cfm::monitors
 {
   namespace
   {
-    std::size_t index_of(const std::vector<std::string> &names, const std::string &name)
-    {
-      std::size_t i = 0;
-      while (i < names.size() && names[i] != name)
-        ++i;
-      return i;
-    }
-
     class Compression : public Monitor
     {
     public:
       explicit Compression(const Setup &s)
         : plane_strain(s.model.plane_strain), thickness(s.thickness), width(s.number("Width [m]")), height(s.number("Height [m]")),
-          confinement(s.number("Confining pressure [Pa]"))
+          confinement(s.number("Confining pressure [Pa]")),
+          top(s.tool("compression", "Top platen")), bottom(s.tool("compression", "Bottom platen")),
+          left(s.curve("compression", "Left side")), right(s.curve("compression", "Right side"))
       {
-        top    = index_of(s.tool_names, s.text("Top platen"));
-        bottom = index_of(s.tool_names, s.text("Bottom platen"));
-        if (top == s.tool_names.size())
-          s.fail("compression", "Top platen", "'" + s.text("Top platen") + "' is not a tool of the scene");
-        if (bottom == s.tool_names.size())
-          s.fail("compression", "Bottom platen", "'" + s.text("Bottom platen") + "' is not a tool of the scene");
-        std::vector<std::string> curves;
-        for (const auto &b : s.model.boundaries)
-          curves.push_back(b.name);
-        left  = index_of(curves, s.text("Left side"));
-        right = index_of(curves, s.text("Right side"));
-        if (left == curves.size())
-          s.fail("compression", "Left side", "'" + s.text("Left side") + "' is not a physical curve of the mesh");
-        if (right == curves.size())
-          s.fail("compression", "Right side", "'" + s.text("Right side") + "' is not a physical curve of the mesh");
         if (!(width > 0))
           s.fail("compression", "Width [m]", "must be > 0");
         if (!(height > 0))
@@ -130,7 +109,7 @@ namespace cfm::monitors
     private:
       bool                               plane_strain;
       double                             thickness, width, height, confinement;
-      std::size_t                        top = 0, bottom = 0, left = 0, right = 0, peak = 0;
+      std::size_t                        top, bottom, left, right, peak = 0;
       std::vector<std::array<double, 3>> samples; ///< stress, axial strain, lateral strain
     };
   } // namespace

@@ -70,6 +70,24 @@ namespace cfm::monitors
     return std::stod(values.at(name)); // checked by the parameter's pattern
   }
 
+  std::size_t Setup::tool(const std::string &monitor, const std::string &entry) const
+  {
+    const auto name = text(entry);
+    for (std::size_t t = 0; t < tool_names.size(); ++t)
+      if (tool_names[t] == name)
+        return t;
+    fail(monitor, entry, "'" + name + "' is not a tool of the scene");
+  }
+
+  std::size_t Setup::curve(const std::string &monitor, const std::string &entry) const
+  {
+    const auto name = text(entry);
+    for (std::size_t b = 0; b < model.boundaries.size(); ++b)
+      if (model.boundaries[b].name == name)
+        return b;
+    fail(monitor, entry, "'" + name + "' is not a physical curve of the mesh");
+  }
+
   void Setup::fail(const std::string &monitor, const std::string &entry,
                    const std::string &what) const
   {

@@ -34,8 +34,7 @@ namespace cfm::monitors
                                    last.tool_displacement[t][0], last.tool_displacement[t][1],
                                    last.tool_work[t]});
             for (int d = 0; d < 2; ++d)
-              if (std::abs(last.tool_force[t][d]) > std::abs(peak[t][d][0]))
-                peak[t][d] = {last.tool_force[t][d], last.time};
+              peak[t][d].update(last.tool_force[t][d], last.time);
           }
       }
 
@@ -50,10 +49,10 @@ namespace cfm::monitors
             if (t < last.tool_force.size())
               o.add("final_force_x_N", last.tool_force[t][0])
                 .add("final_force_y_N", last.tool_force[t][1])
-                .add("peak_force_x_N", peak[t][0][0])
-                .add("peak_force_x_time_s", peak[t][0][1])
-                .add("peak_force_y_N", peak[t][1][0])
-                .add("peak_force_y_time_s", peak[t][1][1])
+                .add("peak_force_x_N", peak[t][0].value)
+                .add("peak_force_x_time_s", peak[t][0].time)
+                .add("peak_force_y_N", peak[t][1].value)
+                .add("peak_force_y_time_s", peak[t][1].time)
                 .add("final_displacement_x_m", last.tool_displacement[t][0])
                 .add("final_displacement_y_m", last.tool_displacement[t][1])
                 .add("work_J", last.tool_work[t]);
@@ -64,7 +63,7 @@ namespace cfm::monitors
 
     private:
       std::vector<std::string>                          names;
-      std::vector<std::array<std::array<double, 2>, 2>> peak; ///< [tool][dir] = {value, time}
+      std::vector<std::array<Peak, 2>> peak; ///< [tool][direction]
       dynamics::Measurements                            last;
     };
   } // namespace

@@ -49,17 +49,14 @@ Physical Curve("outline") = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
     EdgeStats edge_stats(const mesh::Mesh &m, const double scale, const double low,
                          const double high)
     {
-      EdgeStats s;
+      EdgeStats  s;
+      const auto st = mesh::statistics(m);
+      s.min = st.edge_min / scale, s.max = st.edge_max / scale, s.mean = st.edge_mean / scale;
+      s.edges = st.edges;
       const auto length = [&](unsigned a, unsigned b) {
         return std::hypot(m.vertices[b][0] - m.vertices[a][0], m.vertices[b][1] - m.vertices[a][1]) /
                scale;
       };
-      for (const auto &e : mesh::edges(m))
-        {
-          const double l = length(e.vertex[0], e.vertex[1]);
-          s.min = std::min(s.min, l), s.max = std::max(s.max, l), s.mean += l, ++s.edges;
-        }
-      s.mean /= double(s.edges);
       std::size_t in_band = 0;
       for (const auto &t : m.triangles)
         {

@@ -22,13 +22,9 @@ namespace
   class Probe : public monitors::Monitor
   {
   public:
-    explicit Probe(const monitors::Setup &s) : scale(s.number("Scale"))
+    explicit Probe(const monitors::Setup &s)
+      : scale(s.number("Scale")), boundary(s.curve("probe", "Boundary"))
     {
-      const auto name = s.text("Boundary");
-      while (boundary < s.model.boundaries.size() && s.model.boundaries[boundary].name != name)
-        ++boundary;
-      if (boundary == s.model.boundaries.size())
-        s.fail("probe", "Boundary", "'" + name + "' is not a physical curve of the mesh");
     }
     std::vector<std::string> columns() const override { return {"probe_N"}; }
     void measure(const monitors::State &s, std::vector<double> &row) override
@@ -41,7 +37,7 @@ namespace
       out.emplace_back("probe", "{\"calls\": " + std::to_string(calls) + "}");
     }
     double      scale;
-    std::size_t boundary = 0, calls = 0;
+    std::size_t boundary, calls = 0;
   };
 } // namespace
 

@@ -170,16 +170,21 @@ TEST(Particles, BadInputsNameTheFile)
   const auto unnamed = write_geo("unnamed", "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {0,1,0};\n"
                                             "Line(1) = {1,2}; Line(2) = {2,3}; Line(3) = {3,1};\n"
                                             "Curve Loop(1) = {1,2,3}; Plane Surface(1) = {1};\n");
-  try
-    {
-      mesh::generate_particles(unnamed, {0.1, 1, 1.0});
-      ADD_FAILURE() << "no error";
-    }
-  catch (const mesh::MeshError &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("unnamed.geo"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("no physical group"), std::string::npos) << e.what();
-    }
+  // The generator's message for a file, or "" if it made a mesh.
+  const auto error_of = [](const std::string &file) -> std::string {
+    try
+      {
+        mesh::generate_particles(file, {0.1, 1, 1.0});
+      }
+    catch (const mesh::MeshError &e)
+      {
+        return e.what();
+      }
+    return "";
+  };
+  const auto e = error_of(unnamed);
+  EXPECT_NE(e.find("unnamed.geo"), std::string::npos) << e;
+  EXPECT_NE(e.find("no physical group"), std::string::npos) << e;
   EXPECT_THROW(mesh::generate_particles(unnamed, {0.0, 1, 1.0}), mesh::MeshError);
   // A crack embedded in a surface is not followed: refused, naming it.
   const auto embedded = write_geo("embedded", "Point(1) = {0,0,0}; Point(2) = {1,0,0}; Point(3) = {1,1,0};\n"
@@ -188,14 +193,7 @@ TEST(Particles, BadInputsNameTheFile)
                                               "Line(5) = {5,6}; Curve Loop(1) = {1,2,3,4}; Plane Surface(1) = {1};\n"
                                               "Curve{5} In Surface{1}; Physical Surface(\"rock\") = {1};\n"
                                               "Physical Curve(\"crack\") = {5};\n");
-  try
-    {
-      mesh::generate_particles(embedded, {0.1, 1, 1.0});
-      ADD_FAILURE() << "no error";
-    }
-  catch (const mesh::MeshError &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("physical curve 'crack'"), std::string::npos) << e.what();
-    }
+  const auto crack = error_of(embedded);
+  EXPECT_NE(crack.find("physical curve 'crack'"), std::string::npos) << crack;
   EXPECT_THROW(mesh::generate_particles("/nonexistent.geo", {0.1, 1, 1.0}), mesh::MeshError);
 }

@@ -10,6 +10,7 @@
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/model/model.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -42,6 +43,21 @@ namespace cfm::monitors
     /// An InputError naming the file, `subsection 'Monitor <monitor>'` and the entry.
     [[noreturn]] void fail(const std::string &monitor, const std::string &entry,
                            const std::string &what) const;
+    /// The index of the tool (in tool_names) or the physical curve (in
+    /// model.boundaries) that the entry names; fail() if there is none.
+    std::size_t tool(const std::string &monitor, const std::string &entry) const;
+    std::size_t curve(const std::string &monitor, const std::string &entry) const;
+  };
+
+  /// The signed value of largest magnitude seen so far, and when.
+  struct Peak
+  {
+    double value = 0, time = 0;
+    void   update(const double v, const double t)
+    {
+      if (std::abs(v) > std::abs(value))
+        value = v, time = t;
+    }
   };
 
   /// The state at a measurement step, read only.
