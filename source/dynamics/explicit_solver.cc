@@ -6,6 +6,7 @@
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/printing.h>
 #include <cfm/laws/interface_kinematics.h>
+#include <cfm/laws/mixed_mode_potential.h>
 #include <cfm/laws/vector_exp.h>
 #include <cfm/model/fields.h>
 #include <cfm/model/kinematics.h>
@@ -162,11 +163,14 @@ namespace cfm::dynamics
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
       initial_dissipated += m.point_area[p] * laws::tensile_dissipated_energy(
                                                 m.laws[m.point_law[p]], state.get(p));
+    // One kernel for all points: the mixed-mode potential's if any law uses it,
+    // else the thesis's; points of a law of the other kind take the scalar law.
+    potential_kernel = std::any_of(m.laws.begin(), m.laws.end(), [](const auto &law) {
+      return !law.unbreakable && law.mixed_mode_potential;
+    });
     for (const auto &law : m.laws)
       {
-        // The mixed-mode potential has no vector path yet: all its points take the
-        // scalar law.
-        const bool common = !law.unbreakable && !law.mixed_mode_potential &&
+        const bool common = !law.unbreakable && law.mixed_mode_potential == potential_kernel &&
                             law.cohesion > 0 && law.critical_opening > 0 &&
                             law.critical_slip > 0;
         kernel_laws.push_back({law.normal_stiffness, law.shear_stiffness, law.shear_weight,
@@ -559,6 +563,54 @@ namespace cfm::dynamics
       return n_other;
     }
 
+    /// The common path of the mixed-mode potential: an intact point that stays in
+    /// the reversible range (lambda <= 1, never damaged, not broken), the traction
+    /// grad Psi of laws::potential_intact, the same function the scalar law calls.
+    /// As common_path, plus the opening the potential's booking needs.
+    template <bool one_law, typename Law>
+    unsigned potential_path(const std::size_t begin, const std::size_t end,
+                            const Law *__restrict law_table,
+                            const unsigned *__restrict point_law,
+                            const int *__restrict point_dof, const double *__restrict nrm,
+                            const std::size_t edge0, const double *__restrict area,
+                            const double *__restrict u, const double *__restrict max_opening,
+                            const unsigned char *__restrict broken, double *__restrict pf,
+                            double *__restrict next_max_opening,
+                            double *__restrict next_shear_traction,
+                            double *__restrict next_previous_slip,
+                            double *__restrict next_previous_opening,
+                            unsigned char *__restrict other)
+    {
+      unsigned n_other = 0;
+#pragma omp simd reduction(+ : n_other)
+      for (std::size_t p = begin; p < end; ++p)
+        {
+          const Law        &L = law_table[one_law ? 0 : point_law[p]];
+          const int         a = point_dof[2 * p], b = point_dof[2 * p + 1];
+          const double      jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
+          const std::size_t edge = p / 2;
+          const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
+          const double      dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
+          const auto        t  = laws::potential_intact(L.normal_stiffness, L.shear_stiffness,
+                                                        L.inv_critical_opening,
+                                                        L.inv_critical_slip, dn, ds);
+          const double      hm = max_opening[p];
+          const double      reached = t.lambda * L.common_limit; // lambda as delta_max
+          const bool common = (broken[p] == 0) & (hm <= L.common_limit) & (t.lambda <= 1.0);
+          const double      A = area[edge];
+          const std::size_t i = p - begin;
+          pf[2 * p]                = -A * (t.normal * nx - t.shear * ny);
+          pf[2 * p + 1]            = -A * (t.normal * ny + t.shear * nx);
+          next_max_opening[i]      = reached > hm ? reached : hm;
+          next_shear_traction[i]   = t.shear;
+          next_previous_slip[i]    = ds;
+          next_previous_opening[i] = dn;
+          other[i]                 = !common;
+          n_other += !common;
+        }
+      return n_other;
+    }
+
     /// What plain_cells reads per cell, from the run's first cell.
     struct PlainCellData
     {
@@ -660,6 +712,7 @@ namespace cfm::dynamics
   {
     constexpr std::size_t block = kernel_block;
     double                next_max_opening[block], next_shear_traction[block], next_slip[block];
+    double                next_opening[block];
     double                current_normal_block[block]; // 2 per edge, block / 2 edges
     unsigned char         other[block];
     const bool            one_law = kernel_laws.size() == 1;
@@ -675,12 +728,26 @@ namespace cfm::dynamics
             current_normals(edge0, n_edges, current_normal_block);
             normals = current_normal_block;
           }
-        const auto     kernel  = one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
-        const unsigned n_other = kernel(begin, end, kernel_laws.data(), m.point_law.data(),
-                                        point_dof.data(), normals, edge0, edge_area.data(),
-                                        u.data(), state.max_opening.data(), state.broken.data(),
-                                        point_force.data(), next_max_opening, next_shear_traction,
-                                        next_slip, other);
+        unsigned n_other;
+        if (potential_kernel)
+          {
+            const auto kernel =
+              one_law ? potential_path<true, KernelLaw> : potential_path<false, KernelLaw>;
+            n_other = kernel(begin, end, kernel_laws.data(), m.point_law.data(),
+                             point_dof.data(), normals, edge0, edge_area.data(), u.data(),
+                             state.max_opening.data(), state.broken.data(), point_force.data(),
+                             next_max_opening, next_shear_traction, next_slip, next_opening,
+                             other);
+          }
+        else
+          {
+            const auto kernel =
+              one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
+            n_other = kernel(begin, end, kernel_laws.data(), m.point_law.data(),
+                             point_dof.data(), normals, edge0, edge_area.data(), u.data(),
+                             state.max_opening.data(), state.broken.data(), point_force.data(),
+                             next_max_opening, next_shear_traction, next_slip, other);
+          }
         if (n_other > 0)
           for (std::size_t i = 0; i < n; ++i)
             if (other[i])
@@ -693,10 +760,13 @@ namespace cfm::dynamics
                 next_max_opening[i]    = state.max_opening[p];
                 next_shear_traction[i] = state.shear_traction[p];
                 next_slip[i]           = state.previous_slip[p];
+                next_opening[i]        = state.previous_opening[p];
               }
         std::copy_n(next_max_opening, n, state.max_opening.data() + begin);
         std::copy_n(next_shear_traction, n, state.shear_traction.data() + begin);
         std::copy_n(next_slip, n, state.previous_slip.data() + begin);
+        if (potential_kernel)
+          std::copy_n(next_opening, n, state.previous_opening.data() + begin);
       }
   }
 

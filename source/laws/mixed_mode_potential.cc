@@ -22,6 +22,7 @@
 // thesis's law; shear_dissipated books every dissipation; previous_opening and
 // previous_slip give the previous jump for the trapezoidal booking.
 #include <cfm/laws/cfm_law.h>
+#include <cfm/laws/mixed_mode_potential.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,25 +32,6 @@ namespace cfm::laws
   namespace
   {
     constexpr double e = 2.718281828459045235360287;
-
-    /// psi(lambda) = phi/lambda^2 and its derivative; series below 0.1, where the
-    /// closed form loses digits to cancellation (relative error < 1e-13 either way).
-    void psi_and_derivative(const double l, double &psi, double &dpsi)
-    {
-      if (l < 0.1)
-        {
-          // psi = sum_{n>=2} (-1)^n (n-1) l^(n-2)/n!
-          psi  = 0.5 + l * (-1.0 / 3 + l * (1.0 / 8 + l * (-1.0 / 30 + l * (1.0 / 144 +
-                 l * (-1.0 / 840 + l * (1.0 / 5760 + l * (-1.0 / 45360)))))));
-          dpsi = -1.0 / 3 + l * (1.0 / 4 + l * (-1.0 / 10 + l * (1.0 / 36 + l * (-1.0 / 168 +
-                 l * (1.0 / 960 + l * (-1.0 / 6480 + l * (1.0 / 50400)))))));
-          return;
-        }
-      const double x   = std::exp(-l);
-      const double phi = -std::expm1(-l) - l * x;
-      psi              = phi / (l * l);
-      dpsi             = x / l - 2.0 * phi / (l * l * l);
-    }
 
     /// The secant factor r of a damaged point from its pure-opening delta_max.
     double secant_factor(const CfmLawParameters &p, const double max_opening)
@@ -90,18 +72,10 @@ namespace cfm::laws
           out.energy += 0.5 * r * Q;
           return out;
         }
-      const double a = open * p.inv_critical_opening, b = ds * p.inv_critical_slip;
-      const double l = std::sqrt(a * a + b * b);
-      if (l == 0.0)
-        return out;
-      double psi, dpsi;
-      psi_and_derivative(l, psi, dpsi);
-      // T = grad Psi = 2 psi (k_t <delta_n>, k_s delta_s) + psi' Q grad(lambda),
-      // grad(lambda) = (a/delta_ct, b/delta_cs)/lambda.
-      const double g = dpsi * Q / l;
-      out.t.normal += 2.0 * psi * kt * open + g * a * p.inv_critical_opening;
-      out.t.shear = 2.0 * psi * ks * ds + g * b * p.inv_critical_slip;
-      out.energy += psi * Q;
+      const PotentialResponse intact =
+        potential_intact(kt, ks, p.inv_critical_opening, p.inv_critical_slip, dn, ds);
+      out.t   = {intact.normal, intact.shear};
+      out.energy = intact.energy;
       return out;
     }
 

@@ -35,7 +35,11 @@ namespace
     return b;
   }
 
-  void compare(const bool body_force_and_damping, const bool two_materials = false)
+  /// potential: the laws use `Mixed mode = potential` (its own kernel); with two
+  /// materials the third law stays the thesis's, whose points then take the scalar
+  /// law next to the potential's kernel.
+  void compare(const bool body_force_and_damping, const bool two_materials = false,
+               const bool potential = false)
   {
     constexpr double E = 10e9, rho = 2500, h = 0.01, thickness = 0.01;
     // Two materials (a stiffer right half, its own laws): the kernels' per-cell
@@ -47,12 +51,19 @@ namespace
     spec.thickness           = thickness;
     spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.2, rho)};
     const double k           = 100 * E / h;
-    spec.interface_materials = {{"body", "body", test::cfm_law(k, k / 4, 5e6, 5e6, 30, 50)}};
+    const auto       law = [&](double k_t, double k_s, double t_c, double c_c, double phi,
+                         double G_f) {
+      auto p = test::cfm_law(k_t, k_s, t_c, c_c, phi, G_f);
+      p.mixed_mode_potential = potential;
+      p.finalize();
+      return p;
+    };
+    spec.interface_materials = {{"body", "body", law(k, k / 4, 5e6, 5e6, 30, 50)}};
     if (two_materials)
       {
         spec.regions.push_back(test::region("right", model::RegionType::breakable, 2 * E, 0.25, rho));
-        auto orthotropic = test::cfm_law(2 * k, k, 8e6, 6e6, 35, 80);
-        orthotropic.orthotropic_tension = true; // weighted delta_eff on the common path
+        auto orthotropic = law(2 * k, k, 8e6, 6e6, 35, 80);
+        orthotropic.orthotropic_tension = !potential; // weighted delta_eff on the common path
         orthotropic.finalize();
         spec.interface_materials.push_back({"right", "right", orthotropic});
         spec.interface_materials.push_back({"body", "right", test::cfm_law(k, k / 2, 4e6, 4e6, 25, 40)});
@@ -103,14 +114,19 @@ namespace
       {
         const auto a = kernels.history(p), b = general.history(p);
         history_differs += a.broken != b.broken ||
-                           std::abs(a.max_opening - b.max_opening) > 1e-9 * (b.max_opening + 1e-12);
+                           std::abs(a.max_opening - b.max_opening) > 1e-9 * (b.max_opening + 1e-12) ||
+                           std::abs(a.shear_dissipated - b.shear_dissipated) >
+                             1e-9 * (b.shear_dissipated + 1e-12) ||
+                           std::abs(a.previous_opening - b.previous_opening) >
+                             1e-9 * (std::abs(b.previous_opening) + 1e-12);
       }
     const auto b = count_branches(model, general);
-    test::report("kernels vs general code, %d steps%s%s: max |du|/max|u| = %.2e, max |dv|/max|v| = "
+    test::report("kernels vs general code, %d steps%s%s%s: max |du|/max|u| = %.2e, max |dv|/max|v| = "
                  "%.2e, points whose history differs: %u; general run: %u damaged, %u broken in "
                  "tension, %u in shear, %u in friction of %zu",
                  steps, body_force_and_damping ? " (body force, damping 0.05)" : "",
-                 two_materials ? " (two materials, three laws)" : "", du / u_max,
+                 two_materials ? " (two materials, three laws)" : "",
+                 potential ? " (mixed-mode potential)" : "", du / u_max,
                  dv / v_max, history_differs, b.damaged, b.broken_tension, b.broken_shear, b.friction,
                  model.n_interface_points);
     // Every branch visited, or the comparison would prove nothing about it.
@@ -131,3 +147,5 @@ namespace
 TEST(Kernels, EqualTheGeneralCode) { compare(false); }
 TEST(Kernels, EqualTheGeneralCodeWithBodyForceAndDamping) { compare(true); }
 TEST(Kernels, EqualTheGeneralCodeWithTwoMaterials) { compare(false, true); }
+TEST(Kernels, EqualTheGeneralCodeWithThePotential) { compare(true, false, true); }
+TEST(Kernels, EqualTheGeneralCodeWithThePotentialAndTheThesisLaw) { compare(false, true, true); }

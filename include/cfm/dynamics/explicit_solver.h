@@ -233,6 +233,8 @@ namespace cfm::dynamics
       double inv_critical_opening, critical_slip, inv_critical_slip;
     };
     std::vector<KernelLaw> kernel_laws;
+    /// The kernel is the mixed-mode potential's (some law uses it), not the thesis's.
+    bool potential_kernel = false;
     /// This rank's cells in runs of plain cells (private consecutive nodes, none
     /// constrained or loaded by a traction) for the vector kernel, and the others.
     std::vector<Range>    plain_runs;
