@@ -27,6 +27,7 @@ find_path(EIGEN_INCLUDE_DIR Eigen/Sparse PATH_SUFFIXES eigen3 REQUIRED)
 
 # The core: no deal.II header in these sources (fast to compile, hot loop inside).
 add_library(cfm_core STATIC
+  source/calibration/design.cc
   source/laws/cfm_law.cc
   source/laws/mixed_mode_potential.cc
   source/laws/micro_parameters.cc
@@ -67,7 +68,8 @@ add_library(cfm_monitors OBJECT
   source/monitors/tool_forces.cc
   source/monitors/failure_modes.cc
   source/monitors/brazilian.cc
-  source/monitors/compression.cc)
+  source/monitors/compression.cc
+  source/monitors/joint_shear.cc)
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)
