@@ -184,8 +184,49 @@ namespace cfm::dynamics
           v[2 * n + d] = (*settings.initial_velocity[d])(
             m.reference_position[2 * n], m.reference_position[2 * n + 1], 0.0);
 
+    // Rigid boundaries first: the body holds every node of its boundary (other
+    // conditions skip them, as any dof already held).
     for (const auto &bc : settings.boundary_conditions)
       {
+        if (bc.kind != BoundaryKind::rigid)
+          continue;
+        unsigned b = 0;
+        while (b < m.boundaries.size() && m.boundaries[b].name != bc.boundary)
+          ++b;
+        if (b == m.boundaries.size())
+          throw std::invalid_argument("boundary '" + bc.boundary +
+                                      "' is not a physical curve of the mesh");
+        RigidBody body{&bc, b, {}, 0.0, {0.0, 0.0}};
+        for (const unsigned node : m.boundaries[b].nodes)
+          {
+            if (!partition.nodes.contains(node))
+              continue;
+            for (int d = 0; d < 2; ++d)
+              {
+                const unsigned dof = 2 * node + d;
+                if (constrained[dof])
+                  throw std::invalid_argument(
+                    "rigid boundary '" + bc.boundary + "' shares a node with another rigid "
+                    "boundary; join them into one physical curve");
+                constrained[dof] = 1;
+                body.dofs[d].push_back(dof);
+              }
+            body.mass += m.mass[node];
+          }
+        sum_over_ranks(&body.mass, 1, partition);
+        if (!(body.mass > 0))
+          throw std::invalid_argument("rigid boundary '" + bc.boundary + "' has no nodes");
+        for (int d = 0; d < 2; ++d)
+          body.v[d] = bc.component[d] ? (*bc.component[d])(0.0, 0.0, 0.0) : 0.0;
+        for (int d = 0; d < 2; ++d)
+          for (const unsigned dof : body.dofs[d])
+            v[dof] = body.v[d];
+        rigid_bodies.push_back(std::move(body));
+      }
+    for (const auto &bc : settings.boundary_conditions)
+      {
+        if (bc.kind == BoundaryKind::rigid)
+          continue;
         unsigned b = 0;
         while (b < m.boundaries.size() && m.boundaries[b].name != bc.boundary)
           ++b;
@@ -1097,6 +1138,9 @@ namespace cfm::dynamics
         u[c.dof] += dt * v_new;
       }
 
+    if (!rigid_bodies.empty())
+      advance_rigid_bodies(t, first, dt_v, power, damping_power, kinetic);
+
     // Tools: the bodies pushed them with the contact forces of this step's start;
     // they move to t + dt (velocity: prescribed at t + dt/2; force: a rigid body of
     // its mass under F(t) and the bodies' push). Their work on the bodies is the
@@ -1227,6 +1271,59 @@ namespace cfm::dynamics
             r.boundary_force[e.boundary][d] += e.force[d];
       }
     ++step_count;
+  }
+
+  void ExplicitSolver::advance_rigid_bodies(const double t, const bool first, const double dt_v,
+                                            double &power, double &damping_power,
+                                            double &kinetic)
+  {
+    // The unbalanced force of every body's nodes, summed over ranks in one call.
+    std::vector<double> pull(2 * rigid_bodies.size(), 0.0);
+    for (std::size_t i = 0; i < rigid_bodies.size(); ++i)
+      for (int d = 0; d < 2; ++d)
+        for (const unsigned dof : rigid_bodies[i].dofs[d])
+          pull[2 * i + d] += force[dof];
+    sum_over_ranks(pull.data(), pull.size(), partition);
+    const double alpha = settings.local_damping;
+    for (std::size_t i = 0; i < rigid_bodies.size(); ++i)
+      {
+        auto &body = rigid_bodies[i];
+        for (int d = 0; d < 2; ++d)
+          {
+            const double v_old = body.v[d];
+            double       v_new, applied = 0, damp = 0;
+            if (body.bc->component[d]) // prescribed velocity, at t + dt/2
+              v_new = (*body.bc->component[d])(0.0, 0.0, t + 0.5 * dt);
+            else
+              {
+                // A free rigid body of the nodes' mass: M dv/dt = sum of the nodes'
+                // forces + F(t), with the scene's local damping (Eq 4-23) on its
+                // one dof, so that a servo settles in a quasi-static run.
+                applied = body.bc->force[d] ? (*body.bc->force[d])(0.0, 0.0, t) : 0.0;
+                const double total = pull[2 * i + d] + applied;
+                if (alpha > 0 && v_old != 0)
+                  damp = -alpha * std::abs(total) * (v_old > 0 ? 1.0 : -1.0);
+                v_new = v_old + dt_v * (total + damp) / body.mass;
+              }
+            const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
+            // What the body exerts on its nodes (the support reaction): the applied
+            // force and the damper when free, whatever realises v(t) when prescribed.
+            const double support = body.mass * (v_new - v_old) / dt_v - pull[2 * i + d];
+            if (partition.rank == 0) // one body, booked once
+              {
+                power += (support - damp) * v_mid;
+                damping_power += damp * v_mid;
+                kinetic += 0.5 * body.mass * v_mid * v_mid;
+                reaction[body.boundary][d] += support;
+              }
+            body.v[d] = v_new;
+            for (const unsigned dof : body.dofs[d])
+              {
+                v[dof] = v_new;
+                u[dof] += dt * v_new;
+              }
+          }
+      }
   }
 
   void ExplicitSolver::gather_state()

@@ -65,6 +65,7 @@ namespace cfm::io
       std::string type = "free";
       std::string x, y;
       std::string pressure;
+      std::string force[2]; ///< Type = rigid: F(t) in a free direction
     };
 
     struct ToolEntries
@@ -328,8 +329,15 @@ namespace cfm::io
                             "free | fixed | displacement [m] | velocity [m/s] | traction [Pa] "
                             "(fixed directions) | pressure [Pa] (normal to the current edge, "
                             "pushing in: confinement that follows the body as it deforms "
-                            "and turns).",
-                            Patterns::Selection("free|fixed|displacement|velocity|traction|pressure"));
+                            "and turns) | rigid (the nodes move as one rigid body that does "
+                            "not rotate, bonded to the body: x, y its velocity v(t) [m/s] "
+                            "where given, free under 'Force x/y [N]' where not: a shear box, "
+                            "a servo-loaded platen).",
+                            Patterns::Selection("free|fixed|displacement|velocity|traction|pressure|rigid"));
+          prm.add_parameter("Force x [N]", b.force[0],
+                            "For Type = rigid with x empty: the force F_x(t) on the body "
+                            "(muParser, t [s]); empty: none.");
+          prm.add_parameter("Force y [N]", b.force[1], "For Type = rigid with y empty: F_y(t).");
           prm.add_parameter("Pressure [Pa]", b.pressure,
                             "For Type = pressure: p as a function of x, y [m] and t [s] "
                             "(muParser), positive pushing on the surface.");
@@ -1065,6 +1073,7 @@ namespace cfm::io
                       b.type == "displacement" ? dynamics::BoundaryKind::displacement :
                       b.type == "velocity"     ? dynamics::BoundaryKind::velocity :
                       b.type == "pressure"     ? dynamics::BoundaryKind::pressure :
+                      b.type == "rigid"        ? dynamics::BoundaryKind::rigid :
                                                  dynamics::BoundaryKind::traction;
         if (bc.kind == dynamics::BoundaryKind::pressure)
           {
@@ -1100,6 +1109,25 @@ namespace cfm::io
               catch (const std::invalid_argument &x)
                 {
                   throw fail(where + ", entry '" + (d ? "y" : "x") + "'", x.what());
+                }
+            }
+        for (int d = 0; d < 2; ++d)
+          if (!b.force[d].empty())
+            {
+              const std::string entry = where + ", entry 'Force " + (d ? "y" : "x") + " [N]'";
+              if (bc.kind != dynamics::BoundaryKind::rigid)
+                throw fail(entry, "only a boundary of Type = rigid takes a force");
+              if (bc.component[d])
+                throw fail(entry, std::string("the body's ") + (d ? "y" : "x") +
+                                    " velocity is prescribed; give either '" + (d ? "y" : "x") +
+                                    "' or the force, not both");
+              try
+                {
+                  bc.force[d].emplace(b.force[d], "'" + prm_file + "', " + entry);
+                }
+              catch (const std::invalid_argument &x)
+                {
+                  throw fail(entry, x.what());
                 }
             }
         if ((bc.kind == dynamics::BoundaryKind::displacement ||

@@ -109,3 +109,63 @@ TEST(Tools, ForceServoSettlesAtTheStaticDisplacement)
                solver.measurements().tool_force[0][1]);
   EXPECT_NEAR(mean / expected, 1, 0.01);
 }
+
+TEST(Tools, RigidBoundaryServoSettlesAtTheUniaxialDisplacement)
+{
+  // A Type = rigid boundary: the block's top nodes bonded to one body that does not
+  // rotate, free in x (no force) and loaded in y by F = F0 sin^2 ramp over 50
+  // periods, with local damping 0.3. With nu = 0 the bonded top does not restrain
+  // anything, so the exact answer is uniaxial: delta = F0 H / (E W t), the same at
+  // every top node (a CST mesh is exact for uniform stress).
+  model::ModelSpec spec;
+  spec.thickness    = thickness;
+  spec.regions      = {test::region("body", model::RegionType::elastic, E, 0.0, rho)};
+  const auto model  = model::build_model(test::rectangle(8, 16, W, H, true), spec);
+  const double F0   = 1000, stiffness = E * W * thickness / H, mass = rho * W * H * thickness;
+  const double period = 2 * M_PI * std::sqrt(mass / stiffness), T = 50 * period;
+  dynamics::SolverSettings s;
+  s.end_time      = 1.5 * T;
+  s.local_damping = 0.3;
+  s.boundary_conditions.push_back(test::condition("bottom", dynamics::BoundaryKind::displacement, "", "0"));
+  dynamics::BoundaryCondition top;
+  top.boundary = "top";
+  top.kind     = dynamics::BoundaryKind::rigid;
+  top.force[1].emplace("t < " + std::to_string(T) + " ? -" + std::to_string(F0) +
+                       " * sin(0.5 * pi * t / " + std::to_string(T) + ")^2 : -" + std::to_string(F0));
+  s.boundary_conditions.push_back(std::move(top));
+  dynamics::ExplicitSolver solver(model, std::move(s));
+  const auto steps = std::size_t(1.5 * T / solver.time_step());
+  double     max_error = 0;
+  for (std::size_t n = 0; n <= steps; ++n)
+    {
+      solver.step(n % 100 == 0 || n == steps);
+      if (n % 100 == 0 && solver.time() > 0.2 * T)
+        max_error = std::max(max_error, solver.measurements().energy_error);
+    }
+  const auto  &r = solver.measurements();
+  unsigned     top_index = 0;
+  while (model.boundaries[top_index].name != "top")
+    ++top_index;
+  // Every node of the top moved by the same amount (one rigid body).
+  double spread = 0;
+  const auto &u = solver.displacement();
+  const unsigned first = model.boundaries[top_index].nodes.front();
+  for (const unsigned n : model.boundaries[top_index].nodes)
+    spread = std::max({spread, std::abs(u[2 * n] - u[2 * first]),
+                       std::abs(u[2 * n + 1] - u[2 * first + 1])});
+  const double expected = -F0 / stiffness;
+  test::report("rigid servo boundary, F0 = %g N: top displacement %.5e m (F0 H/(E W t) = %.5e m, "
+               "%+.3f %%), reaction %.5g N, spread over the top nodes %.1e m, x drift %.1e m, "
+               "energy error <= %.1e",
+               F0, r.boundary_displacement[top_index][1], expected,
+               100 * (r.boundary_displacement[top_index][1] / expected - 1),
+               r.boundary_force[top_index][1], spread, r.boundary_displacement[top_index][0],
+               max_error);
+  // 0.5 %: the damped dynamic residue 0.5 T after a ramp over 50 periods.
+  EXPECT_NEAR(r.boundary_displacement[top_index][1] / expected, 1, 0.005);
+  EXPECT_NEAR(r.boundary_force[top_index][1] / -F0, 1, 0.005); // what the body exerts
+  EXPECT_EQ(spread, 0.0);
+  // Nothing pushes in x (nu = 0): only round-off moves the body sideways.
+  EXPECT_LT(std::abs(r.boundary_displacement[top_index][0]), 1e-6 * std::abs(expected));
+  EXPECT_LT(max_error, 1e-3); // the load's work = stored + damped
+}

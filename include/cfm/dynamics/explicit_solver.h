@@ -23,7 +23,9 @@ namespace cfm::dynamics
     displacement, ///< u = g(x, y, t) per given component [m]
     velocity,     ///< v = h(x, y, t) per given component [m/s]
     traction,     ///< t = f(x, y, t) per component [Pa], on the outer edges, fixed directions
-    pressure      ///< p(x, y, t) [Pa] normal to the current edges, pushing in (a follower load)
+    pressure,     ///< p(x, y, t) [Pa] normal to the current edges, pushing in (a follower load)
+    rigid         ///< the nodes move as one rigid body without rotation: per direction at a
+                  ///< prescribed velocity v(t), or free under a force F(t) (servo / dead load)
   };
 
   struct BoundaryCondition
@@ -32,6 +34,9 @@ namespace cfm::dynamics
     BoundaryKind                              kind = BoundaryKind::free;
     std::array<std::optional<Expression>, 2> component; ///< empty: not prescribed
     std::optional<Expression>                pressure;  ///< for BoundaryKind::pressure
+    /// For BoundaryKind::rigid: the force F(t) [N] on the body in a direction whose
+    /// component (velocity) is not given (empty: no force).
+    std::array<std::optional<Expression>, 2> force;
   };
 
   enum class Kinematics
@@ -271,6 +276,19 @@ namespace cfm::dynamics
       double            x, y;
     };
     std::vector<Constraint>    constraints;
+    /// A rigid boundary: its nodes' dofs per direction (this rank's), the body's
+    /// mass (all ranks) and velocity at t - dt/2.
+    struct RigidBody
+    {
+      const BoundaryCondition *bc;
+      unsigned                 boundary;
+      std::array<std::vector<unsigned>, 2> dofs;
+      double                   mass = 0;
+      std::array<double, 2>    v{0, 0};
+    };
+    std::vector<RigidBody>     rigid_bodies;
+    void advance_rigid_bodies(double t, bool first, double dt_v, double &power,
+                              double &damping_power, double &kinetic);
     std::vector<unsigned char> constrained; ///< per dof
     struct TractionEdge
     {
