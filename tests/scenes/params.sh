@@ -36,6 +36,25 @@ result table_6_7 $? "k_t, k_s, G_f in both plane states"
 [ -s "$work/out/interface_plane_stress.prm" ] && grep -q "Normal stiffness \[MPa/mm\] = 1.95" "$work/out/interface_plane_stress.prm"
 result snippet $? "$(sed -n 3p "$work/out/interface_plane_stress.prm")"
 
+# The plaster of chapter 7 (prm/rocks/plaster.prm, Table 7-1 and K_IC, K_IIC of
+# 7.1.1) must give Table 7-6: k_t 2.50 / 2.61 GPa/mm, k_s 0.698 / 0.727 GPa/mm
+# (plane stress / plane strain); 3 digits printed, 0.5 %.
+"$solver" params "$(dirname "$rock")/plaster.prm" --output "$work/plaster" > "$work/plaster.log" 2>&1
+python3 - "$work/plaster/micro_parameters.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+want = {"plane_stress": (2.50e12, 0.698e12), "plane_strain": (2.61e12, 0.727e12)}
+bad = 0
+for plane, (kt, ks) in want.items():
+    for name, ref, val in (("k_t", kt, m[plane]["normal_stiffness_Pa_per_m"]),
+                           ("k_s", ks, m[plane]["shear_stiffness_Pa_per_m"])):
+        err = abs(val - ref) / ref
+        print(f"plaster {plane} {name}: {val:.4g} vs Table 7-6 {ref:.4g} ({100 * err:.2f} %)")
+        bad |= err > 5e-3
+sys.exit(bad)
+PY
+result table_7_6 $? "plaster k_t, k_s in both plane states"
+
 grep -v "Mode II" "$rock" > "$work/no_kii.prm"
 "$solver" params "$work/no_kii.prm" --output "$work/out2" > "$work/log2" 2>&1
 code=$?
