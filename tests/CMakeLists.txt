@@ -43,7 +43,9 @@ add_test(NAME input_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/input
 add_test(NAME interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 1)
 add_test(NAME brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/brazilian.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/brazilian_disc.prm)
 add_test(NAME params COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/params.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/rocks/augig_granite.prm)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian PROPERTIES LABELS verification)
+add_test(NAME elastic_brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.prm)
+add_test(NAME elastic_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.prm)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial PROPERTIES LABELS verification)
 # Held after fracture (issue 8): loads held 10x past the end of crack growth, the
 # energy must hold. The default scene (crack done by ~80 us) and a fragmenting
 # 400-cell plate (done by ~200 us), also on 2 ranks and with contact.
