@@ -45,7 +45,8 @@ add_test(NAME brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/brazilia
 add_test(NAME params COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/params.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/rocks/augig_granite.prm)
 add_test(NAME elastic_brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.prm)
 add_test(NAME elastic_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.prm)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial PROPERTIES LABELS verification)
+add_test(NAME sliding_joint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint PROPERTIES LABELS verification)
 # Held after fracture (issue 8): loads held 10x past the end of crack growth, the
 # energy must hold. The default scene (crack done by ~80 us) and a fragmenting
 # 400-cell plate (done by ~200 us), also on 2 ranks and with contact.

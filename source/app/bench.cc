@@ -109,7 +109,7 @@ namespace cfm::app
       settings.end_time = 1;
       settings.initial_velocity[0].emplace("1e-3 * sin(6.28 * y)");
       settings.initial_velocity[1].emplace("1e-3 * cos(6.28 * x)");
-      settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}, {}});
+      settings.boundary_conditions.push_back({"left", dynamics::BoundaryKind::fixed, {}, {}, {}});
       return settings;
     }
   } // namespace
@@ -265,7 +265,7 @@ namespace cfm::app
           s.body_force = {0, -9.81};
           s.contact    = contact;
           s.contact_friction_angle = 30 * M_PI / 180;
-          s.boundary_conditions.push_back({"bottom", dynamics::BoundaryKind::fixed, {}, {}});
+          s.boundary_conditions.push_back({"bottom", dynamics::BoundaryKind::fixed, {}, {}, {}});
           return s;
         };
         const std::size_t steps = 200;

@@ -164,9 +164,9 @@ namespace cfm::dynamics
     // The search left out the pairs between the two faces; they are candidates now.
     const unsigned ea = unsigned(handle), eb = unsigned(handle + 1);
     for (const unsigned n : {edges[ea].a, edges[ea].b})
-      candidates.push_back({n, eb});
+      candidates.push_back({n, eb}), handed_over.push_back({n, eb});
     for (const unsigned n : {edges[eb].a, edges[eb].b})
-      candidates.push_back({n, ea});
+      candidates.push_back({n, ea}), handed_over.push_back({n, ea});
     ++stats.released_edges;
   }
 
@@ -273,6 +273,25 @@ namespace cfm::dynamics
         tangential.resize(n_local, 0.0);
         n_known = n_local;
       }
+    // Faces released while pressed together (the law's penalty held them a little
+    // inside each other): each node may start a contact pair as deep as it lies
+    // behind its former partner face now, or it would pass through that face.
+    handover_depth.assign(n_local, 0.0);
+    handover_edge.assign(n_local, -1);
+    handover.assign(n_local, 0);
+    for (const auto &[n, ei] : handed_over)
+      {
+        const auto  &e  = edges[ei];
+        const double tx = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
+        const double len = std::hypot(tx, ty);
+        const double g = ((x[2 * n] - x[2 * e.a]) * ty - (x[2 * n + 1] - x[2 * e.a + 1]) * tx) *
+                         e.outward / len;
+        // Only a shallow handover (2 % of the edge; the law's penalty holds its
+        // faces within ~1 %): deeper, the faces are not simply pressed together.
+        if (-g > handover_depth[n] && -g < 0.02 * len)
+          handover_depth[n] = -g, handover_edge[n] = int(ei);
+      }
+    handed_over.clear();
     // Verlet list: search again once any node has moved skin/2 since.
     bool stale = !searched;
     for (std::size_t i = 0; i < n_local && !stale; ++i)
@@ -375,7 +394,8 @@ namespace cfm::dynamics
           }
         if (!facing)
           continue;
-        int rank = 0;
+        int  rank   = 0;
+        bool handed = false; // a new pair admitted deeper than its step: a handover
         const int previous = in_contact[n] ? last_edge[n] : -1;
         if (previous == int(ei))
           rank = 2;
@@ -404,11 +424,17 @@ namespace cfm::dynamics
             const double sc = std::clamp(s, 0.0, 1.0);
             const double mx = step_of(n, 0) - (1 - sc) * step_of(e.a, 0) - sc * step_of(e.b, 0);
             const double my = step_of(n, 1) - (1 - sc) * step_of(e.a, 1) - sc * step_of(e.b, 1);
-            if (-g > std::hypot(mx, my) + 1e-6 * len)
+            // The handover allowance holds against the former partner face only (also
+            // against the faces that continue it, double_tooth's balance error rose
+            // from 2e-3 to 1.7e-2).
+            const double allowance = handover_edge[n] == int(ei) ? handover_depth[n] : 0.0;
+            if (-g > std::hypot(mx, my) + allowance + 1e-6 * len)
               continue;
             rank = 1;
+            handed = -g > std::hypot(mx, my) + 1e-6 * len;
           }
         if (rank > best_rank[n] || (rank == best_rank[n] && g > best_gap[n]))
+          handover[n] = handed,
           best_rank[n] = rank, best_gap[n] = g, best_edge[n] = int(ei), best_s[n] = s;
       }
 
@@ -441,6 +467,10 @@ namespace cfm::dynamics
         // Normal force: the penalty, and a damper c = 2 zeta sqrt(k m) on the rate of
         // the gap (zeta = the damping ratio; 0 by default) that never pulls; what the
         // damper takes is dissipated. The gap rate is that of this pair's edge.
+        // A handover's spring starts with the energy the law held at the release,
+        // which release_separated_interfaces booked as dissipated: taken back here.
+        if (handover[i])
+          dissipated -= 0.5 * k * g * g;
         double F = -k * g;
         if (damping_ratio > 0 && dt > 0)
           {

@@ -136,6 +136,13 @@ namespace cfm::dynamics
     // is paired now, and the tangential force of its friction spring along that edge.
     std::vector<int>           last_edge;
     std::vector<double>        last_depth; ///< -g of that pair [m]
+    /// Nodes of faces released from their law pair since the last evaluation, with
+    /// the face (edge) they were paired with: they may enter contact as deep as the
+    /// law held them (the handover), not only as deep as their step.
+    std::vector<std::pair<unsigned, unsigned>> handed_over;
+    std::vector<double>        handover_depth; ///< per node, this evaluation [m]
+    std::vector<unsigned char> handover;       ///< its best pair is a handover
+    std::vector<int>           handover_edge;  ///< the face it was paired with
     std::vector<unsigned char> in_contact;
     std::vector<double>        tangential;
     std::vector<int>           best_edge;
