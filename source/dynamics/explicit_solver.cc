@@ -184,18 +184,22 @@ namespace cfm::dynamics
           v[2 * n + d] = (*settings.initial_velocity[d])(
             m.reference_position[2 * n], m.reference_position[2 * n + 1], 0.0);
 
+    auto boundary_index = [&](const BoundaryCondition &bc) {
+      unsigned b = 0;
+      while (b < m.boundaries.size() && m.boundaries[b].name != bc.boundary)
+        ++b;
+      if (b == m.boundaries.size())
+        throw std::invalid_argument("boundary '" + bc.boundary +
+                                    "' is not a physical curve of the mesh");
+      return b;
+    };
     // Rigid boundaries first: the body holds every node of its boundary (other
     // conditions skip them, as any dof already held).
     for (const auto &bc : settings.boundary_conditions)
       {
         if (bc.kind != BoundaryKind::rigid)
           continue;
-        unsigned b = 0;
-        while (b < m.boundaries.size() && m.boundaries[b].name != bc.boundary)
-          ++b;
-        if (b == m.boundaries.size())
-          throw std::invalid_argument("boundary '" + bc.boundary +
-                                      "' is not a physical curve of the mesh");
+        const unsigned b = boundary_index(bc);
         RigidBody body{&bc, b, {}, 0.0, {0.0, 0.0}};
         for (const unsigned node : m.boundaries[b].nodes)
           {
@@ -227,12 +231,7 @@ namespace cfm::dynamics
       {
         if (bc.kind == BoundaryKind::rigid)
           continue;
-        unsigned b = 0;
-        while (b < m.boundaries.size() && m.boundaries[b].name != bc.boundary)
-          ++b;
-        if (b == m.boundaries.size())
-          throw std::invalid_argument("boundary '" + bc.boundary +
-                                      "' is not a physical curve of the mesh");
+        const unsigned b = boundary_index(bc);
         const auto &boundary = m.boundaries[b];
         if (bc.kind == BoundaryKind::traction || bc.kind == BoundaryKind::pressure)
           {
