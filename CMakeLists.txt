@@ -28,6 +28,8 @@ find_path(EIGEN_INCLUDE_DIR Eigen/Sparse PATH_SUFFIXES eigen3 REQUIRED)
 # The core: no deal.II header in these sources (fast to compile, hot loop inside).
 add_library(cfm_core STATIC
   source/calibration/design.cc
+  source/calibration/calibrate.cc
+  source/calibration/run_queue.cc
   source/laws/cfm_law.cc
   source/laws/mixed_mode_potential.cc
   source/laws/micro_parameters.cc
@@ -56,7 +58,7 @@ set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_
 target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
 
 # The parameter file, through deal.II's ParameterHandler (one deal.II unit).
-add_library(cfm_input STATIC source/io/scene.cc)
+add_library(cfm_input STATIC source/io/scene.cc source/calibration/plan.cc)
 target_include_directories(cfm_input SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 

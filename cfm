@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # cfm — Cohesive Fragment Model solver: the one entry point.
-#   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet] [--strict]   run a scene
+#   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = v']
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
-#   ./cfm reproduce R1 [--quick]                              a thesis reference case
+#   ./cfm reproduce R1 [--quick] | R2 | R3                    a thesis reference case
 #   ./cfm bench [--quick]                                     throughput -> output/bench/
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
+#   ./cfm params ROCK.prm                                     a rock's micro-parameters
+#   ./cfm calibrate CALIBRATION.prm [--output DIR]            calibrate a rock (resumable)
 # On first use it installs the Debian packages it needs, configures (Release) and
 # builds into build/; later calls rebuild only what changed.
 set -euo pipefail
@@ -92,11 +94,18 @@ case "$command" in
     ;;
   reproduce)
     ensure_build
+    # R3 (and later cases) are laboratory-test sets: a calibration file with no
+    # design, run by the calibration driver (resumable).
+    if [ -f "$root/prm/reproduce/${1:-}.prm" ]; then
+      case_name="$1"; shift
+      exec "$build/cfm-solver" calibrate "$root/prm/reproduce/$case_name.prm" \
+        --output "output/reproduce/$case_name" "$@"
+    fi
     exec "$build/cfm-solver" reproduce "$@"
     ;;
-  mesh-stats)
+  mesh-stats|params|calibrate)
     ensure_build
-    exec "$build/cfm-solver" mesh-stats "$@"
+    exec "$build/cfm-solver" "$command" "$@"
     ;;
   test)
     ensure_build
@@ -107,10 +116,10 @@ case "$command" in
     ensure_build
     ;;
   help|-h|--help)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
-    echo "cfm: unknown command '$command' (run, test, mesh-stats, build, help)" >&2
+    echo "cfm: unknown command '$command' (run, test, reproduce, bench, mesh-stats, params, calibrate, build, help)" >&2
     exit 2
     ;;
 esac

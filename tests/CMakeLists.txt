@@ -28,6 +28,12 @@ add_executable(verify_particles verification/particles_test.cc)
 target_link_libraries(verify_particles PRIVATE cfm_core GTest::gtest_main)
 gtest_discover_tests(verify_particles PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
+# Entries set over a parameter file (cfm run --set).
+add_executable(verify_settings verification/settings_test.cc)
+target_link_libraries(verify_settings PRIVATE cfm_input cfm_monitors GTest::gtest_main)
+target_compile_definitions(verify_settings PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(verify_settings PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+
 # Measurements as an extension point: a test monitor registers itself here.
 add_executable(verify_monitors verification/monitors_test.cc)
 target_link_libraries(verify_monitors PRIVATE cfm_input cfm_monitors GTest::gtest_main)
@@ -47,6 +53,10 @@ add_test(NAME elastic_brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/
 add_test(NAME elastic_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.prm)
 add_test(NAME sliding_joint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm)
 set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint PROPERTIES LABELS verification)
+# The calibration end to end on CI-sized specimens; it runs two laboratory runs at
+# a time, so ctest counts it as two processors.
+add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibrate_small.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration)
+set_tests_properties(calibrate_small PROPERTIES LABELS reference PROCESSORS 2 TIMEOUT 1500)
 # Held after fracture (issue 8): loads held 10x past the end of crack growth, the
 # energy must hold. The default scene (crack done by ~80 us) and a fragmenting
 # 400-cell plate (done by ~200 us), also on 2 ranks and with contact.

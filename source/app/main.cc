@@ -7,6 +7,7 @@
 // expression that turns NaN during the run: the output so far, status
 // "bad_input"); 3 the run went unstable; 130 interrupted (SIGINT/SIGTERM): the
 // current step finished, the output closed, status "interrupted".
+#include <cfm/calibration/calibrate.h>
 #include <cfm/dynamics/energy_monitor.h>
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/parallel.h>
@@ -50,11 +51,12 @@ namespace
 
   int usage()
   {
-    std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict]\n"
+    std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = value' ...]\n"
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um] [--particles D_L [--seed N]]\n"
                  "       cfm reproduce R1|R2 [--quick] [--output DIR]\n"
                  "       cfm params ROCK.prm [--output DIR]\n"
+                 "       cfm calibrate CALIBRATION.prm [--output DIR] | --help-parameters\n"
                  "       cfm bench [--quick]\n";
     return 2;
   }
@@ -194,7 +196,7 @@ namespace
   }
 
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
-          const bool strict)
+          const bool strict, const std::vector<std::string> &set_arguments)
   {
     using namespace cfm;
     const int  rank  = dynamics::mpi_rank();
@@ -215,7 +217,10 @@ namespace
     // Everything is read and checked before anything is written.
     try
       {
-        scene = io::read_scene(prm_file, output_override);
+        std::vector<io::Setting> settings;
+        for (const auto &a : set_arguments)
+          settings.push_back(io::parse_setting(a));
+        scene = io::read_scene(prm_file, output_override, settings);
         // Rank 0 writes: it checks that it can, before anything is written.
         {
           std::string failure;
@@ -401,6 +406,7 @@ namespace
       ranks == 1 ? 1 : std::clamp<std::size_t>((std::size_t(1) << 20) / std::max<std::size_t>(model->n_cells, 1), 1, 1024);
     bool        interrupted = false, bad_expression = false, last_step = false;
     std::string stop_message;
+    std::string finished_by; // a monitor's reason to end the run early (completed)
     // Returns true if an expression gave a non-finite value on some rank (and sets
     // stop_message); sets `interrupted` if some rank caught a signal.
     auto agree = [&](const double t) {
@@ -451,7 +457,11 @@ namespace
             last = solver->measurements();
             row.clear();
             for (const auto &mon : run_monitors)
-              mon->measure({*model, *solver, last}, row);
+              {
+                mon->measure({*model, *solver, last}, row);
+                if (finished_by.empty())
+                  finished_by = mon->finished();
+              }
             if (series)
               series->write(last.step, last.time, row);
             next_series += scene.output.series_interval;
@@ -478,7 +488,8 @@ namespace
             if (verdict == dynamics::EnergyMonitor::Verdict::warn && root)
               std::cerr << "\ncfm: warning: " << monitor.message() << '\n';
           }
-        if (scene.output.write_fields && (t >= next_field - 0.5 * dt || n == n_steps || last_step))
+        if (scene.output.write_fields &&
+            (t >= next_field - 0.5 * dt || n == n_steps || last_step || !finished_by.empty()))
           {
             solver->gather_state(); // collective
             if (fields)
@@ -503,6 +514,13 @@ namespace
           }
         if (last_step)
           break;
+        if (!finished_by.empty())
+          {
+            if (!quiet)
+              log << (terminal ? "\n" : "") << "cfm: " << finished_by << ": the run ends at t = "
+                  << solver->time() << " s\n";
+            break;
+          }
         last_step = interrupted;
       }
     if (terminal)
@@ -571,6 +589,8 @@ namespace
       summary.add_raw(key, json);
     if (!stop_message.empty())
       summary.add("message", stop_message);
+    else if (!finished_by.empty())
+      summary.add("message", "ended early: " + finished_by);
     std::string warning_list = "[";
     for (std::size_t i = 0; i < warnings.size(); ++i)
       warning_list += (i ? ", " : "") + io::json_string(warnings[i]);
@@ -694,9 +714,44 @@ namespace
 
 int main_without_mpi(int argc, char **argv);
 
+namespace
+{
+  int calibrate_command(const std::vector<std::string> &args)
+  {
+    if (args.size() == 1 && args[0] == "--help-parameters")
+      {
+        std::cout << cfm::calibration::documented_calibration_parameters();
+        return 0;
+      }
+    std::string prm, output;
+    for (std::size_t i = 0; i < args.size(); ++i)
+      if (args[i] == "--output" && i + 1 < args.size())
+        output = args[++i];
+      else if (prm.empty() && !args[i].empty() && args[i][0] != '-')
+        prm = args[i];
+      else
+        return usage();
+    if (prm.empty())
+      return usage();
+    try
+      {
+        return cfm::calibration::calibrate(cfm::calibration::read_calibration(prm, output));
+      }
+    catch (const cfm::io::InputError &e)
+      {
+        std::cerr << "cfm: error: " << e.what() << '\n';
+        return 2;
+      }
+  }
+} // namespace
+
 int main(int argc, char **argv)
 {
-  // Every command runs under MPI (a lone process is a world of one rank).
+  // A calibration starts each laboratory run as a process of its own: it runs
+  // outside MPI (Open MPI does not support fork/exec from an initialised process).
+  if (argc >= 2 && std::string(argv[1]) == "calibrate")
+    return calibrate_command(std::vector<std::string>(argv + 2, argv + argc));
+  // Every other command runs under MPI (a lone process is a world of one rank).
   MPI_Init(&argc, &argv);
   const int code = main_without_mpi(argc, argv);
   MPI_Finalize();
@@ -719,10 +774,13 @@ int main_without_mpi(int argc, char **argv)
     {
       std::string prm, output;
       bool        quiet = false, strict = false;
+      std::vector<std::string> settings;
       for (std::size_t i = 1; i < args.size(); ++i)
         {
           if (args[i] == "--output" && i + 1 < args.size())
             output = args[++i];
+          else if (args[i] == "--set" && i + 1 < args.size())
+            settings.push_back(args[++i]);
           else if (args[i] == "--quiet")
             quiet = true;
           else if (args[i] == "--strict")
@@ -737,7 +795,7 @@ int main_without_mpi(int argc, char **argv)
         }
       if (prm.empty())
         return usage();
-      return run(prm, output, quiet, strict);
+      return run(prm, output, quiet, strict, settings);
     }
   if (command == "bench")
     {
@@ -760,7 +818,7 @@ int main_without_mpi(int argc, char **argv)
           output = args[++i];
       if (args[1] != "R1" && args[1] != "R2")
         {
-          std::cerr << "cfm reproduce: unknown case '" << args[1] << "' (available: R1, R2)\n";
+          std::cerr << "cfm reproduce: unknown case '" << args[1] << "' (available: R1, R2; R3 through ./cfm reproduce R3)\n";
           return 2;
         }
       const auto dir    = output.empty() ? "output/reproduce/" + args[1] : output;

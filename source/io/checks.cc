@@ -235,10 +235,13 @@ namespace cfm::io
           if ((r.name == spec.region_a || r.name == spec.region_b) &&
               (E == 0 || r.material.youngs_modulus < E))
             E = r.material.youngs_modulus, region = r.name;
+        // Points that start broken (a pre-cracked joint) are a joint's
+        // compliance by intent, not a bonded region's stiffness: not counted.
         double      edge_sum = 0;
         std::size_t n_points = 0;
         for (std::size_t q = 0; q < model.n_interface_points; ++q)
-          if (model.point_law[q] == law)
+          if (model.point_law[q] == law &&
+              (q >= model.initial_history.size() || !model.initial_history[q].broken))
             edge_sum += 2 * model.point_area[q] / model.thickness, ++n_points;
         if (n_points == 0 || !(E > 0))
           continue;

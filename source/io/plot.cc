@@ -234,9 +234,19 @@ namespace cfm::io
     c.line(left + pw, top, left + pw, top + ph, axis);
 
     for (const auto &cv : curves)
-      for (std::size_t i = 1; i < std::min(cv.x.size(), cv.y.size()); ++i)
-        if (std::isfinite(cv.x[i - 1] + cv.y[i - 1] + cv.x[i] + cv.y[i]))
-          c.line(X(cv.x[i - 1]), Y(cv.y[i - 1]), X(cv.x[i]), Y(cv.y[i]), cv.colour, 2);
+      for (std::size_t i = 0; i < std::min(cv.x.size(), cv.y.size()); ++i)
+        {
+          if (cv.line && i > 0 && std::isfinite(cv.x[i - 1] + cv.y[i - 1] + cv.x[i] + cv.y[i]))
+            c.line(X(cv.x[i - 1]), Y(cv.y[i - 1]), X(cv.x[i]), Y(cv.y[i]), cv.colour, 2);
+          if (cv.markers && std::isfinite(cv.x[i] + cv.y[i]))
+            {
+              const double x = X(cv.x[i]), y = Y(cv.y[i]), r = 5;
+              c.line(x - r, y - r, x + r, y - r, cv.colour, 2);
+              c.line(x + r, y - r, x + r, y + r, cv.colour, 2);
+              c.line(x + r, y + r, x - r, y + r, cv.colour, 2);
+              c.line(x - r, y + r, x - r, y - r, cv.colour, 2);
+            }
+        }
 
     c.text(left + (pw - Canvas::text_width(title, s)) / 2, 16, title, s);
     c.text(left + (pw - Canvas::text_width(x_title, s)) / 2, int(height) - 34, x_title, s);
@@ -247,7 +257,12 @@ namespace cfm::io
       if (!cv.label.empty())
         {
           const int y = top + 12 + 22 * row++;
-          c.line(left + 14, y + 7, left + 44, y + 7, cv.colour, 3);
+          if (cv.line)
+            c.line(left + 14, y + 7, left + 44, y + 7, cv.colour, 3);
+          else
+            for (int d = -5; d <= 5; d += 10)
+              c.line(left + 24, y + 7 + d, left + 34, y + 7 + d, cv.colour, 2),
+                c.line(left + 29 + d, y + 2, left + 29 + d, y + 12, cv.colour, 2);
           c.text(left + 52, y, cv.label, s);
         }
     write_png(file, width, height, c.rgb);

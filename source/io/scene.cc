@@ -827,12 +827,107 @@ namespace cfm::io
     }
   } // namespace
 
-  Scene read_scene(const std::string &prm_file, const std::string &output_override)
+  Setting parse_setting(const std::string &text)
+  {
+    const auto equal = text.find('=');
+    Setting    out;
+    if (equal != std::string::npos)
+      {
+        // '/' separates subsections, except inside a unit's brackets ("[m/s]").
+        const std::string path = trim(text.substr(0, equal));
+        std::string       part;
+        int               depth = 0;
+        for (const char c : path)
+          {
+            depth += c == '[' ? 1 : c == ']' ? -1 : 0;
+            if (c == '/' && depth == 0)
+              out.path.push_back(trim(part)), part.clear();
+            else
+              part += c;
+          }
+        out.entry = trim(part);
+        out.value = trim(text.substr(equal + 1));
+      }
+    if (equal == std::string::npos || out.entry.empty() ||
+        std::any_of(out.path.begin(), out.path.end(), [](const std::string &p) { return p.empty(); }))
+      throw InputError("--set '" + text +
+                       "': expected 'Subsection/Entry = value', e.g. 'Interface rock-rock/"
+                       "Cohesion [MPa] = 50' or 'Simulation/End time [s] = 1e-3'");
+    return out;
+  }
+
+  std::string apply_settings(const std::string &content, const std::vector<Setting> &settings)
+  {
+    std::vector<std::string> lines;
+    {
+      std::istringstream in(content);
+      for (std::string l; std::getline(in, l);)
+        lines.push_back(l);
+    }
+    std::vector<std::vector<std::string>> inserted(lines.size() + 1); // after line i (1-based)
+    std::string                           appended;
+    const auto                            statements = scan_statements(content);
+    for (const auto &set : settings)
+      {
+        const std::string line = "set " + set.entry + " = " + set.value;
+        // The entry where the file sets it: the line replaced (a continued
+        // statement's further lines emptied).
+        auto given = std::find_if(statements.rbegin(), statements.rend(), [&](const PrmStatement &st) {
+          return st.kind == PrmStatement::set && st.path == set.path && st.name == set.entry;
+        });
+        if (given != statements.rend())
+          {
+            std::size_t i = given->line - 1;
+            bool continued = !trim(lines[i]).empty() && trim(lines[i]).back() == '\\';
+            lines[i]       = std::string(2 * set.path.size(), ' ') + line;
+            while (continued && ++i < lines.size())
+              {
+                continued = !trim(lines[i]).empty() && trim(lines[i]).back() == '\\';
+                lines[i].clear();
+              }
+            continue;
+          }
+        // Its subsection, if the file has it: the entry added at its start.
+        auto section = std::find_if(statements.begin(), statements.end(), [&](const PrmStatement &st) {
+          if (st.kind != PrmStatement::subsection || st.path.size() + 1 != set.path.size())
+            return false;
+          auto full = st.path;
+          full.push_back(st.name);
+          return full == set.path;
+        });
+        if (!set.path.empty() && section != statements.end())
+          {
+            inserted[section->line].push_back(std::string(2 * set.path.size(), ' ') + line);
+            continue;
+          }
+        // Neither: a new block at the end. (A parent the file has would then be
+        // given twice; the repeat check refuses that with its line.)
+        std::string indent;
+        for (const auto &p : set.path)
+          appended += indent + "subsection " + p + "\n", indent += "  ";
+        appended += indent + line + "\n";
+        for (std::size_t d = set.path.size(); d-- > 0;)
+          appended += std::string(2 * d, ' ') + "end\n";
+      }
+    std::string out;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      {
+        out += lines[i] + "\n";
+        for (const auto &l : inserted[i + 1])
+          out += l + "\n";
+      }
+    if (!settings.empty())
+      out += "# --set\n" + appended;
+    return out;
+  }
+
+  Scene read_scene(const std::string &prm_file, const std::string &output_override,
+                   const std::vector<Setting> &settings)
   {
     auto fail = [&](const std::string &where, const std::string &what) -> InputError {
       return InputError("'" + prm_file + "'" + (where.empty() ? "" : ", " + where) + ": " + what);
     };
-    const std::string content    = read_parameter_text(prm_file);
+    const std::string content    = apply_settings(read_parameter_text(prm_file), settings);
     const auto        statements = scan_statements(content);
 
     Entries e;

@@ -18,10 +18,22 @@ namespace cfm::monitors
     public:
       explicit Brazilian(const Setup &s)
         : thickness(s.thickness), diameter(s.number("Diameter [m]")), name(s.text("Platen")),
-          tool(s.tool("brazilian", "Platen"))
+          tool(s.tool("brazilian", "Platen")), stop_fraction(s.number("Stop below peak fraction"))
       {
         if (!(diameter > 0))
           s.fail("brazilian", "Diameter [m]", "must be > 0");
+        if (!(stop_fraction >= 0 && stop_fraction < 1))
+          s.fail("brazilian", "Stop below peak fraction", "must be in [0, 1) (0: never)");
+      }
+
+      std::string finished() const override
+      {
+        // A peak counts once the platen has moved 1e-4 D (not the noise of the
+        // first contact).
+        if (stop_fraction > 0 && peak_disp > 1e-4 * diameter && last_force < stop_fraction * peak_force)
+          return "the platen force fell below " + std::to_string(stop_fraction).substr(0, 4) +
+                 " of its peak ('Monitor brazilian', 'Stop below peak fraction')";
+        return {};
       }
 
       std::vector<std::string> columns() const override
@@ -71,6 +83,7 @@ namespace cfm::monitors
       double      thickness, diameter;
       std::string name;
       std::size_t tool;
+      double      stop_fraction;
       double      peak_force = 0, peak_time = 0, peak_disp = 0, last_force = 0;
       io::Curve   curve;
     };
@@ -83,7 +96,10 @@ CFM_REGISTER_MONITOR(brazilian,
                       "(Eq 6-16) from one platen's force; its peak is the BTS.",
                       false,
                       {{"Platen", "", "anything", "The tool whose push is the load F."},
-                       {"Diameter [m]", "0", "double >= 0", "The disc's diameter D."}},
+                       {"Diameter [m]", "0", "double >= 0", "The disc's diameter D."},
+                       {"Stop below peak fraction", "0", "double >= 0",
+                        "End the run (completed) once the force has fallen below this "
+                        "fraction of its peak: the test is over. 0: run to the end time."}},
                       [](const cfm::monitors::Setup &s) {
                         return std::make_unique<cfm::monitors::Brazilian>(s);
                       }})

@@ -26,9 +26,12 @@ namespace cfm::monitors
       explicit Compression(const Setup &s)
         : plane_strain(s.model.plane_strain), thickness(s.thickness), width(s.number("Width [m]")), height(s.number("Height [m]")),
           confinement(s.number("Confining pressure [Pa]")),
+          stop_fraction(s.number("Stop below peak fraction")),
           top(s.tool("compression", "Top platen")), bottom(s.tool("compression", "Bottom platen")),
           left(s.curve("compression", "Left side")), right(s.curve("compression", "Right side"))
       {
+        if (!(stop_fraction >= 0 && stop_fraction < 1))
+          s.fail("compression", "Stop below peak fraction", "must be in [0, 1) (0: never)");
         if (!(width > 0))
           s.fail("compression", "Width [m]", "must be > 0");
         if (!(height > 0))
@@ -38,6 +41,17 @@ namespace cfm::monitors
       std::vector<std::string> columns() const override
       {
         return {"axial_stress_Pa", "axial_strain", "lateral_strain"};
+      }
+
+      std::string finished() const override
+      {
+        // A peak counts once the specimen is shortened by 1e-4 (not the noise of
+        // the platens' first contact).
+        if (stop_fraction > 0 && !samples.empty() && samples[peak][1] > 1e-4 &&
+            samples.back()[0] < stop_fraction * samples[peak][0])
+          return "the axial stress fell below " + std::to_string(stop_fraction).substr(0, 4) +
+                 " of its peak ('Monitor compression', 'Stop below peak fraction')";
+        return {};
       }
 
       void measure(const State &s, std::vector<double> &row) override
@@ -108,7 +122,7 @@ namespace cfm::monitors
 
     private:
       bool                               plane_strain;
-      double                             thickness, width, height, confinement;
+      double                             thickness, width, height, confinement, stop_fraction;
       std::size_t                        top, bottom, left, right, peak = 0;
       std::vector<std::array<double, 3>> samples; ///< stress, axial strain, lateral strain
     };
@@ -128,7 +142,10 @@ CFM_REGISTER_MONITOR(compression,
                        {"Width [m]", "0", "double >= 0", "Specimen width W."},
                        {"Height [m]", "0", "double >= 0", "Specimen height H."},
                        {"Confining pressure [Pa]", "0", "double >= 0",
-                        "For the summary only: the pressure the scene applies on the sides."}},
+                        "For the summary only: the pressure the scene applies on the sides."},
+                       {"Stop below peak fraction", "0", "double >= 0",
+                        "End the run (completed) once the axial stress has fallen below this "
+                        "fraction of its peak: the test is over. 0: run to the end time."}},
                       [](const cfm::monitors::Setup &s) {
                         return std::make_unique<cfm::monitors::Compression>(s);
                       }})

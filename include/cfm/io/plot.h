@@ -16,6 +16,8 @@ namespace cfm::io
     std::vector<double>          x, y;
     std::string                  label;
     std::array<std::uint8_t, 3>  colour{31, 119, 180};
+    bool                         line    = true;  ///< join the points
+    bool                         markers = false; ///< a square at each point
   };
 
   /// Writes `curves` into a width x height PNG with the title and axis titles;

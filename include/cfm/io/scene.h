@@ -52,8 +52,29 @@ namespace cfm::io
     std::vector<MonitorRequest> monitors;      ///< in the order listed
   };
 
-  /// Reads and validates a scene; throws InputError.
-  Scene read_scene(const std::string &prm_file, const std::string &output_override = "");
+  /// One entry set from outside the file (`cfm run --set "Path/Entry = value"`,
+  /// the calibration's runs): the subsection path, the entry and its value.
+  struct Setting
+  {
+    std::vector<std::string> path;
+    std::string              entry, value;
+  };
+
+  /// "Interface rock-rock/Cohesion [MPa] = 50" -> {{"Interface rock-rock"},
+  /// "Cohesion [MPa]", "50"}; '/' inside a unit's brackets is not a separator.
+  /// Throws InputError naming the form expected.
+  Setting parse_setting(const std::string &text);
+
+  /// The parameter text with each setting applied: the file's own `set` line
+  /// replaced where it has one, else the entry added to its subsection, else a
+  /// new subsection block at the end. The result is what the run reads (and
+  /// writes to used.prm), so line numbers in messages refer to it.
+  std::string apply_settings(const std::string &content, const std::vector<Setting> &settings);
+
+  /// Reads and validates a scene, `settings` applied over the file; throws
+  /// InputError.
+  Scene read_scene(const std::string &prm_file, const std::string &output_override = "",
+                   const std::vector<Setting> &settings = {});
 
   /// A rock's laboratory properties, for `cfm params` (subsection Rock).
   struct RockInput

@@ -85,6 +85,10 @@ namespace cfm::monitors
     /// Writes its pictures (PNG curves, io/plot.h) into the output directory at the
     /// end of the run (rank 0).
     virtual void plot(const std::string & /*directory*/) const {}
+    /// Non-empty: the run has what it came for and ends now, as completed, with
+    /// this reason in summary.json (a specimen past its peak). Asked after every
+    /// measurement; every rank measures the same values, so all stop together.
+    virtual std::string finished() const { return {}; }
   };
 
   struct Registration
