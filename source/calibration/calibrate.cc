@@ -231,16 +231,11 @@ namespace cfm::calibration
                 // response of the design the line still counts (phi < 0 or = 0 is
                 // where the surface goes, and leaving the point out would bias
                 // it); as a rock property it is doubtful.
-                const double n  = double(s.sigma3.size());
-                const double m3 = std::accumulate(s.sigma3.begin(), s.sigma3.end(), 0.0) / n;
-                const double m1 = std::accumulate(s.sigma1.begin(), s.sigma1.end(), 0.0) / n;
-                double       sxx = 0, sxy = 0;
-                for (std::size_t i = 0; i < s.sigma3.size(); ++i)
-                  sxx += (s.sigma3[i] - m3) * (s.sigma3[i] - m3), sxy += (s.sigma3[i] - m3) * (s.sigma1[i] - m1);
-                const double q = sxx > 0 ? sxy / sxx : nan_;
+                const auto   line = least_squares_line(s.sigma3, s.sigma1);
+                const double q    = line.slope;
                 if (q > 0)
                   {
-                    s.cohesion = (m1 - q * m3) / (2 * std::sqrt(q));
+                    s.cohesion = line.intercept / (2 * std::sqrt(q));
                     s.friction = degrees(std::asin((q - 1) / (q + 1)));
                   }
                 s.doubts.push_back(std::string("Mohr-Coulomb: ") + e.what() + "; taken as phi = " +
@@ -301,14 +296,8 @@ namespace cfm::calibration
         for (std::size_t i = 0; i < n_sweep; ++i)
           bts.push_back(specimen(runs, results, i, true, false).bts);
         // BTS = a + b t_c by least squares (Fig 6-6: linear).
-        const double n  = double(t.size());
-        const double mt = std::accumulate(t.begin(), t.end(), 0.0) / n;
-        const double mb = std::accumulate(bts.begin(), bts.end(), 0.0) / n;
-        double stt = 0, stb = 0, sbb = 0;
-        for (std::size_t i = 0; i < t.size(); ++i)
-          stt += (t[i] - mt) * (t[i] - mt), stb += (t[i] - mt) * (bts[i] - mb), sbb += (bts[i] - mb) * (bts[i] - mb);
-        const double b = stb / stt, a = mb - b * mt;
-        const double r2 = sbb > 0 ? stb * stb / (stt * sbb) : 1;
+        const auto   fit = least_squares_line(t, bts);
+        const double a = fit.intercept, b = fit.slope, r2 = fit.r_squared;
         md << "## Step 1: t_c from the Brazilian test (Fig 6-6)\n\n| t_c [MPa] | BTS [MPa] |\n| --- | --- |\n";
         for (std::size_t i = 0; i < t.size(); ++i)
           md << "| " << number(t[i]) << " | " << number(bts[i]) << " |\n";

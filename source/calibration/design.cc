@@ -80,13 +80,8 @@ namespace cfm::calibration
       return c + (j - i - 1);
     }
 
-    struct Line
-    {
-      double intercept, slope, r_squared;
-    };
-
-    // Least-squares line y = intercept + slope x; `who` prefixes the messages.
-    Line fit_line(const std::vector<double> &x, const std::vector<double> &y, const std::string &who)
+    // The least-squares line with the checks and messages of the strength fits.
+    StraightLine fit_line(const std::vector<double> &x, const std::vector<double> &y, const std::string &who)
     {
       require(x.size() == y.size(), who + ": " + std::to_string(x.size()) + " sigma_3 values but " +
                                       std::to_string(y.size()) + " sigma_1 values");
@@ -97,28 +92,36 @@ namespace cfm::calibration
               who + ": needs strengths at 2 or more distinct confinements sigma_3 (got " +
                 std::to_string(x.size()) + " point(s) at " + std::to_string(distinct.size()) +
                 " distinct sigma_3)");
-      const double n = static_cast<double>(x.size());
-      double       mx = 0, my = 0;
-      for (std::size_t i = 0; i < x.size(); ++i)
-        {
-          mx += x[i] / n;
-          my += y[i] / n;
-        }
-      double sxx = 0, sxy = 0, syy = 0;
-      for (std::size_t i = 0; i < x.size(); ++i)
-        {
-          sxx += (x[i] - mx) * (x[i] - mx);
-          sxy += (x[i] - mx) * (y[i] - my);
-          syy += (y[i] - my) * (y[i] - my);
-        }
-      Line line;
-      line.slope     = sxy / sxx;
-      line.intercept = my - line.slope * mx;
-      // R^2 = 1 - SS_res/SS_tot, and SS_res = syy - slope sxy for the LS line.
-      line.r_squared = syy > 0 ? 1.0 - std::max(0.0, syy - line.slope * sxy) / syy : 1.0;
-      return line;
+      return least_squares_line(x, y);
     }
   } // namespace
+
+  StraightLine least_squares_line(const std::vector<double> &x, const std::vector<double> &y)
+  {
+    require(x.size() == y.size() && x.size() >= 2,
+            "least_squares_line: needs two or more (x, y) pairs of equal count");
+    const double n = static_cast<double>(x.size());
+    double       mx = 0, my = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      {
+        mx += x[i] / n;
+        my += y[i] / n;
+      }
+    double sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      {
+        sxx += (x[i] - mx) * (x[i] - mx);
+        sxy += (x[i] - mx) * (y[i] - my);
+        syy += (y[i] - my) * (y[i] - my);
+      }
+    require(sxx > 0, "least_squares_line: all x are equal");
+    StraightLine line;
+    line.slope     = sxy / sxx;
+    line.intercept = my - line.slope * mx;
+    // R^2 = 1 - SS_res/SS_tot, and SS_res = syy - slope sxy for the LS line.
+    line.r_squared = syy > 0 ? 1.0 - std::max(0.0, syy - line.slope * sxy) / syy : 1.0;
+    return line;
+  }
 
   // ---------------------------------------------------------------------------
 
@@ -604,7 +607,7 @@ namespace cfm::calibration
 
   MohrCoulombFit mohr_coulomb_fit(const std::vector<double> &sigma3, const std::vector<double> &sigma1)
   {
-    const Line line = fit_line(sigma3, sigma1, "mohr_coulomb_fit");
+    const StraightLine line = fit_line(sigma3, sigma1, "mohr_coulomb_fit");
     require(line.slope >= 1.0,
             "mohr_coulomb_fit: the slope q = " + number(line.slope) +
               " of sigma_1 against sigma_3 is below 1 (the strength does not rise with "
@@ -634,7 +637,7 @@ namespace cfm::calibration
         y[i] = (sigma1[i] - sigma3[i]) * (sigma1[i] - sigma3[i]);
       }
     // (sigma_1 - sigma_3)^2 = m_i sigma_ci sigma_3 + sigma_ci^2: a straight line.
-    const Line line = fit_line(sigma3, y, "hoek_brown_fit");
+    const StraightLine line = fit_line(sigma3, y, "hoek_brown_fit");
     require(line.intercept > 0,
             "hoek_brown_fit: the intercept sigma_ci^2 of (sigma_1 - sigma_3)^2 against sigma_3 "
             "is " + number(line.intercept) +

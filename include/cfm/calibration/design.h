@@ -184,6 +184,15 @@ namespace cfm::calibration
   // ---------------------------------------------------------------------------
   // Strength envelopes of one run's uniaxial and triaxial strengths (§6.2.4)
 
+  /// y = intercept + slope x by least squares, with R^2 (1 when all y are equal).
+  /// Throws std::invalid_argument for unequal sizes, fewer than 2 points or all x
+  /// equal.
+  struct StraightLine
+  {
+    double intercept, slope, r_squared;
+  };
+  StraightLine least_squares_line(const std::vector<double> &x, const std::vector<double> &y);
+
   double degrees(double radians);
   double radians(double degrees);
 
