@@ -71,7 +71,8 @@ add_library(cfm_monitors OBJECT
   source/monitors/failure_modes.cc
   source/monitors/brazilian.cc
   source/monitors/compression.cc
-  source/monitors/joint_shear.cc)
+  source/monitors/joint_shear.cc
+  source/monitors/quasi_static.cc)
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)

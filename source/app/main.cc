@@ -210,6 +210,7 @@ namespace
     std::unique_ptr<dynamics::ExplicitSolver> solver;
     std::vector<std::string>                  tool_names; // (scene.solver is moved into the solver)
     double                                    end_time = 0, local_damping = 0;
+    bool                                      staged = false;
     std::vector<std::string>                  warnings;
     std::vector<io::WatchedExpression>        expressions;
     std::vector<std::unique_ptr<monitors::Monitor>> run_monitors;
@@ -275,6 +276,7 @@ namespace
         model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
         end_time      = scene.solver.end_time;
         local_damping = scene.solver.local_damping;
+        staged        = scene.solver.staged.stage_duration > 0;
         for (const auto &t : scene.solver.tools)
           tool_names.push_back(t.name);
         io::check_expressions(*model, scene.solver, scene.length_unit);
@@ -365,11 +367,15 @@ namespace
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
         char buf[256];
         std::snprintf(buf, sizeof buf,
-                      "time step %.4g s (%.2g x the stable bound %s s), %.0f steps\n",
+                      "time step %.4g s (%.2g x the stable bound %s s), %.0f %ssteps%s\n",
                       solver->time_step(), solver->time_step() / solver->stable_time_step(),
                       dynamics::number_at_most(solver->stable_time_step()).c_str(),
-                      std::ceil(end_time / solver->time_step()));
+                      std::ceil(end_time / solver->time_step()), staged ? "loading " : "",
+                      staged ? " and the relaxations" : "");
         log << buf;
+        if (scene.model.mass_scaling > 1)
+          log << "mass scaling " << scene.model.mass_scaling << ": inertia as at "
+              << std::sqrt(scene.model.mass_scaling) << " x the loading speed\n";
       }
     const double dt       = solver->time_step();
     const auto   n_steps  = std::size_t(std::ceil(end_time / dt - 1e-9));
@@ -441,11 +447,20 @@ namespace
       stop_message = m.str();
       return true;
     };
-    for (std::size_t n = 0; n <= n_steps; ++n)
+    // The kinetic-energy guard of a quasi-static run: the largest ratio of kinetic
+    // energy to external work while the bodies are being loaded (stored elastic
+    // energy at its largest so far), where it was, and the first time past the limit.
+    dynamics::QuasiStaticGuard quasi_static_guard(scene.kinetic_energy_limit,
+                                                  staged ? 0.0 : scene.damping_work_limit);
+    // n_steps steps of the loading clock (all steps unless loading is staged, when
+    // the relaxations come on top).
+    for (std::size_t n = 0;; ++n)
       {
         const double t       = n * dt;
+        const bool   final_step =
+          solver->loading_steps_done() >= n_steps && !solver->relaxing();
         // After an interrupt, one more step measures the state where the run stops.
-        const bool   measure = t >= next_series - 0.5 * dt || n == n_steps || last_step;
+        const bool   measure = t >= next_series - 0.5 * dt || final_step || last_step;
         solver->step(measure);
         if ((n % check_every == 0 || measure) && agree(solver->time()))
           {
@@ -487,9 +502,11 @@ namespace
               }
             if (verdict == dynamics::EnergyMonitor::Verdict::warn && root)
               std::cerr << "\ncfm: warning: " << monitor.message() << '\n';
+            if (scene.quasi_static)
+              quasi_static_guard.update(last);
           }
         if (scene.output.write_fields &&
-            (t >= next_field - 0.5 * dt || n == n_steps || last_step || !finished_by.empty()))
+            (t >= next_field - 0.5 * dt || final_step || last_step || !finished_by.empty()))
           {
             solver->gather_state(); // collective
             if (fields)
@@ -499,20 +516,27 @@ namespace
         const auto   now     = Clock::now();
         const double elapsed = std::chrono::duration<double>(now - start).count();
         const double since   = std::chrono::duration<double>(now - last_progress).count();
-        if (!quiet && (since > (terminal ? 0.25 : 10.0) || n == n_steps))
+        if (!quiet && (since > (terminal ? 0.25 : 10.0) || final_step))
           {
             last_progress = now;
-            const double frac = double(n + 1) / double(n_steps + 1);
-            char         buf[256];
+            // Staged: the loading clock's share (the relaxations to come are unknown).
+            const double frac = double(solver->loading_steps_done()) / double(n_steps + 1);
+            char         buf[320];
+            char         stage[96] = "";
+            if (staged)
+              std::snprintf(stage, sizeof stage, "  stage %zu%s  ratio %.1e",
+                            solver->staged_statistics().stages,
+                            solver->relaxing() ? " relaxing" : "", last.unbalanced_force_ratio);
             std::snprintf(buf, sizeof buf,
-                          "step %zu/%zu  t = %.4g s  %5.1f%%  ETA %s  energy error %.2e  "
-                          "broken %zu/%zu",
-                          n, n_steps, t, 100 * frac,
-                          format_duration(elapsed / frac - elapsed).c_str(), last.energy_error,
-                          last.broken, model->n_interface_points);
+                          "step %zu%s%zu  t = %.4g s  %5.1f%%  ETA %s  energy error %.2e  "
+                          "broken %zu/%zu%s",
+                          n, staged ? ", loading " : "/", staged ? solver->loading_steps_done() : n_steps,
+                          t, 100 * frac,
+                          format_duration(frac > 0 ? elapsed / frac - elapsed : 0).c_str(),
+                          last.energy_error, last.broken, model->n_interface_points, stage);
             log << (terminal ? "\r" : "") << buf << (terminal ? "\033[K" : "\n") << std::flush;
           }
-        if (last_step)
+        if (last_step || final_step)
           break;
         if (!finished_by.empty())
           {
@@ -591,6 +615,58 @@ namespace
       summary.add("message", stop_message);
     else if (!finished_by.empty())
       summary.add("message", "ended early: " + finished_by);
+    if (scene.quasi_static)
+      {
+        // The guard's verdict, and what staged loading did.
+        const auto kinetic = quasi_static_guard.verdict(0), damping = quasi_static_guard.verdict(1);
+        const double kinetic_limit = quasi_static_guard.limit_of(0);
+        const double damping_limit = quasi_static_guard.limit_of(1);
+        const std::size_t warnings_before = warnings.size();
+        if (kinetic.exceeded_at >= 0)
+          warnings.push_back(
+            "the kinetic energy exceeded " + dynamics::number_at_most(kinetic_limit) +
+            " of the external work at t = " + dynamics::number_at_most(kinetic.exceeded_at) +
+            " s while the bodies were being loaded (largest " +
+            dynamics::number_at_most(kinetic.largest) + " at t = " +
+            dynamics::number_at_most(kinetic.largest_at) +
+            " s): inertia is in the answer; load slower or scale the masses less "
+            "(doc/quasi-static.md)");
+        if (damping.exceeded_at >= 0)
+          warnings.push_back(
+            "local damping took more than " + dynamics::number_at_most(damping_limit) +
+            " of the external work by t = " + dynamics::number_at_most(damping.exceeded_at) +
+            " s while the bodies were being loaded (largest " +
+            dynamics::number_at_most(damping.largest) + " at t = " +
+            dynamics::number_at_most(damping.largest_at) +
+            " s): damping holds back crack growth, and the strength then rises with the "
+            "loading speed; load slower (doc/quasi-static.md)");
+        const auto &st = solver->staged_statistics();
+        if (st.unconverged > 0)
+          warnings.push_back(std::to_string(st.unconverged) + " of " + std::to_string(st.stages) +
+                             " relaxations ended at 'Maximum relaxation steps' before the "
+                             "unbalanced-force ratio reached its tolerance (worst " +
+                             dynamics::number_at_most(st.worst_final_ratio) + ")");
+        io::JsonObject q;
+        q.add("local_damping", local_damping)
+          .add("mass_scaling", scene.model.mass_scaling)
+          .add("loading", std::string(staged ? "staged" : "continuous"))
+          .add("kinetic_energy_limit", kinetic_limit)
+          .add("kinetic_to_external_work_max_while_loading", kinetic.largest)
+          .add("kinetic_to_external_work_max_time_s", kinetic.largest_at)
+          .add("damping_work_limit", damping_limit)
+          .add("damping_to_external_work_max_while_loading", damping.largest)
+          .add_raw("within_limits", kinetic.exceeded_at < 0 && damping.exceeded_at < 0 ? "true" : "false")
+          .add("unbalanced_force_ratio_last", last.unbalanced_force_ratio);
+        if (staged)
+          q.add("loading_time_s", solver->loading_time())
+            .add("stages", (long long)st.stages)
+            .add("relaxation_steps", (long long)st.relaxation_steps)
+            .add("longest_relaxation_steps", (long long)st.most_relaxation_steps)
+            .add("unconverged_relaxations", (long long)st.unconverged);
+        summary.add_raw("quasi_static", q.str());
+        for (std::size_t i = warnings_before; i < warnings.size(); ++i)
+          std::cerr << "cfm: warning: " << warnings[i] << '\n';
+      }
     std::string warning_list = "[";
     for (std::size_t i = 0; i < warnings.size(); ++i)
       warning_list += (i ? ", " : "") + io::json_string(warnings[i]);

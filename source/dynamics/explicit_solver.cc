@@ -144,6 +144,13 @@ namespace cfm::dynamics
       }
     else
       dt = safety * dt_bound;
+    if (settings.staged.stage_duration > 0)
+      {
+        if (!(settings.local_damping > 0))
+          throw std::invalid_argument("staged loading relaxes each stage with local damping; "
+                                      "'Local damping' is 0");
+        stage_steps = std::max<std::size_t>(1, std::size_t(std::llround(settings.staged.stage_duration / dt)));
+      }
 
     partition = make_partition(m);
     const std::size_t n_dofs = 2 * m.n_nodes;
@@ -158,6 +165,10 @@ namespace cfm::dynamics
     state = InterfaceState(m.initial_history);
     constrained.assign(n_dofs, 0);
     has_body_force = settings.body_force[0] != 0 || settings.body_force[1] != 0;
+    // With scaled masses the weight stays the physical one: g / scaling per unit
+    // of (scaled) mass.
+    for (double &g : settings.body_force)
+      g /= m.mass_scaling;
     reaction.assign(m.boundaries.size(), {0, 0});
     // Pre-cracked points start with D = 1 but have dissipated nothing in this run.
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
@@ -435,7 +446,7 @@ namespace cfm::dynamics
     for (std::size_t c = 0; c < m.n_cells; ++c)
       volume += m.cell_volume[c];
     for (const double mn : m.mass)
-      mass += mn;
+      mass += mn / m.mass_scaling; // the physical mass: the floor measures the loading
     for (const auto &r : m.regions)
       stiffest = std::max(stiffest, r.material.youngs_modulus);
     if (!(volume > 0) || !(stiffest > 0))
@@ -482,7 +493,8 @@ namespace cfm::dynamics
     double extremes[2] = {u_max, v_max}; // the same floor on every rank
     max_over_ranks(extremes, 2, partition);
     u_max = extremes[0], v_max = extremes[1];
-    const double g = std::hypot(settings.body_force[0], settings.body_force[1]);
+    const double g = // the physical acceleration (the settings hold it per scaled mass)
+      std::hypot(settings.body_force[0], settings.body_force[1]) * m.mass_scaling;
     const double scene_energy = std::max(
       {0.5 * stiffest * (u_max / length) * (u_max / length) * volume, 0.5 * mass * v_max * v_max,
        0.5 * s_max * s_max * volume / stiffest, mass * g * length,
@@ -917,17 +929,49 @@ namespace cfm::dynamics
     // 10 steps: the faces move a small fraction of an edge in that time).
     if (!released.empty() && step_count % 10 == 0)
       release_separated_interfaces();
-    if (measure)
+    // A relaxation measures its unbalanced-force ratio every ratio_check_interval
+    // steps (a measured step evaluates every cell and point in the general code).
+    const bool check = relaxing() && relaxation_count > 0 &&
+                       relaxation_count % ratio_check_interval == 0;
+    if (measure || check)
       advance<true>();
     else
       advance<false>();
+    if (!relaxing())
+      {
+        ++loading_steps;
+        if (stage_steps > 0 && loading_steps % stage_steps == 0)
+          relaxation_count = 0, ++staged_stats.stages;
+        return;
+      }
+    ++relaxation_count;
+    ++staged_stats.relaxation_steps;
+    staged_stats.most_relaxation_steps =
+      std::max(staged_stats.most_relaxation_steps, relaxation_count);
+    if (check && last.unbalanced_force_ratio <= settings.staged.tolerance)
+      relaxation_count = no_relaxation;
+    else if (relaxation_count >= settings.staged.max_relaxation_steps)
+      {
+        ++staged_stats.unconverged;
+        staged_stats.worst_final_ratio =
+          std::max(staged_stats.worst_final_ratio, last.unbalanced_force_ratio);
+        relaxation_count = no_relaxation;
+      }
   }
 
   template <bool measure>
   void ExplicitSolver::advance()
   {
-    const double t = step_count * dt;
+    // The loads see the loading clock tau (the time itself unless loading is
+    // staged); during a relaxation it stands still: prescribed velocities are 0.
+    const double t    = step_count * dt;
+    const double tau  = loading_steps * dt;
+    const double rate = relaxing() ? 0.0 : 1.0; // d tau / dt
     double       interface_energy = 0, bulk_energy = 0;
+    // Measured steps: the unbalanced force of the free dofs and, for scale, the
+    // cells' nodal forces (sums of squares and counts).
+    double unbalanced = 0, cell_force = 0;
+    double n_unbalanced = 0, n_cell_force = 0;
 
     // (1) Interface points. On a measured step all of them first, with their
     // stored energy; otherwise block by block with the cells below.
@@ -953,7 +997,7 @@ namespace cfm::dynamics
     const double dt_v      = first ? 0.5 * dt : dt;
     const bool   tractions = !traction_edges.empty();
     if (tractions)
-      apply_tractions(t);
+      apply_tractions(tau);
     double contact_energy = 0;
     if (contact)
       {
@@ -993,6 +1037,8 @@ namespace cfm::dynamics
               force[dof] = f[d]; // the unbalanced force, for the support reaction
               continue;
             }
+          if constexpr (measure)
+            unbalanced += f[d] * f[d], n_unbalanced += 1;
           const double v_old = v[dof];
           double       damp  = 0;
           if (alpha > 0 && v_old != 0)
@@ -1028,9 +1074,14 @@ namespace cfm::dynamics
           model::cst<false>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n0], u[2 * n0 + 1],
                             u[2 * n1], u[2 * n1 + 1], u[2 * n2], u[2 * n2 + 1], C[0], C[1], C[2],
                             vol[c], k);
-        if constexpr (measure)
-          bulk_energy += 0.5 * (k.sxx * k.exx + k.syy * k.eyy + k.sxy * k.gxy);
         const double *f = k.f;
+        if constexpr (measure)
+          {
+            bulk_energy += 0.5 * (k.sxx * k.exx + k.syy * k.eyy + k.sxy * k.gxy);
+            for (int j = 0; j < 6; ++j)
+              cell_force += f[j] * f[j];
+            n_cell_force += 6;
+          }
         if (priv[c])
           {
             advance_node(n0, f[0], f[1]);
@@ -1125,8 +1176,8 @@ namespace cfm::dynamics
         const double v_old = v[c.dof];
         double       v_new = 0;
         if (c.value)
-          v_new = c.is_velocity ? (*c.value)(c.x, c.y, t + 0.5 * dt) :
-                                  ((*c.value)(c.x, c.y, t + dt) - u[c.dof]) / dt;
+          v_new = c.is_velocity ? rate * (*c.value)(c.x, c.y, tau + 0.5 * rate * dt) :
+                                  ((*c.value)(c.x, c.y, tau + rate * dt) - u[c.dof]) / dt;
         const double support = mass * (v_new - v_old) / dt_v - force[c.dof];
         const double v_mid   = first ? v_old : 0.5 * (v_old + v_new);
         power += support * v_mid;
@@ -1138,7 +1189,7 @@ namespace cfm::dynamics
       }
 
     if (!rigid_bodies.empty())
-      advance_rigid_bodies(t, first, dt_v, power, damping_power, kinetic);
+      advance_rigid_bodies(tau, rate, first, dt_v, power, damping_power, kinetic, unbalanced, n_unbalanced);
 
     // Tools: the bodies pushed them with the contact forces of this step's start;
     // they move to t + dt (velocity: prescribed at t + dt/2; force: a rigid body of
@@ -1153,11 +1204,13 @@ namespace cfm::dynamics
         for (int d = 0; d < 2; ++d)
           {
             if (tool.motion == ToolMotion::velocity && tool.velocity[d])
-              v_new[d] = (*tool.velocity[d])(0, 0, t + 0.5 * dt);
+              v_new[d] = rate * (*tool.velocity[d])(0, 0, tau + 0.5 * rate * dt);
             else if (tool.motion == ToolMotion::force)
               {
-                const double applied = tool.force[d] ? (*tool.force[d])(0, 0, t) : 0.0;
+                const double applied = tool.force[d] ? (*tool.force[d])(0, 0, tau) : 0.0;
                 v_new[d]             = ts.v[d] + dt_v * (applied + push[d]) / ts.mass;
+                if constexpr (measure)
+                  unbalanced += (applied + push[d]) * (applied + push[d]), n_unbalanced += 1;
               }
           }
         double tool_power = 0;
@@ -1197,8 +1250,11 @@ namespace cfm::dynamics
       {
         // Sums over this rank's cells, points and nodes, then over ranks in one call.
         const std::size_t nb = m.boundaries.size();
-        std::vector<double> sums(8 + 5 * nb + 2, 0.0); // + broken in tension, in shear
-        const std::size_t   by_mode = 8 + 5 * nb;
+        // + broken in tension, in shear; + the unbalanced-force sums
+        std::vector<double> sums(8 + 5 * nb + 2 + 4, 0.0);
+        const std::size_t   by_mode = 8 + 5 * nb, forces = by_mode + 2;
+        sums[forces] = unbalanced, sums[forces + 1] = n_unbalanced;
+        sums[forces + 2] = cell_force, sums[forces + 3] = n_cell_force;
         sums[0] = kinetic, sums[1] = bulk_energy, sums[2] = interface_energy;
         sums[3] = external_work, sums[4] = -damping_work;
         for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
@@ -1229,6 +1285,11 @@ namespace cfm::dynamics
         Measurements &r = last;
         r.step          = step_count;
         r.time          = t;
+        r.loading_time  = tau;
+        r.unbalanced_force_ratio =
+          sums[forces + 1] > 0 && sums[forces + 2] > 0 ?
+            std::sqrt((sums[forces] / sums[forces + 1]) / (sums[forces + 2] / sums[forces + 3])) :
+            0.0;
         r.kinetic       = sums[0];
         if (first)
           r.initial_energy = sums[0];
@@ -1272,9 +1333,10 @@ namespace cfm::dynamics
     ++step_count;
   }
 
-  void ExplicitSolver::advance_rigid_bodies(const double t, const bool first, const double dt_v,
-                                            double &power, double &damping_power,
-                                            double &kinetic)
+  void ExplicitSolver::advance_rigid_bodies(const double t, const double rate, const bool first,
+                                            const double dt_v, double &power,
+                                            double &damping_power, double &kinetic,
+                                            double &unbalanced, double &n_unbalanced)
   {
     // The unbalanced force of every body's nodes, summed over ranks in one call.
     std::vector<double> pull(2 * rigid_bodies.size(), 0.0);
@@ -1292,7 +1354,7 @@ namespace cfm::dynamics
             const double v_old = body.v[d];
             double       v_new, applied = 0, damp = 0;
             if (body.bc->component[d]) // prescribed velocity, at t + dt/2
-              v_new = (*body.bc->component[d])(0.0, 0.0, t + 0.5 * dt);
+              v_new = rate * (*body.bc->component[d])(0.0, 0.0, t + 0.5 * rate * dt);
             else
               {
                 // A free rigid body of the nodes' mass: M dv/dt = sum of the nodes'
@@ -1303,6 +1365,8 @@ namespace cfm::dynamics
                 if (alpha > 0 && v_old != 0)
                   damp = -alpha * std::abs(total) * (v_old > 0 ? 1.0 : -1.0);
                 v_new = v_old + dt_v * (total + damp) / body.mass;
+                if (partition.rank == 0)
+                  unbalanced += total * total, n_unbalanced += 1; // booked once
               }
             const double v_mid = first ? v_old : 0.5 * (v_old + v_new);
             // What the body exerts on its nodes (the support reaction): the applied

@@ -91,6 +91,13 @@ namespace cfm::io
       double      time_step      = 0;
       double      safety_factor  = 0;
       double      local_damping  = 0;
+      double      mass_scaling   = 1;
+      std::string loading        = "continuous";
+      double      stage_duration = 0;
+      double      force_tolerance = 1e-3;
+      long        max_relaxation_steps = 20000;
+      double      kinetic_limit  = 0.01;
+      double      damping_limit  = 0.05;
       std::string kinematics     = "corotational";
       bool        contact        = false;
       double      contact_stiffness = 0;
@@ -170,6 +177,57 @@ namespace cfm::io
                         "Function of x, y (in m) in muParser syntax.");
       prm.add_parameter("Initial velocity y [m/s]", e.initial_velocity[1],
                         "Function of x, y (in m) in muParser syntax.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Quasi-static");
+      prm.add_parameter(
+        "Mass scaling", e.mass_scaling,
+        "Every mass times this factor (>= 1): the stable step grows by its square root and "
+        "a loading at speed v costs what v x sqrt(factor) costs unscaled. The inertia is then "
+        "that of the faster test: the kinetic-energy guard and doc/quasi-static.md say when "
+        "this changes the answer. Gravity keeps the physical weight.",
+        Patterns::Double(1, max_double));
+      prm.add_parameter(
+        "Loading", e.loading,
+        "continuous: the loads follow their curves in time (with local damping, the "
+        "thesis's way). staged: the curves follow a loading clock that runs for 'Stage "
+        "duration', then stops while the bodies relax under local damping until the "
+        "unbalanced-force ratio is below 'Unbalanced force tolerance'; the run ends when "
+        "the clock reaches the End time.",
+        Patterns::Selection("continuous|staged"));
+      prm.add_parameter("Stage duration [s]", e.stage_duration,
+                        "Staged loading: loading time per stage (a platen at speed v moves "
+                        "v x this per stage).",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("Unbalanced force tolerance", e.force_tolerance,
+                        "Staged loading: a relaxation ends when the root mean square of the "
+                        "unbalanced nodal force falls below this fraction of that of the "
+                        "cells' nodal forces (checked every 20 steps).",
+                        Patterns::Double(0, 1));
+      prm.add_parameter("Maximum relaxation steps", e.max_relaxation_steps,
+                        "Staged loading: a relaxation that has not reached the tolerance "
+                        "after this many steps ends anyway (counted in summary.json).",
+                        Patterns::Integer(1));
+      prm.add_parameter(
+        "Kinetic energy limit", e.kinetic_limit,
+        "In a quasi-static run (local damping, mass scaling or staged loading): a warning, "
+        "and quasi_static.within_limits = false in summary.json, if the kinetic energy "
+        "exceeds this fraction of the external work while the bodies are being loaded "
+        "(their stored elastic energy at its largest so far; the dynamics of failure after "
+        "the peak do not count). 0: no guard.",
+        Patterns::Double(0, 1));
+      prm.add_parameter(
+        "Damping work limit", e.damping_limit,
+        "Continuous loading with local damping: a warning, and quasi_static.within_limits = "
+        "false, if local damping has taken more than this fraction of the external work "
+        "while the bodies are being loaded. Damping that holds back the growth of cracks "
+        "makes a specimen stronger the faster it is loaded, with little kinetic energy: the "
+        "Augig BTS at 100 mm/s has 0.010 (+1.6 % against 10 mm/s), at 300 mm/s 0.052 "
+        "(+10.6 %), the UCS at 300 mm/s 0.19 (+72 %) (doc/quasi-static.md). The default 0.05 "
+        "catches the gross cases without flagging the start of a shear box (a joint "
+        "accelerated to its shear speed: 0.036); 0.01-0.02 for a strength within ~2 %. "
+        "0: no check.",
+        Patterns::Double(0, 1));
       prm.leave_subsection();
 
       prm.enter_subsection("Mesh");
@@ -866,6 +924,7 @@ namespace cfm::io
     }
     std::vector<std::vector<std::string>> inserted(lines.size() + 1); // after line i (1-based)
     std::string                           appended;
+    std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> new_blocks;
     const auto                            statements = scan_statements(content);
     for (const auto &set : settings)
       {
@@ -900,13 +959,23 @@ namespace cfm::io
             inserted[section->line].push_back(std::string(2 * set.path.size(), ' ') + line);
             continue;
           }
-        // Neither: a new block at the end. (A parent the file has would then be
-        // given twice; the repeat check refuses that with its line.)
+        // Neither: a new block at the end, one per subsection however many
+        // settings go into it. (A parent the file has would then be given twice;
+        // the repeat check refuses that with its line.)
+        auto block = std::find_if(new_blocks.begin(), new_blocks.end(),
+                                  [&](const auto &b) { return b.first == set.path; });
+        if (block == new_blocks.end())
+          block = new_blocks.insert(new_blocks.end(), {set.path, {}});
+        block->second.push_back(line);
+      }
+    for (const auto &[path, entries] : new_blocks)
+      {
         std::string indent;
-        for (const auto &p : set.path)
+        for (const auto &p : path)
           appended += indent + "subsection " + p + "\n", indent += "  ";
-        appended += indent + line + "\n";
-        for (std::size_t d = set.path.size(); d-- > 0;)
+        for (const auto &line : entries)
+          appended += indent + line + "\n";
+        for (std::size_t d = path.size(); d-- > 0;)
           appended += std::string(2 * d, ' ') + "end\n";
       }
     std::string out;
@@ -992,6 +1061,29 @@ namespace cfm::io
     s.time_step     = e.time_step;
     s.safety_factor = e.safety_factor;
     s.local_damping = e.local_damping;
+    scene.model.mass_scaling = e.mass_scaling;
+    if (e.loading == "staged")
+      {
+        if (!(e.stage_duration > 0))
+          throw fail("subsection 'Quasi-static', entry 'Stage duration [s]'",
+                     "must be > 0 for 'Loading = staged' (the loading time per stage)");
+        if (!(e.local_damping > 0))
+          throw fail("subsection 'Quasi-static', entry 'Loading'",
+                     "'staged' relaxes each stage with local damping: set 'Local damping' "
+                     "in subsection 'Simulation' (0.7-0.85 is usual), or use 'continuous'");
+        if (!(e.force_tolerance > 0))
+          throw fail("subsection 'Quasi-static', entry 'Unbalanced force tolerance'",
+                     "must be > 0 for 'Loading = staged'");
+        s.staged.stage_duration       = e.stage_duration;
+        s.staged.tolerance            = e.force_tolerance;
+        s.staged.max_relaxation_steps = std::size_t(e.max_relaxation_steps);
+      }
+    else if (e.stage_duration > 0)
+      scene.warnings.push_back("'" + prm_file + "', subsection 'Quasi-static', entry 'Stage "
+                               "duration [s]': ignored, as 'Loading' is continuous");
+    scene.quasi_static = e.local_damping > 0 || e.mass_scaling > 1 || e.loading == "staged";
+    scene.kinetic_energy_limit = e.kinetic_limit;
+    scene.damping_work_limit   = e.damping_limit;
     s.contact           = e.contact;
     s.contact_stiffness = e.contact_stiffness;
     s.contact_friction_angle = e.contact_friction_angle * M_PI / 180;

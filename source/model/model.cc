@@ -214,8 +214,10 @@ namespace cfm::model
         model.cell_volume[c] = 0.5 * two_area * spec.thickness;
         elasticity(material, spec.plane_strain, &model.cell_elasticity[3 * c]);
         for (int j = 0; j < 3; ++j)
-          model.mass[model.cell_nodes[3 * c + j]] += material.density * model.cell_volume[c] / 3;
+          model.mass[model.cell_nodes[3 * c + j]] +=
+            spec.mass_scaling * material.density * model.cell_volume[c] / 3;
       }
+    model.mass_scaling = spec.mass_scaling;
 
     model.inverse_mass.resize(model.n_nodes);
     for (std::size_t n = 0; n < model.n_nodes; ++n)

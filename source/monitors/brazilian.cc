@@ -48,7 +48,12 @@ namespace cfm::monitors
         const double stress = 2 * force / (M_PI * thickness * diameter); // Eq 6-16
         const double disp   = std::hypot(m.tool_displacement[tool][0], m.tool_displacement[tool][1]);
         if (force > peak_force)
-          peak_force = force, peak_time = m.time, peak_disp = disp;
+          {
+            peak_force = force, peak_time = m.time, peak_disp = disp;
+            // How dynamic the test was where it counts (doc/quasi-static.md).
+            const double work = m.external_work + m.initial_energy;
+            kinetic_at_peak   = work > 0 ? m.kinetic / work : 0.0;
+          }
         last_force = force;
         curve.x.push_back(disp * 1e3);
         curve.y.push_back(stress * 1e-6);
@@ -73,6 +78,7 @@ namespace cfm::monitors
           .add("peak_force_N", peak_force)
           .add("peak_time_s", peak_time)
           .add("platen_displacement_at_peak_m", peak_disp)
+          .add("kinetic_to_external_work_at_peak", kinetic_at_peak)
           .add("BTS_Pa", 2 * peak_force / (M_PI * thickness * diameter))
           // The BTS is a strength only once the force has fallen 1 % below its peak.
           .add_raw("peak_reached", last_force < 0.99 * peak_force ? "true" : "false");
@@ -85,6 +91,7 @@ namespace cfm::monitors
       std::size_t tool;
       double      stop_fraction;
       double      peak_force = 0, peak_time = 0, peak_disp = 0, last_force = 0;
+      double      kinetic_at_peak = 0;
       io::Curve   curve;
     };
   } // namespace

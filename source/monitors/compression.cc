@@ -64,8 +64,13 @@ namespace cfm::monitors
         const double lateral =
           (m.boundary_displacement[right][0] - m.boundary_displacement[left][0]) / width;
         samples.push_back({stress, strain, lateral});
-        if (stress > samples[peak][0])
-          peak = samples.size() - 1;
+        if (stress > samples[peak][0] || samples.size() == 1)
+          {
+            peak = samples.size() - 1;
+            // How dynamic the test was where it counts (doc/quasi-static.md).
+            const double work = m.external_work + m.initial_energy;
+            kinetic_at_peak   = work > 0 ? m.kinetic / work : 0.0;
+          }
         row.insert(row.end(), {stress, strain, lateral});
       }
 
@@ -90,6 +95,7 @@ namespace cfm::monitors
         o.add("confining_pressure_Pa", confinement)
           .add("peak_axial_stress_Pa", samples.empty() ? 0.0 : samples[peak][0])
           .add("axial_strain_at_peak", samples.empty() ? 0.0 : samples[peak][1])
+          .add("kinetic_to_external_work_at_peak", kinetic_at_peak)
           .add("youngs_modulus_Pa", E)
           .add("poissons_ratio", nu)
           .add("apparent_modulus_Pa", E_app)
@@ -124,6 +130,7 @@ namespace cfm::monitors
       bool                               plane_strain;
       double                             thickness, width, height, confinement, stop_fraction;
       std::size_t                        top, bottom, left, right, peak = 0;
+      double                             kinetic_at_peak = 0;
       std::vector<std::array<double, 3>> samples; ///< stress, axial strain, lateral strain
     };
   } // namespace

@@ -114,6 +114,13 @@ check tool_velocity_on_fixed "only Motion = velocity" "${on}\$a subsection Tool 
 check potential_with_open_shear "Mixed mode = potential.*Open shear stiffness" 's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 50\n  set Mixed mode = potential\n  set Open shear stiffness = k_s/'
 check potential_without_cohesion "Cohesion.*Mixed mode = potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 0\n  set Mixed mode = potential/'
 check mixed_mode_value "Mixed mode.*allowed: one of thesis, potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 5\n  set Mixed mode = smooth/'
+# Quasi-static controls: staged loading needs a stage and damping to relax with;
+# masses are only ever scaled up.
+qs='$a subsection Quasi-static\n'
+check staged_without_stage   "Stage duration.*must be > 0 for 'Loading = staged'" "${qs}  set Loading = staged\nend"
+check staged_without_damping "'staged' relaxes each stage with local damping" "${qs}  set Loading = staged\n  set Stage duration [s] = 1e-6\nend"
+check mass_scaling_below_one "Mass scaling"                     "${qs}  set Mass scaling = 0.5\nend"
+check loading_value          "Loading.*one of continuous, staged" "${qs}  set Loading = servo\nend"
 
 # deal.II's mangled names ("End_20time_20_5bs_5d") never reach a message.
 if grep -lE '_(20|5b|5d|27|2f)' "$work"/*.log; then

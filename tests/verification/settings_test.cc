@@ -71,6 +71,17 @@ TEST(Settings, ReplacesInsertsAndAppends)
     << result;
 }
 
+TEST(Settings, TwoSettingsOfANewSubsectionShareOneBlock)
+{
+  // Two --set into a subsection the file lacks: one appended block (a second
+  // block would be refused as the subsection given twice).
+  const auto result = io::apply_settings("subsection A\n  set x = 1\nend\n",
+                                         {io::parse_setting("Q/a = 1"), io::parse_setting("A/x = 2"),
+                                          io::parse_setting("Q/b = 2")});
+  EXPECT_NE(result.find("subsection Q\n  set a = 1\n  set b = 2\nend\n"), std::string::npos) << result;
+  EXPECT_EQ(result.find("subsection Q"), result.rfind("subsection Q")) << result;
+}
+
 TEST(Settings, ASceneReadsTheSetValues)
 {
   const auto scene = io::read_scene(disc, out, {io::parse_setting("Interface rock-rock/Cohesion [MPa] = 50"),

@@ -8,10 +8,13 @@
 
 #include <cfm/dynamics/explicit_solver.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace cfm::dynamics
 {
@@ -110,5 +113,60 @@ namespace cfm::dynamics
     bool         warned = false;
     double       largest    = 0;
     std::string  text;
+  };
+
+  /// The guard of a quasi-static run (doc/quasi-static.md), judged while the
+  /// bodies are being loaded -- samples where the stored elastic energy is at its
+  /// largest so far and has reached 5 % of the largest it ever reaches (the first
+  /// contact of a platen is always dynamic and harmless; the flight of fragments
+  /// after the peak is the failure, not the loading):
+  /// - kinetic energy over external work: inertia;
+  /// - local damping's work over external work: damping that holds back the
+  ///   growth of cracks makes a specimen stronger the faster it is loaded, with
+  ///   little kinetic energy (the Augig UCS at 300 mm/s: +72 % with KE/W 2e-5,
+  ///   damping/W 0.19). Not judged under staged loading, whose relaxations take
+  ///   each stage's kinetic energy out by design.
+  class QuasiStaticGuard
+  {
+  public:
+    QuasiStaticGuard(const double kinetic_limit, const double damping_limit)
+      : limit{kinetic_limit, damping_limit}
+    {}
+
+    void update(const Measurements &s)
+    {
+      const double stored = s.bulk_elastic + s.interface_elastic + s.contact_elastic;
+      const double work   = s.external_work + s.initial_energy;
+      if (stored >= stored_max && work > 0)
+        samples.push_back({stored, s.time, s.kinetic / work, s.damping_dissipated / work});
+      stored_max = std::max(stored_max, stored);
+    }
+
+    /// Per ratio (0: kinetic energy, 1: damping work, over the external work).
+    struct Verdict
+    {
+      double largest = 0, largest_at = 0; ///< the largest judged ratio and its time [s]
+      double exceeded_at = -1;            ///< the first judged time past the limit; -1: none
+    };
+    /// Over the run so far (the 5 % threshold needs the largest stored energy).
+    Verdict verdict(const int ratio) const
+    {
+      Verdict v;
+      for (const auto &sample : samples)
+        if (sample[0] >= 0.05 * stored_max)
+          {
+            const double r = sample[2 + ratio];
+            if (r > v.largest)
+              v.largest = r, v.largest_at = sample[1];
+            if (limit[ratio] > 0 && r > limit[ratio] && v.exceeded_at < 0)
+              v.exceeded_at = sample[1];
+          }
+      return v;
+    }
+    double limit_of(const int ratio) const { return limit[ratio]; }
+
+  private:
+    double                             limit[2], stored_max = 0;
+    std::vector<std::array<double, 4>> samples; ///< stored energy, time, the two ratios
   };
 } // namespace cfm::dynamics

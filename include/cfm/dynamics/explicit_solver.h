@@ -92,6 +92,27 @@ namespace cfm::dynamics
     double contact_friction_angle = 0; ///< Coulomb friction between contacting edges [rad]
     double contact_damping    = 0;   ///< normal damper, ratio of critical (0: elastic)
     std::vector<ToolSettings> tools; ///< rigid tools (need contact)
+    /// Staged loading (a quasi-static control): the scene's loads follow a loading
+    /// clock that advances with time for stage_duration, then stops while the
+    /// bodies relax (local damping) until the unbalanced-force ratio falls below
+    /// the tolerance; then the next stage. Off (stage_duration 0): the clock is the
+    /// time.
+    struct Staged
+    {
+      double      stage_duration = 0;   ///< loading time per stage [s]; 0: continuous
+      double      tolerance = 1e-3;     ///< unbalanced-force ratio that ends a relaxation
+      std::size_t max_relaxation_steps = 20000; ///< a stage that needs more moves on
+    } staged;
+  };
+
+  /// Counters of staged loading.
+  struct StagedStatistics
+  {
+    std::size_t stages = 0;               ///< relaxations begun
+    std::size_t relaxation_steps = 0;     ///< steps with the loading clock stopped
+    std::size_t most_relaxation_steps = 0;///< the longest relaxation
+    std::size_t unconverged = 0;          ///< relaxations ended by max_relaxation_steps
+    double      worst_final_ratio = 0;    ///< of the unconverged ones
   };
 
   /// Integrated quantities at one instant: the energy balance (spec §6) and counts.
@@ -118,6 +139,13 @@ namespace cfm::dynamics
     std::vector<std::array<double, 2>> tool_force;        ///< the tool's push on the bodies [N]
     std::vector<std::array<double, 2>> tool_displacement; ///< [m]
     std::vector<double>                tool_work;         ///< work done on the bodies [J]
+    /// The time the loads are evaluated at: the time itself, or the staged-loading
+    /// clock [s].
+    double loading_time = 0;
+    /// Root mean square of the unbalanced force over the free dofs (and free
+    /// rigid-body and tool directions) over that of the cells' nodal forces: 0 in
+    /// static equilibrium, of order 1 in free vibration.
+    double unbalanced_force_ratio = 0;
   };
 
   /// A prescribed time step above the stable bound (the message gives the bound).
@@ -145,6 +173,12 @@ namespace cfm::dynamics
     double time_step() const { return dt; }
     std::size_t steps_done() const { return step_count; }
     double time() const { return step_count * dt; }
+    /// Steps the loading clock has advanced (all steps unless loading is staged).
+    std::size_t loading_steps_done() const { return loading_steps; }
+    double      loading_time() const { return loading_steps * dt; }
+    /// Staged loading: the loads are held while the bodies relax.
+    bool        relaxing() const { return relaxation_count != no_relaxation; }
+    const StagedStatistics &staged_statistics() const { return staged_stats; }
 
     /// Advances one step; with measure = true also fills `last` for the state at
     /// the start of the step.
@@ -203,6 +237,14 @@ namespace cfm::dynamics
     Partition           partition;
     double              dt = 0, dt_bound = 0, safety = 0;
     std::size_t         step_count = 0;
+    // The loading clock: steps it has advanced; during a relaxation the steps spent
+    // in it, else no_relaxation.
+    static constexpr std::size_t no_relaxation = std::size_t(-1);
+    std::size_t         loading_steps = 0, relaxation_count = no_relaxation;
+    std::size_t         stage_steps = 0; ///< loading steps per stage (0: continuous)
+    StagedStatistics    staged_stats;
+    /// How often a relaxation measures its unbalanced-force ratio [steps].
+    static constexpr std::size_t ratio_check_interval = 20;
 
     /// point_force holds one extra, always zero, point: the target of unused
     /// gather slots.
@@ -287,8 +329,9 @@ namespace cfm::dynamics
       std::array<double, 2>    v{0, 0};
     };
     std::vector<RigidBody>     rigid_bodies;
-    void advance_rigid_bodies(double t, bool first, double dt_v, double &power,
-                              double &damping_power, double &kinetic);
+    void advance_rigid_bodies(double t, double rate, bool first, double dt_v, double &power,
+                              double &damping_power, double &kinetic, double &unbalanced,
+                              double &n_unbalanced);
     std::vector<unsigned char> constrained; ///< per dof
     struct TractionEdge
     {

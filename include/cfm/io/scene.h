@@ -50,6 +50,11 @@ namespace cfm::io
     std::string               used_parameters; ///< the full parameter file as used
     std::vector<std::string>  warnings;        ///< legal but doubtful choices, printed
     std::vector<MonitorRequest> monitors;      ///< in the order listed
+    /// Local damping, mass scaling or staged loading: the kinetic-energy guard
+    /// watches the run (a fraction of the external work; 0: no guard).
+    bool                      quasi_static = false;
+    double                    kinetic_energy_limit = 0.01;
+    double                    damping_work_limit   = 0.05; ///< continuous loading only
   };
 
   /// One entry set from outside the file (`cfm run --set "Path/Entry = value"`,

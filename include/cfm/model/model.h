@@ -46,6 +46,10 @@ namespace cfm::model
     /// Cell order in memory: along a Morton curve (default), or shuffled with a
     /// fixed seed (benchmarks only: shows what locality is worth).
     bool                               random_cell_order = false;
+    /// Every lumped mass times this factor (>= 1): a quasi-static run's stable step
+    /// grows by its square root. Inertia then acts as at sqrt(factor) x the loading
+    /// speed; the run's kinetic energy shows whether that matters (doc/quasi-static.md).
+    double                             mass_scaling = 1;
   };
 
   /// Thrown for a model that cannot be built; the message names what is wrong.
@@ -105,6 +109,8 @@ namespace cfm::model
 
     double thickness = 1;
     bool   plane_strain = false;
+    double mass_scaling = 1; ///< the masses are the physical ones times this
+
     std::vector<RegionSpec> regions;
 
     const Boundary &boundary(const std::string &name) const;
