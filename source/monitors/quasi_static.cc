@@ -1,7 +1,7 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // Monitor "quasi-static": how far a quasi-static run is from equilibrium, per
-// measurement -- the kinetic energy over the external work (what the run's
-// kinetic-energy guard judges), the unbalanced-force ratio (what ends a
+// measurement -- the kinetic energy and local damping's work over the external work
+// (what the run's guard judges), the unbalanced-force ratio (what ends a
 // relaxation under staged loading) and the loading clock the loads follow
 // (doc/quasi-static.md). The run's summary.json "quasi_static" entry is written
 // whether or not this monitor is listed.
@@ -18,15 +18,17 @@ namespace cfm::monitors
 
       std::vector<std::string> columns() const override
       {
-        return {"kinetic_to_external_work", "unbalanced_force_ratio", "loading_time_s"};
+        return {"kinetic_to_external_work", "damping_to_external_work", "unbalanced_force_ratio",
+                "loading_time_s"};
       }
 
       void measure(const State &s, std::vector<double> &row) override
       {
         const auto  &m    = s.measurements;
         const double work = m.external_work + m.initial_energy;
-        row.insert(row.end(), {work > 0 ? m.kinetic / work : 0.0, m.unbalanced_force_ratio,
-                               m.loading_time});
+        row.insert(row.end(), {work > 0 ? m.kinetic / work : 0.0,
+                               work > 0 ? m.damping_dissipated / work : 0.0,
+                               m.unbalanced_force_ratio, m.loading_time});
       }
     };
   } // namespace
@@ -34,7 +36,8 @@ namespace cfm::monitors
 
 CFM_REGISTER_MONITOR(quasi_static,
                      {"quasi-static",
-                      "Kinetic energy over external work, the unbalanced-force ratio (rms "
+                      "Kinetic energy and damping work over external work, the "
+                      "unbalanced-force ratio (rms "
                       "unbalanced nodal force over rms cell nodal force) and the loading "
                       "clock of staged loading.",
                       false,
