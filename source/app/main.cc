@@ -447,9 +447,8 @@ namespace
       stop_message = m.str();
       return true;
     };
-    // The kinetic-energy guard of a quasi-static run: the largest ratio of kinetic
-    // energy to external work while the bodies are being loaded (stored elastic
-    // energy at its largest so far), where it was, and the first time past the limit.
+    // The guard of a quasi-static run: kinetic energy and (continuous loading only)
+    // damping work over the external work while the bodies are being loaded.
     dynamics::QuasiStaticGuard quasi_static_guard(scene.kinetic_energy_limit,
                                                   staged ? 0.0 : scene.damping_work_limit);
     // n_steps steps of the loading clock (all steps unless loading is staged, when
@@ -618,28 +617,11 @@ namespace
     if (scene.quasi_static)
       {
         // The guard's verdict, and what staged loading did.
-        const auto kinetic = quasi_static_guard.verdict(0), damping = quasi_static_guard.verdict(1);
-        const double kinetic_limit = quasi_static_guard.limit_of(0);
-        const double damping_limit = quasi_static_guard.limit_of(1);
+        const auto kinetic = quasi_static_guard.verdict(quasi_static_guard.kinetic);
+        const auto damping = quasi_static_guard.verdict(quasi_static_guard.damping);
         const std::size_t warnings_before = warnings.size();
-        if (kinetic.exceeded_at >= 0)
-          warnings.push_back(
-            "the kinetic energy exceeded " + dynamics::number_at_most(kinetic_limit) +
-            " of the external work at t = " + dynamics::number_at_most(kinetic.exceeded_at) +
-            " s while the bodies were being loaded (largest " +
-            dynamics::number_at_most(kinetic.largest) + " at t = " +
-            dynamics::number_at_most(kinetic.largest_at) +
-            " s): inertia is in the answer; load slower or scale the masses less "
-            "(doc/quasi-static.md)");
-        if (damping.exceeded_at >= 0)
-          warnings.push_back(
-            "local damping took more than " + dynamics::number_at_most(damping_limit) +
-            " of the external work by t = " + dynamics::number_at_most(damping.exceeded_at) +
-            " s while the bodies were being loaded (largest " +
-            dynamics::number_at_most(damping.largest) + " at t = " +
-            dynamics::number_at_most(damping.largest_at) +
-            " s): damping holds back crack growth, and the strength then rises with the "
-            "loading speed; load slower (doc/quasi-static.md)");
+        for (auto &w : quasi_static_guard.warnings())
+          warnings.push_back(std::move(w));
         const auto &st = solver->staged_statistics();
         if (st.unconverged > 0)
           warnings.push_back(std::to_string(st.unconverged) + " of " + std::to_string(st.stages) +
@@ -650,10 +632,10 @@ namespace
         q.add("local_damping", local_damping)
           .add("mass_scaling", scene.model.mass_scaling)
           .add("loading", std::string(staged ? "staged" : "continuous"))
-          .add("kinetic_energy_limit", kinetic_limit)
+          .add("kinetic_energy_limit", quasi_static_guard.limit_of(quasi_static_guard.kinetic))
           .add("kinetic_to_external_work_max_while_loading", kinetic.largest)
           .add("kinetic_to_external_work_max_time_s", kinetic.largest_at)
-          .add("damping_work_limit", damping_limit)
+          .add("damping_work_limit", quasi_static_guard.limit_of(quasi_static_guard.damping))
           .add("damping_to_external_work_max_while_loading", damping.largest)
           .add_raw("within_limits", kinetic.exceeded_at < 0 && damping.exceeded_at < 0 ? "true" : "false")
           .add("unbalanced_force_ratio_last", last.unbalanced_force_ratio);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/printing.h>
 
 #include <algorithm>
 #include <array>
@@ -142,7 +143,8 @@ namespace cfm::dynamics
       stored_max = std::max(stored_max, stored);
     }
 
-    /// Per ratio (0: kinetic energy, 1: damping work, over the external work).
+    /// The two ratios, over the external work.
+    static constexpr int kinetic = 0, damping = 1;
     struct Verdict
     {
       double largest = 0, largest_at = 0; ///< the largest judged ratio and its time [s]
@@ -164,6 +166,28 @@ namespace cfm::dynamics
       return v;
     }
     double limit_of(const int ratio) const { return limit[ratio]; }
+
+    /// One warning per ratio past its limit, with when and by how much.
+    std::vector<std::string> warnings() const
+    {
+      auto text = [&](const int ratio, const char *what, const char *advice) {
+        const Verdict v = verdict(ratio);
+        return std::string(what) + " exceeded " + number_at_most(limit[ratio]) +
+               " of the external work at t = " + number_at_most(v.exceeded_at) +
+               " s while the bodies were being loaded (largest " + number_at_most(v.largest) +
+               " at t = " + number_at_most(v.largest_at) + " s): " + advice +
+               " (doc/quasi-static.md)";
+      };
+      std::vector<std::string> out;
+      if (verdict(kinetic).exceeded_at >= 0)
+        out.push_back(text(kinetic, "the kinetic energy",
+                           "inertia is in the answer; load slower or scale the masses less"));
+      if (verdict(damping).exceeded_at >= 0)
+        out.push_back(text(damping, "local damping's work",
+                           "damping holds back crack growth, and the strength then rises "
+                           "with the loading speed; load slower"));
+      return out;
+    }
 
   private:
     double                             limit[2], stored_max = 0;
