@@ -3,7 +3,7 @@
 #   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = v']
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
-#   ./cfm reproduce R1 [--quick] | R2 | R3                    a thesis reference case
+#   ./cfm reproduce R1 [--quick] | R2 | R3 | R4 | R5          a thesis reference case
 #   ./cfm bench [--quick]                                     throughput -> output/bench/
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
 #   ./cfm params ROCK.prm                                     a rock's micro-parameters
@@ -101,7 +101,7 @@ case "$command" in
       exec "$build/cfm-solver" calibrate "$root/prm/reproduce/$case_name.prm" \
         --output "output/reproduce/$case_name" "$@"
     fi
-    exec "$build/cfm-solver" reproduce "$@"
+    exec "$build/cfm-solver" reproduce "$@" --prm-dir "$root/prm"
     ;;
   mesh-stats|params|calibrate)
     ensure_build

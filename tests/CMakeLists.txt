@@ -83,7 +83,10 @@ endif()
 # Reference cases of the thesis, small versions (label reference).
 add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R1)
 add_test(NAME reproduce_R2 COMMAND cfm-solver reproduce R2 --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R2)
+add_test(NAME reproduce_R5_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reproduce_r5.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm ${CMAKE_CURRENT_SOURCE_DIR}/scenes/data)
 set_tests_properties(reproduce_R1_quick reproduce_R2 PROPERTIES LABELS reference)
+set_tests_properties(reproduce_R5_quick PROPERTIES LABELS reference PROCESSORS 2)
 
 # The same answers on 2 MPI ranks as on 1 (label mpi).
 foreach(scene wave vibration interface_pull)

@@ -54,7 +54,7 @@ namespace
     std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = value' ...]\n"
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um] [--particles D_L [--seed N]]\n"
-                 "       cfm reproduce R1|R2 [--quick] [--output DIR]\n"
+                 "       cfm reproduce R1|R2|R5 [--quick] [--output DIR] [--prm-dir DIR]\n"
                  "       cfm params ROCK.prm [--output DIR]\n"
                  "       cfm calibrate CALIBRATION.prm [--output DIR] | --help-parameters\n"
                  "       cfm bench [--quick]\n";
@@ -868,24 +868,37 @@ int main_without_mpi(int argc, char **argv)
   if (command == "reproduce" && args.size() >= 2)
     {
       bool        quick = false;
-      std::string output;
+      std::string output, prm_directory = "prm";
       for (std::size_t i = 2; i < args.size(); ++i)
         if (args[i] == "--quick")
           quick = true;
         else if (args[i] == "--output" && i + 1 < args.size())
           output = args[++i];
-      if (args[1] != "R1" && args[1] != "R2")
+        else if (args[i] == "--prm-dir" && i + 1 < args.size())
+          prm_directory = args[++i];
+      if (args[1] != "R1" && args[1] != "R2" && args[1] != "R5")
         {
-          std::cerr << "cfm reproduce: unknown case '" << args[1] << "' (available: R1, R2; R3 through ./cfm reproduce R3)\n";
+          std::cerr << "cfm reproduce: unknown case '" << args[1]
+                    << "' (available: R1, R2, R5; R3, R4 through ./cfm reproduce R3|R4)\n";
           return 2;
         }
-      const auto dir    = output.empty() ? "output/reproduce/" + args[1] : output;
-      const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
-                                            cfm::scenes::reproduce_r2(dir);
-      report.write(dir);
-      std::ifstream md(dir + "/report.md");
-      std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
-      return report.all_pass() ? 0 : 1;
+      const auto dir = output.empty() ? "output/reproduce/" + args[1] : output;
+      try
+        {
+          const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
+                              args[1] == "R2" ? cfm::scenes::reproduce_r2(dir) :
+                                                cfm::scenes::reproduce_r5(dir, prm_directory, quick);
+          report.write(dir);
+          std::ifstream md(dir + "/report.md");
+          std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
+          return report.all_pass() ? 0 : 1;
+        }
+      catch (const cfm::calibration::Interrupted &)
+        {
+          std::cerr << "cfm reproduce: interrupted; the finished runs are kept in " << dir
+                    << "/runs, run the same command again to go on\n";
+          return 130;
+        }
     }
   if (command == "params" && (args.size() == 2 || (args.size() == 4 && args[2] == "--output")))
     return cfm::app::params(args[1], args.size() == 4 ? args[3] : "");

@@ -15,6 +15,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include <unistd.h>
+
 namespace cfm::mesh
 {
   std::string Mesh::surface_name(const int tag) const
@@ -435,8 +437,12 @@ namespace cfm::mesh
     const std::string msh = name.str();
     if (std::filesystem::exists(msh))
       return msh;
-    const std::string tmp = msh + ".tmp.msh";
-    const std::string log = msh + ".log";
+    // Per process: runs started together (cfm calibrate, cfm reproduce) may mesh the
+    // same geometry at once; each writes its own file and the last rename wins, with
+    // the same content.
+    const std::string pid = std::to_string(::getpid());
+    const std::string tmp = msh + "." + pid + ".tmp.msh";
+    const std::string log = msh + "." + pid + ".log";
     const std::string command = "gmsh -2 -format msh41 -v 2 '" + geo_file + "' -o '" + tmp +
                                 "' > '" + log + "' 2>&1";
     if (std::system(command.c_str()) != 0 || !std::filesystem::exists(tmp))
@@ -447,6 +453,7 @@ namespace cfm::mesh
         throw MeshError("gmsh failed to mesh '" + geo_file + "':\n" + text.str());
       }
     std::filesystem::rename(tmp, msh);
+    std::filesystem::remove(log);
     return msh;
   }
 

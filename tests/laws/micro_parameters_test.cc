@@ -75,3 +75,33 @@ TEST(MicroParameters, ThicknessGivesTheStiffnesses)
   EXPECT_LT(rel(m.mode_I_energy, 2.25e12 / 25.8e9), 1e-12);
   EXPECT_LT(rel(m.thickness_I, 2.25e12 / 25.8e9 / (0.75 * 8.8e6)), 1e-12);
 }
+
+TEST(MicroParameters, TransjuraneSandstone)
+{
+  // Table 6-9 prints K_IC = 0.7 MPa sqrt(m), but Table 6-14's k_t (0.731 / 0.803
+  // TPa/mm) and 6.3.2's G_f = 87.1 J/m^2 both follow from K_IC = 0.67: with 0.7,
+  // Eq 5-30 gives k_t 9 % lower (6.70e5) and Eq 5-27 G_f = 90.4 J/m^2. The thesis
+  // computed with the unrounded toughness; prm/rocks/transjurane_sandstone.prm
+  // uses 0.67. sigma_t is the rock's BTS 2.8 MPa as for Augig granite.
+  const RockProperties rock{12.5e9, 0.30, 2.8e6, 0.67e6, 0.8e6};
+  const auto           bts  = micro_parameters(rock, PlaneState::stress);
+  const auto           comp = micro_parameters(rock, PlaneState::strain);
+  EXPECT_LT(rel(bts.normal_stiffness, 7.31e5 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(comp.normal_stiffness, 8.03e5 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(bts.shear_stiffness, 1.97e5 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(comp.shear_stiffness, 2.17e5 * MPa_per_mm), 5e-3);
+  EXPECT_LT(rel(bts.fracture_energy, 87.1), 5e-3);
+  const double printed = micro_parameters({12.5e9, 0.30, 2.8e6, 0.7e6, 0.8e6}, PlaneState::stress)
+                           .normal_stiffness;
+  EXPECT_GT(rel(printed, 7.31e5 * MPa_per_mm), 0.08);
+  // Table 6-10: delta_ut of the "Brazilian" t_c sweep (3 digits: tolerance 1 %).
+  // They follow from Eq 5-11 with the plane-strain G_f (79.3 J/m^2), not the
+  // plane-stress 87.1 J/m^2 the text quotes beside them (that gives 9 % more).
+  const double t_c[]     = {2.8e6, 5.6e6, 11.2e6, 19.6e6};
+  const double delta_u[] = {0.0566e-3, 0.0283e-3, 0.0142e-3, 0.0081e-3};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LT(rel(ultimate_opening_from_fracture_energy(comp.fracture_energy, t_c[i], bts.normal_stiffness),
+                  delta_u[i]),
+              1e-2)
+      << "t_c = " << t_c[i];
+}

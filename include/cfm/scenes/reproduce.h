@@ -34,4 +34,9 @@ namespace cfm::scenes
   /// R2: the particle generator's statistics against Table 4-1 (thesis §4.4.1);
   /// writes its domain's .geo into `directory`.
   Report reproduce_r2(const std::string &directory);
+
+  /// R5: joints A and AB in direct shear at 0.39 and 1.47 MPa (thesis 7.3), four
+  /// runs of PRM_DIRECTORY/joint_shear.prm in `directory`/runs (parallel,
+  /// resumable; throws calibration::Interrupted on Ctrl-C); curves as PNG.
+  Report reproduce_r5(const std::string &directory, const std::string &prm_directory, bool quick);
 } // namespace cfm::scenes
