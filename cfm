@@ -101,7 +101,9 @@ case "$command" in
       exec "$build/cfm-solver" calibrate "$root/prm/reproduce/$case_name.prm" \
         --output "output/reproduce/$case_name" "$@"
     fi
-    exec "$build/cfm-solver" reproduce "$@" --prm-dir "$root/prm"
+    [ $# -ge 1 ] || exec "$build/cfm-solver" reproduce
+    # The shipped scenes by default; a --prm-dir of the caller's comes later and wins.
+    exec "$build/cfm-solver" reproduce "$1" --prm-dir "$root/prm" "${@:2}"
     ;;
   mesh-stats|params|calibrate)
     ensure_build

@@ -4,7 +4,9 @@
 // halves. Yang & Chiang's figure (thesis Fig 7-1) gives the teeth, not their exact
 // positions: here each sits in the middle of its half of the joint. Any set of
 // teeth: list their angles and centres (the teeth must not overlap or touch the
-// ends). The lower half moves in +x, so each tooth's right flank carries the load.
+// ends; the file stops with a message otherwise). The lower half moves in +x, so
+// each tooth's right flank carries the load. `cfm reproduce R5` takes the steepest
+// tooth (30 deg) for its Patton rows: other teeth need its table changed too.
 // As meshes/joint_shear.geo (joint A): only the teeth break; a 2 mm band under
 // the joint carries its lower face; the rest is elastic. Units: mm.
 // Physical groups: surfaces "tooth", "band", "lower", "upper"; curves "joint",
@@ -35,9 +37,24 @@ Line(9) = {8, 5};
 joint[] = {};          // the joint surface from x = 0 to L
 band_top[] = {};       // the band's upper edge: flats and tooth bases
 teeth[] = {};
+If (#angles[] != #centres[] || #angles[] < 1)
+  Error("joint_shear_AB.geo: %g tooth angles but %g centres", #angles[], #centres[]);
+  Exit;
+EndIf
 previous = 5; p = 10; l = 20;
+right_end = 0;         // x of the previous tooth's right foot
 For i In {0 : #angles[] - 1}
+  If (angles[i] <= 0 || angles[i] >= 90)
+    Error("joint_shear_AB.geo: tooth %g: angle %g deg is not in (0, 90)", i + 1, angles[i]);
+    Exit;
+  EndIf
   half = height / Tan(angles[i] * Pi / 180);
+  // Each tooth needs a flat on both sides: sorted, apart, inside the joint.
+  If (centres[i] - half <= right_end || centres[i] + half >= L)
+    Error("joint_shear_AB.geo: tooth %g (centre %g mm, base %g mm) overlaps the previous tooth or an end of the %g mm joint", i + 1, centres[i], 2 * half, L);
+    Exit;
+  EndIf
+  right_end = centres[i] + half;
   Point(p) = {centres[i] - half, 0, 0, tooth_size};
   Point(p + 1) = {centres[i], height, 0, tooth_size};
   Point(p + 2) = {centres[i] + half, 0, 0, tooth_size};

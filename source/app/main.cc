@@ -801,6 +801,60 @@ namespace
         return 2;
       }
   }
+
+  /// `cfm reproduce CASE [--quick] [--output DIR] [--prm-dir DIR]`; args[0] is
+  /// "reproduce". R5 starts its runs as processes of their own, so main() calls it
+  /// before MPI_Init, as `calibrate`.
+  int reproduce_command(const std::vector<std::string> &args)
+  {
+    bool        quick = false;
+    std::string output, prm_directory = "prm";
+    for (std::size_t i = 2; i < args.size(); ++i)
+      if (args[i] == "--quick")
+        quick = true;
+      else if (args[i] == "--output" && i + 1 < args.size())
+        output = args[++i];
+      else if (args[i] == "--prm-dir" && i + 1 < args.size())
+        prm_directory = args[++i];
+      else
+        {
+          std::cerr << "cfm reproduce: unknown argument '" << args[i]
+                    << "' (allowed: --quick, --output DIR, --prm-dir DIR)\n";
+          return 2;
+        }
+    if (args[1] != "R1" && args[1] != "R2" && args[1] != "R5")
+      {
+        std::cerr << "cfm reproduce: unknown case '" << args[1]
+                  << "' (available: R1, R2, R5; R3, R4 through ./cfm reproduce R3|R4)\n";
+        return 2;
+      }
+    // A quick R5 keeps its runs apart from the full one's: the same run names with
+    // another end time would overwrite an hour of runs.
+    const auto dir = !output.empty()                ? output :
+                     args[1] == "R5" && quick ? "output/reproduce/R5-quick" :
+                                                      "output/reproduce/" + args[1];
+    try
+      {
+        const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
+                            args[1] == "R2" ? cfm::scenes::reproduce_r2(dir) :
+                                              cfm::scenes::reproduce_r5(dir, prm_directory, quick);
+        report.write(dir);
+        std::ifstream md(dir + "/report.md");
+        std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
+        return report.all_pass() ? 0 : 1;
+      }
+    catch (const cfm::calibration::Interrupted &)
+      {
+        std::cerr << "cfm reproduce: interrupted; the finished runs are kept in " << dir
+                  << "/runs, run the same command again to go on\n";
+        return 130;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "cfm reproduce " << args[1] << ": error: " << e.what() << '\n';
+        return 2;
+      }
+  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -809,6 +863,8 @@ int main(int argc, char **argv)
   // outside MPI (Open MPI does not support fork/exec from an initialised process).
   if (argc >= 2 && std::string(argv[1]) == "calibrate")
     return calibrate_command(std::vector<std::string>(argv + 2, argv + argc));
+  if (argc >= 3 && std::string(argv[1]) == "reproduce" && std::string(argv[2]) == "R5")
+    return reproduce_command(std::vector<std::string>(argv + 1, argv + argc));
   // Every other command runs under MPI (a lone process is a world of one rank).
   MPI_Init(&argc, &argv);
   const int code = main_without_mpi(argc, argv);
@@ -866,40 +922,7 @@ int main_without_mpi(int argc, char **argv)
       return cfm::app::bench(quick, only, "output/bench");
     }
   if (command == "reproduce" && args.size() >= 2)
-    {
-      bool        quick = false;
-      std::string output, prm_directory = "prm";
-      for (std::size_t i = 2; i < args.size(); ++i)
-        if (args[i] == "--quick")
-          quick = true;
-        else if (args[i] == "--output" && i + 1 < args.size())
-          output = args[++i];
-        else if (args[i] == "--prm-dir" && i + 1 < args.size())
-          prm_directory = args[++i];
-      if (args[1] != "R1" && args[1] != "R2" && args[1] != "R5")
-        {
-          std::cerr << "cfm reproduce: unknown case '" << args[1]
-                    << "' (available: R1, R2, R5; R3, R4 through ./cfm reproduce R3|R4)\n";
-          return 2;
-        }
-      const auto dir = output.empty() ? "output/reproduce/" + args[1] : output;
-      try
-        {
-          const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
-                              args[1] == "R2" ? cfm::scenes::reproduce_r2(dir) :
-                                                cfm::scenes::reproduce_r5(dir, prm_directory, quick);
-          report.write(dir);
-          std::ifstream md(dir + "/report.md");
-          std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
-          return report.all_pass() ? 0 : 1;
-        }
-      catch (const cfm::calibration::Interrupted &)
-        {
-          std::cerr << "cfm reproduce: interrupted; the finished runs are kept in " << dir
-                    << "/runs, run the same command again to go on\n";
-          return 130;
-        }
-    }
+    return reproduce_command(args);
   if (command == "params" && (args.size() == 2 || (args.size() == 4 && args[2] == "--output")))
     return cfm::app::params(args[1], args.size() == 4 ? args[3] : "");
   if (command == "mesh-stats" && args.size() >= 2)

@@ -69,13 +69,58 @@ namespace cfm::calibration
 
     std::string read_text(const std::filesystem::path &file);
 
-    /// What makes a run: its scene (path and text: an edited scene is run again)
-    /// and the settings over it.
+    std::string trim(const std::string &s)
+    {
+      const auto a = s.find_first_not_of(" \t\r");
+      const auto b = s.find_last_not_of(" \t\r");
+      return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+    }
+
+    /// The scene's mesh or geometry file: `Mesh/File` from the settings over it, or
+    /// from the scene's `subsection Mesh`; relative to the scene. Empty if none.
+    std::filesystem::path mesh_file(const LabRun &run, const std::string &scene_text)
+    {
+      std::string file;
+      for (const auto &x : run.settings)
+        if (x.rfind("Mesh/File", 0) == 0 && x.find('=') != std::string::npos)
+          file = trim(x.substr(x.find('=') + 1));
+      if (file.empty())
+        {
+          std::istringstream       in(scene_text);
+          std::vector<std::string> sections;
+          for (std::string line; std::getline(in, line);)
+            {
+              line = trim(line.substr(0, line.find('#')));
+              if (line.rfind("subsection ", 0) == 0)
+                sections.push_back(trim(line.substr(11)));
+              else if (line == "end" && !sections.empty())
+                sections.pop_back();
+              else if (sections.size() == 1 && sections[0] == "Mesh" && line.rfind("set ", 0) == 0 &&
+                       trim(line.substr(4, line.find('=') - 4)) == "File")
+                file = trim(line.substr(line.find('=') + 1));
+            }
+        }
+      if (file.empty())
+        return {};
+      const std::filesystem::path path(file);
+      return path.is_absolute() ? path : std::filesystem::path(run.scene).parent_path() / path;
+    }
+
+    /// What makes a run: its scene (path and text: an edited scene is run again),
+    /// the text of its mesh or geometry file (an edited mesh too) and the settings
+    /// over it.
     std::string settings_text(const LabRun &run)
     {
-      char hash[32];
-      std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(read_text(run.scene)));
+      const auto  text = read_text(run.scene);
+      char        hash[32];
+      std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(text));
       std::string s = "scene = " + run.scene + "\nscene text hash = " + hash + "\n";
+      const auto  mesh = mesh_file(run, text);
+      if (!mesh.empty() && std::filesystem::exists(mesh))
+        {
+          std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(read_text(mesh)));
+          s += "mesh text hash = " + std::string(hash) + "\n";
+        }
       for (const auto &x : run.settings)
         s += x + "\n";
       return s;

@@ -450,6 +450,9 @@ namespace cfm::mesh
         std::ifstream      l(log);
         std::stringstream  text;
         text << l.rdbuf();
+        l.close();
+        std::filesystem::remove(tmp);
+        std::filesystem::remove(log);
         throw MeshError("gmsh failed to mesh '" + geo_file + "':\n" + text.str());
       }
     std::filesystem::rename(tmp, msh);

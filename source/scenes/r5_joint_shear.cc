@@ -13,6 +13,7 @@
 // (penetration) and the energy balance closed. Peak and residual stresses are
 // reported for comparison with Yang & Chiang's figures.
 #include <cfm/calibration/calibrate.h>
+#include <cfm/calibration/design.h>
 #include <cfm/io/plot.h>
 #include <cfm/scenes/reproduce.h>
 
@@ -53,10 +54,14 @@ namespace cfm::scenes
         names.push_back(name);
       while (std::getline(in, line))
         {
-          std::stringstream row(line);
-          std::string       cell;
-          for (std::size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i)
-            columns[names[i]].push_back(std::strtod(cell.c_str(), nullptr));
+          std::vector<double> values;
+          std::stringstream   row(line);
+          for (std::string cell; std::getline(row, cell, ',');)
+            values.push_back(std::strtod(cell.c_str(), nullptr));
+          if (values.size() != names.size()) // a row cut short (a run killed mid-write)
+            break;
+          for (std::size_t i = 0; i < names.size(); ++i)
+            columns[names[i]].push_back(values[i]);
         }
       return columns;
     }
@@ -76,9 +81,9 @@ namespace cfm::scenes
       const auto &s = c.at("shear_displacement_m"), &tau = c.at("shear_stress_Pa"),
                  &dil = c.at("dilation_m"), &ft = c.at("failed_in_tension"),
                  &fs = c.at("failed_in_shear");
-      double sx = 0, sy = 0, sxx = 0, sxy = 0, st = 0;
-      p.start   = from;
-      p.end     = from;
+      std::vector<double> x, y;
+      double              sum_tau = 0;
+      p.start = p.end = from;
       for (std::size_t i = 0; i < s.size(); ++i)
         {
           if (ft[i] + fs[i] > 0)
@@ -88,18 +93,17 @@ namespace cfm::scenes
             }
           if (s[i] < from)
             continue;
-          ++p.samples;
           p.end = s[i];
-          st += tau[i];
-          sx += s[i], sy += dil[i], sxx += s[i] * s[i], sxy += s[i] * dil[i];
+          x.push_back(s[i]), y.push_back(dil[i]);
+          sum_tau += tau[i];
         }
-      const double n = double(p.samples);
+      p.samples = x.size();
       // Half a millimetre of sliding at least, so that the damped stick-slip of the
       // servo-held half (1.5 % scatter) averages out.
       if (p.samples >= 5 && p.end - p.start >= 0.5e-3)
         {
-          p.tau           = st / n;
-          p.dilation_rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+          p.tau           = sum_tau / double(p.samples);
+          p.dilation_rate = calibration::least_squares_line(x, y).slope;
         }
       return p;
     }
@@ -118,10 +122,15 @@ namespace cfm::scenes
     r.case_name = "R5";
     r.title     = "Saw-tooth plaster joints A and AB in direct shear (thesis 7.3, Yang & Chiang 2000)";
     const std::string scene = prm_directory + "/joint_shear.prm";
-    if (!std::filesystem::exists(scene))
-      throw std::runtime_error("cfm reproduce R5: no scene '" + scene + "'");
-    const std::vector<Joint>  joints{{"A", "../meshes/joint_shear.geo", 15},
+    // The steepest tooth of each mesh is what Patton's rows assume: an edited
+    // joint_shear_AB.geo with other teeth needs this table changed too.
+    const std::vector<Joint> joints{{"A", "../meshes/joint_shear.geo", 15},
                                     {"AB", "../meshes/joint_shear_AB.geo", 30}};
+    if (!std::filesystem::exists(scene))
+      throw std::runtime_error("no scene '" + scene + "' (--prm-dir names the folder of joint_shear.prm)");
+    for (const auto &j : joints)
+      if (!std::filesystem::exists(prm_directory + "/" + j.mesh))
+        throw std::runtime_error("no mesh '" + prm_directory + "/" + j.mesh + "' for joint " + j.name);
     const std::vector<double> normal_stresses{0.39e6, 1.47e6};
     // Shear from 10 ms at 100 mm/s (after a 2 ms ramp): 6.9 mm by 80 ms; quick:
     // 1.9 mm by 30 ms (past the AB peak, and 0.9 mm of joint A's plateau after
@@ -170,7 +179,11 @@ namespace cfm::scenes
             continue;
           }
         const auto series = read_series(directory + "/runs/" + runs[k].id + "/time_series.csv");
-        if (series.count("shear_displacement_m") == 0 || series.count("failed_in_shear") == 0)
+        bool readable = !series.empty();
+        for (const char *column : {"shear_displacement_m", "shear_stress_Pa", "dilation_m",
+                                   "failed_in_tension", "failed_in_shear"})
+          readable = readable && series.count(column) && !series.at(column).empty();
+        if (!readable)
           {
             r.rows.push_back({id + "time series readable (1 = yes)", 1, 0, 1e-12, runs[k].id});
             continue;
@@ -179,11 +192,18 @@ namespace cfm::scenes
         const double patton = sn * std::tan((joint_friction + joint.steepest_tooth) * pi / 180);
         const auto   p      = intact_plateau(series, 1e-3);
         const std::string window =
-          std::isnan(p.tau) ? fmt("the first tooth point failed at %.3g mm of shear", p.first_failure * 1e3) :
-                              fmt("intact from %.2f to %.2f mm of shear", p.start * 1e3, p.end * 1e3);
+          !std::isnan(p.tau) ? fmt("intact from %.2f to %.2f mm of shear", p.start * 1e3, p.end * 1e3) :
+          !std::isnan(p.first_failure) ?
+                               fmt("the first tooth point failed at %.3g mm of shear", p.first_failure * 1e3) :
+                               fmt("the run sheared only %.3g mm past the first millimetre",
+                                   std::max(0.0, p.end - p.start) * 1e3);
+        // Joint A under 0.39 MPa rides its intact tooth for 3 mm in every mesh tried
+        // (1 and 2 mm cells, 30 and 100 mm/s): no plateau there is a fault, and the
+        // row fails. Elsewhere a tooth may break before the joint slides (reported).
+        const bool plateau_expected = joint.name == "A" && sn < 0.5e6;
         if (std::isnan(p.tau))
-          r.rows.push_back({id + "Patton plateau tau [MPa]", patton / 1e6, NAN, -1,
-                            "no intact sliding: " + window});
+          r.rows.push_back({id + "Patton plateau tau [MPa]", patton / 1e6, NAN,
+                            plateau_expected ? 0.03 : -1, "no intact sliding: " + window});
         else
           {
             // 3 %: the plateau's stick-slip scatter is 1.5 % (tests/scenes/joint_shear.sh).

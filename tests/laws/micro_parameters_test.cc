@@ -80,7 +80,7 @@ TEST(MicroParameters, TransjuraneSandstone)
 {
   // Table 6-9 prints K_IC = 0.7 MPa sqrt(m), but Table 6-14's k_t (0.731 / 0.803
   // TPa/mm) and 6.3.2's G_f = 87.1 J/m^2 both follow from K_IC = 0.67: with 0.7,
-  // Eq 5-30 gives k_t 9 % lower (6.70e5) and Eq 5-27 G_f = 90.4 J/m^2. The thesis
+  // Eq 5-30 gives k_t 8.4 % lower (6.70e5) and Eq 5-27 G_f = 90.4 J/m^2. The thesis
   // computed with the unrounded toughness; prm/rocks/transjurane_sandstone.prm
   // uses 0.67. sigma_t is the rock's BTS 2.8 MPa as for Augig granite.
   const RockProperties rock{12.5e9, 0.30, 2.8e6, 0.67e6, 0.8e6};
@@ -96,7 +96,7 @@ TEST(MicroParameters, TransjuraneSandstone)
   EXPECT_GT(rel(printed, 7.31e5 * MPa_per_mm), 0.08);
   // Table 6-10: delta_ut of the "Brazilian" t_c sweep (3 digits: tolerance 1 %).
   // They follow from Eq 5-11 with the plane-strain G_f (79.3 J/m^2), not the
-  // plane-stress 87.1 J/m^2 the text quotes beside them (that gives 9 % more).
+  // plane-stress 87.1 J/m^2 the text quotes beside them (that gives 10 % more).
   const double t_c[]     = {2.8e6, 5.6e6, 11.2e6, 19.6e6};
   const double delta_u[] = {0.0566e-3, 0.0283e-3, 0.0142e-3, 0.0081e-3};
   for (int i = 0; i < 4; ++i)
