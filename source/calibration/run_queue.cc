@@ -5,6 +5,7 @@
 // a crash of one cannot take the others with it, and a finished run is never
 // redone when the calibration is started again.
 #include <cfm/calibration/calibrate.h>
+#include <cfm/io/scene.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -69,37 +70,14 @@ namespace cfm::calibration
 
     std::string read_text(const std::filesystem::path &file);
 
-    std::string trim(const std::string &s)
-    {
-      const auto a = s.find_first_not_of(" \t\r");
-      const auto b = s.find_last_not_of(" \t\r");
-      return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-    }
-
-    /// The scene's mesh or geometry file: `Mesh/File` from the settings over it, or
-    /// from the scene's `subsection Mesh`; relative to the scene. Empty if none.
+    /// The scene's mesh or geometry file as the run reads it (`Mesh/File` after
+    /// the settings over the scene), relative to the scene. Empty if none.
     std::filesystem::path mesh_file(const LabRun &run, const std::string &scene_text)
     {
-      std::string file;
+      std::vector<io::Setting> settings;
       for (const auto &x : run.settings)
-        if (x.rfind("Mesh/File", 0) == 0 && x.find('=') != std::string::npos)
-          file = trim(x.substr(x.find('=') + 1));
-      if (file.empty())
-        {
-          std::istringstream       in(scene_text);
-          std::vector<std::string> sections;
-          for (std::string line; std::getline(in, line);)
-            {
-              line = trim(line.substr(0, line.find('#')));
-              if (line.rfind("subsection ", 0) == 0)
-                sections.push_back(trim(line.substr(11)));
-              else if (line == "end" && !sections.empty())
-                sections.pop_back();
-              else if (sections.size() == 1 && sections[0] == "Mesh" && line.rfind("set ", 0) == 0 &&
-                       trim(line.substr(4, line.find('=') - 4)) == "File")
-                file = trim(line.substr(line.find('=') + 1));
-            }
-        }
+        settings.push_back(io::parse_setting(x));
+      const std::string file = io::entry_value(io::apply_settings(scene_text, settings), {"Mesh"}, "File");
       if (file.empty())
         return {};
       const std::filesystem::path path(file);

@@ -885,6 +885,16 @@ namespace cfm::io
     }
   } // namespace
 
+  std::string entry_value(const std::string &content, const std::vector<std::string> &path,
+                          const std::string &entry)
+  {
+    std::string value;
+    for (const auto &st : scan_statements(content))
+      if (st.kind == PrmStatement::set && st.path == path && st.name == entry)
+        value = st.value;
+    return value;
+  }
+
   Setting parse_setting(const std::string &text)
   {
     const auto equal = text.find('=');

@@ -76,6 +76,11 @@ namespace cfm::io
   /// writes to used.prm), so line numbers in messages refer to it.
   std::string apply_settings(const std::string &content, const std::vector<Setting> &settings);
 
+  /// The value of `entry` in the subsection `path` of a parameter text, as
+  /// ParameterHandler reads it (the last one given); empty if the text has none.
+  std::string entry_value(const std::string &content, const std::vector<std::string> &path,
+                          const std::string &entry);
+
   /// Reads and validates a scene, `settings` applied over the file; throws
   /// InputError.
   Scene read_scene(const std::string &prm_file, const std::string &output_override = "",
