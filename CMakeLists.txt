@@ -33,6 +33,7 @@ add_library(cfm_core STATIC
   source/laws/cfm_law.cc
   source/laws/mixed_mode_potential.cc
   source/laws/micro_parameters.cc
+  source/laws/registry.cc
   source/mesh/gmsh_reader.cc
   source/model/model.cc
   source/model/fields.cc
@@ -63,6 +64,13 @@ add_library(cfm_input STATIC source/io/scene.cc source/calibration/plan.cc)
 target_include_directories(cfm_input SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 
+# Interface laws register themselves at static initialisation (laws/law.h), as the
+# monitors below: an object library linked into every executable.
+add_library(cfm_laws OBJECT
+  source/laws/rate_independent.cc
+  source/laws/elastic.cc)
+target_link_libraries(cfm_laws PUBLIC cfm_core)
+
 # Monitors register themselves at static initialisation: an object library, linked
 # directly into each executable that runs scenes (a static archive would drop them).
 add_library(cfm_monitors OBJECT
@@ -77,11 +85,11 @@ add_library(cfm_monitors OBJECT
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)
-target_link_libraries(cfm-solver PRIVATE cfm_input cfm_monitors)
+target_link_libraries(cfm-solver PRIVATE cfm_input cfm_monitors cfm_laws)
 
 enable_testing()
 add_subdirectory(tests)
 
 # Diagnostic: per-state energy audit of a scene's interface points (not run by CI).
 add_executable(cfm-energy-audit EXCLUDE_FROM_ALL benchmarks/energy_audit.cc)
-target_link_libraries(cfm-energy-audit PRIVATE cfm_input cfm_monitors)
+target_link_libraries(cfm-energy-audit PRIVATE cfm_input cfm_monitors cfm_laws)

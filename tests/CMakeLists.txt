@@ -2,41 +2,42 @@
 add_executable(cfm_unit_tests
   laws/cfm_law_test.cc
   laws/mixed_mode_potential_test.cc
+  laws/law_registry_test.cc
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc
   calibration/design_test.cc)
-target_link_libraries(cfm_unit_tests PRIVATE cfm_core GTest::gtest_main)
+target_link_libraries(cfm_unit_tests PRIVATE cfm_core cfm_laws GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Verification against analytical solutions (label verification).
 foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor quasi_static)
   add_executable(verify_${name} verification/${name}_test.cc)
-  target_link_libraries(verify_${name} PRIVATE cfm_core GTest::gtest_main)
+  target_link_libraries(verify_${name} PRIVATE cfm_core cfm_laws GTest::gtest_main)
   target_compile_definitions(verify_${name} PRIVATE CFM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/verification/data")
   gtest_discover_tests(verify_${name} PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # Results independent of the mesh file's numbering (reads the default scene).
 add_executable(verify_numbering verification/numbering_test.cc)
-target_link_libraries(verify_numbering PRIVATE cfm_input GTest::gtest_main)
+target_link_libraries(verify_numbering PRIVATE cfm_input cfm_laws GTest::gtest_main)
 target_compile_definitions(verify_numbering PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(verify_numbering PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
 # The particle generator: spacing, saturation, seeds, coverage, boundary groups.
 add_executable(verify_particles verification/particles_test.cc)
-target_link_libraries(verify_particles PRIVATE cfm_core GTest::gtest_main)
+target_link_libraries(verify_particles PRIVATE cfm_core cfm_laws GTest::gtest_main)
 gtest_discover_tests(verify_particles PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
 # Entries set over a parameter file (cfm run --set).
 add_executable(verify_settings verification/settings_test.cc)
-target_link_libraries(verify_settings PRIVATE cfm_input cfm_monitors GTest::gtest_main)
+target_link_libraries(verify_settings PRIVATE cfm_input cfm_laws cfm_monitors GTest::gtest_main)
 target_compile_definitions(verify_settings PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(verify_settings PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
 # Measurements as an extension point: a test monitor registers itself here.
 add_executable(verify_monitors verification/monitors_test.cc)
-target_link_libraries(verify_monitors PRIVATE cfm_input cfm_monitors GTest::gtest_main)
+target_link_libraries(verify_monitors PRIVATE cfm_input cfm_laws cfm_monitors GTest::gtest_main)
 target_compile_definitions(verify_monitors PRIVATE CFM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(verify_monitors PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 

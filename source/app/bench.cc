@@ -88,16 +88,16 @@ namespace cfm::app
     {
       model::ModelSpec spec;
       spec.regions = {{"rock", model::RegionType::breakable, {25.8e9, 0.23, 2650}}};
-      laws::CfmLawParameters law{};
+      laws::CohesiveProperties law;
       law.normal_stiffness = 1.95e15;
       law.shear_stiffness  = 1.98e14;
       law.tensile_strength = 24.15e6;
       law.cohesion         = 74.57e6;
       law.friction_angle   = 48.76 * M_PI / 180;
       law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
-      law.orthotropic_tension = true; // an energy-consistent run (doc/model-notes.md)
-      law.finalize();
-      spec.interface_materials = {{"rock", "rock", law}};
+      // Open shear on k_s: an energy-consistent run (doc/model-notes.md).
+      spec.interface_materials = {
+        {"rock", "rock", laws::make_law("RI", law, {{"Open shear stiffness", "k_s"}})}};
       return spec;
     }
 
@@ -257,8 +257,7 @@ namespace cfm::app
         const auto mesh = mesh::read_gmsh(msh, 1.0);
         const auto intact = model::build_model(mesh, bench_spec());
         auto       loose  = intact;
-        for (auto &h : loose.initial_history)
-          h.broken = 1, h.max_opening = loose.laws[0].ultimate_opening;
+        loose.initially_broken.assign(loose.n_interface_points, 1);
         auto settings = [](const bool contact) {
           dynamics::SolverSettings s;
           s.end_time   = 1;

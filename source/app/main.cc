@@ -398,11 +398,8 @@ namespace
     // The one known constitutive cause of created energy, named only where it applies.
     std::string stop_hint;
     for (const auto &law : model->laws)
-      if (!law.unbreakable && !law.orthotropic_tension && !law.mixed_mode_potential &&
-          law.shear_stiffness != law.normal_stiffness && local_damping == 0)
-        stop_hint = "Interfaces have k_s != k_t with 'Open shear stiffness = k_t': an undamped "
-                    "run then gains energy at every closure with slip (doc/model-notes.md); "
-                    "use 'Mixed mode = potential', or damping. ";
+      if (local_damping == 0 && !law->energy_caveat().empty())
+        stop_hint = law->energy_caveat() + " ";
     dynamics::Measurements last;
 
     // Interrupts and expressions that turned NaN, agreed across ranks so that all

@@ -5,9 +5,7 @@
 // interface forces, adds its loads and is advanced (doc/design.md).
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/printing.h>
-#include <cfm/laws/interface_kinematics.h>
-#include <cfm/laws/mixed_mode_potential.h>
-#include <cfm/laws/vector_exp.h>
+#include <cfm/laws/law_kernel.h>
 #include <cfm/model/fields.h>
 #include <cfm/model/kinematics.h>
 
@@ -123,7 +121,7 @@ namespace cfm::dynamics
         const bool breakable =
           m.n_interface_points > 0 &&
           std::any_of(m.laws.begin(), m.laws.end(),
-                      [](const laws::CfmLawParameters &law) { return !law.unbreakable; });
+                      [](const auto &law) { return law->can_break(); });
         safety = breakable ? 0.4 : 0.8;
       }
     if (settings.time_step > 0)
@@ -162,7 +160,7 @@ namespace cfm::dynamics
     force.assign(n_dofs, 0.0);
     external.assign(n_dofs, 0.0);
     point_force.assign(2 * (m.n_interface_points + 1), 0.0);
-    state = InterfaceState(m.initial_history);
+    state = InterfaceState(m.laws, m.point_law, m.initially_broken);
     constrained.assign(n_dofs, 0);
     has_body_force = settings.body_force[0] != 0 || settings.body_force[1] != 0;
     // With scaled masses the weight stays the physical one: g / scaling per unit
@@ -170,24 +168,36 @@ namespace cfm::dynamics
     for (double &g : settings.body_force)
       g /= m.mass_scaling;
     reaction.assign(m.boundaries.size(), {0, 0});
-    // Pre-cracked points start with D = 1 but have dissipated nothing in this run.
-    for (std::size_t p = 0; p < m.n_interface_points; ++p)
-      initial_dissipated += m.point_area[p] * laws::tensile_dissipated_energy(
-                                                m.laws[m.point_law[p]], state.get(p));
-    // One kernel for all points: the mixed-mode potential's if any law uses it,
-    // else the thesis's; points of a law of the other kind take the scalar law.
-    potential_kernel = std::any_of(m.laws.begin(), m.laws.end(), [](const auto &law) {
-      return !law.unbreakable && law.mixed_mode_potential;
-    });
-    for (const auto &law : m.laws)
-      {
-        const bool common = !law.unbreakable && law.mixed_mode_potential == potential_kernel &&
-                            law.cohesion > 0 && law.critical_opening > 0 &&
-                            law.critical_slip > 0;
-        kernel_laws.push_back({law.normal_stiffness, law.shear_stiffness, law.shear_weight,
-                               common ? law.critical_opening : -1.0, law.inv_critical_opening,
-                               law.critical_slip, common ? 1 / law.critical_slip : 0.0});
-      }
+    // One kernel per law type (several materials of one type share it).
+    {
+      std::vector<const laws::Law *> representative;
+      std::vector<unsigned char>      kernel_of_material(m.laws.size());
+      for (std::size_t l = 0; l < m.laws.size(); ++l)
+        {
+          std::size_t k = 0;
+          while (k < representative.size() && typeid(*representative[k]) != typeid(*m.laws[l]))
+            ++k;
+          if (k == representative.size())
+            representative.push_back(m.laws[l].get());
+          kernel_of_material[l] = static_cast<unsigned char>(k);
+        }
+      if (representative.size() > 255)
+        throw std::invalid_argument("more than 255 interface law types in one run");
+      for (std::size_t k = 0; k < representative.size(); ++k)
+        {
+          std::vector<const laws::Law *> mine(m.laws.size(), nullptr);
+          for (std::size_t l = 0; l < m.laws.size(); ++l)
+            if (kernel_of_material[l] == k)
+              mine[l] = m.laws[l].get();
+          law_kernels.push_back(representative[k]->kernel(mine));
+        }
+      if (law_kernels.size() > 1)
+        {
+          point_kernel.resize(m.n_interface_points);
+          for (std::size_t p = 0; p < m.n_interface_points; ++p)
+            point_kernel[p] = kernel_of_material[m.point_law[p]];
+        }
+    }
 
     for (std::size_t n = 0; n < m.n_nodes; ++n)
       for (int d = 0; d < 2; ++d)
@@ -535,134 +545,8 @@ namespace cfm::dynamics
     nx = n[0], ny = n[1];
   }
 
-  void ExplicitSolver::interface_point(const std::size_t p, double &delta_n, double &delta_s)
-  {
-    if (!released.empty() && released[p] == 2) // its faces are in general contact
-      {
-        point_force[2 * p] = point_force[2 * p + 1] = 0.0;
-        delta_n = delta_s = 0.0;
-        return;
-      }
-    const int a = point_dof[2 * p], b = point_dof[2 * p + 1];
-    double    nx, ny;
-    current_normal(p, nx, ny);
-    auto h = state.get(p);
-    laws::interface_force(m.laws[m.point_law[p]], nx, ny, u[b] - u[a], u[b + 1] - u[a + 1],
-                          m.point_area[p], h, point_force[2 * p], point_force[2 * p + 1], delta_n,
-                          delta_s);
-    state.set(p, h);
-  }
-
   namespace
   {
-    constexpr std::size_t kernel_block = 512;
-
-    /// The common path of the law (spec §3, the branches of laws::evaluate for an
-    /// intact point with delta_max <= delta_ct): tension hardening T = k_t
-    /// exp(-delta_eff/delta_ct) (delta_n, w delta_s) (Eq 5-3, 5-9, 5-10), or, closed,
-    /// the penalty k_t delta_n and shear hardening k_s delta_s exp(-|delta_s|/delta_cs)
-    /// (Eq 5-6), in the frame of the unit normal nrm[2 (e - edge0)] of the point's
-    /// edge e. Evaluated for every point of [begin, end) without a branch so that
-    /// the loop vectorises (no conditional store either: GCC does not vectorise
-    /// those here). Forces go to pf, the new history to the block arrays next_*,
-    /// the caller copies it back; a point off the common path is flagged in
-    /// `other`, for the full law, which then overwrites its force and next_*.
-    template <bool one_law, typename Law>
-    unsigned common_path(const std::size_t begin, const std::size_t end,
-                         const Law *__restrict law_table, const unsigned *__restrict point_law,
-                         const int *__restrict point_dof, const double *__restrict nrm,
-                         const std::size_t edge0, const double *__restrict area /*per edge*/,
-                         const double *__restrict u,
-                         const double *__restrict max_opening,
-                         const unsigned char *__restrict broken, double *__restrict pf,
-                         double *__restrict next_max_opening,
-                         double *__restrict next_shear_traction,
-                         double *__restrict next_previous_slip, unsigned char *__restrict other)
-    {
-      unsigned n_other = 0;
-#pragma omp simd reduction(+ : n_other)
-      for (std::size_t p = begin; p < end; ++p)
-        {
-          const Law     &L = law_table[one_law ? 0 : point_law[p]];
-          // int dof indices: the gathers use them as they are (no widening).
-          const int      a = point_dof[2 * p], b = point_dof[2 * p + 1];
-          const double   jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
-          const std::size_t edge = p / 2; // points 2e and 2e + 1 share an edge
-          const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
-          const double   dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
-          const double   w = L.shear_weight, kt = L.normal_stiffness;
-          const double   deff    = std::sqrt(dn * dn + w * ds * ds);
-          const double   abs_ds  = std::fabs(ds);
-          const bool     tension = dn >= 0.0;
-          const double   e = laws::exp_vectorizable(tension ? -deff * L.inv_critical_opening :
-                                                              -abs_ds * L.inv_critical_slip);
-          const double   tn = tension ? kt * e * dn : kt * dn;
-          const double   ts = tension ? kt * e * w * ds : L.shear_stiffness * ds * e;
-          const double   hm = max_opening[p];
-          // common_limit < 0 for a law without a common path: never true.
-          const bool common = (broken[p] == 0) & (hm <= L.common_limit) &
-                              (tension ? deff <= L.common_limit : abs_ds <= L.critical_slip);
-          const double      A = area[edge];
-          const std::size_t i = p - begin;
-          pf[2 * p]              = -A * (tn * nx - ts * ny);
-          pf[2 * p + 1]          = -A * (tn * ny + ts * nx);
-          next_max_opening[i]    = tension & (deff > hm) ? deff : hm;
-          next_shear_traction[i] = tension ? 0.0 : ts;
-          next_previous_slip[i]  = ds;
-          other[i]               = !common;
-          n_other += !common;
-        }
-      return n_other;
-    }
-
-    /// The common path of the mixed-mode potential: an intact point that stays in
-    /// the reversible range (lambda <= 1, never damaged, not broken), the traction
-    /// grad Psi of laws::potential_intact, the same function the scalar law calls.
-    /// As common_path, plus the opening the potential's booking needs.
-    template <bool one_law, typename Law>
-    unsigned potential_path(const std::size_t begin, const std::size_t end,
-                            const Law *__restrict law_table,
-                            const unsigned *__restrict point_law,
-                            const int *__restrict point_dof, const double *__restrict nrm,
-                            const std::size_t edge0, const double *__restrict area,
-                            const double *__restrict u, const double *__restrict max_opening,
-                            const unsigned char *__restrict broken, double *__restrict pf,
-                            double *__restrict next_max_opening,
-                            double *__restrict next_shear_traction,
-                            double *__restrict next_previous_slip,
-                            double *__restrict next_previous_opening,
-                            unsigned char *__restrict other)
-    {
-      unsigned n_other = 0;
-#pragma omp simd reduction(+ : n_other)
-      for (std::size_t p = begin; p < end; ++p)
-        {
-          const Law        &L = law_table[one_law ? 0 : point_law[p]];
-          const int         a = point_dof[2 * p], b = point_dof[2 * p + 1];
-          const double      jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
-          const std::size_t edge = p / 2;
-          const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
-          const double      dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
-          const auto        t  = laws::potential_intact(L.normal_stiffness, L.shear_stiffness,
-                                                        L.inv_critical_opening,
-                                                        L.inv_critical_slip, dn, ds);
-          const double      hm = max_opening[p];
-          const double      reached = t.lambda * L.common_limit; // lambda as delta_max
-          const bool common = (broken[p] == 0) & (hm <= L.common_limit) & (t.lambda <= 1.0);
-          const double      A = area[edge];
-          const std::size_t i = p - begin;
-          pf[2 * p]                = -A * (t.normal * nx - t.shear * ny);
-          pf[2 * p + 1]            = -A * (t.normal * ny + t.shear * nx);
-          next_max_opening[i]      = reached > hm ? reached : hm;
-          next_shear_traction[i]   = t.shear;
-          next_previous_slip[i]    = ds;
-          next_previous_opening[i] = dn;
-          other[i]                 = !common;
-          n_other += !common;
-        }
-      return n_other;
-    }
-
     /// What plain_cells reads per cell, from the run's first cell.
     struct PlainCellData
     {
@@ -760,17 +644,24 @@ namespace cfm::dynamics
     }
   } // namespace
 
-  void ExplicitSolver::interface_pass_fast(const Range points)
+  void ExplicitSolver::interface_pass(const Range points, const bool general, double *stored)
   {
-    constexpr std::size_t block = kernel_block;
-    double                next_max_opening[block], next_shear_traction[block], next_slip[block];
-    double                next_opening[block];
+    if (law_kernels.empty())
+      return;
+    constexpr std::size_t block = laws::kernel_block;
     double                current_normal_block[block]; // 2 per edge, block / 2 edges
-    unsigned char         other[block];
-    const bool            one_law = kernel_laws.size() == 1;
+    laws::PointBlock      b{};
+    b.point_law   = m.point_law.data();
+    b.point_dof   = point_dof.data();
+    b.area        = edge_area.data();
+    b.u           = u.data();
+    b.released    = released.empty() ? nullptr : released.data();
+    b.dt          = dt;
+    b.state       = state.arrays();
+    b.point_force = point_force.data();
     for (std::size_t begin = points.begin; begin < points.end; begin += block)
       {
-        const std::size_t end = std::min(begin + block, points.end), n = end - begin;
+        const std::size_t end = std::min(begin + block, points.end);
         // The edges' unit normals: the reference ones, or (co-rotational) those of
         // the current mid-plane, once per edge for its two points.
         const std::size_t edge0 = begin / 2, n_edges = (end - begin) / 2;
@@ -780,45 +671,24 @@ namespace cfm::dynamics
             current_normals(edge0, n_edges, current_normal_block);
             normals = current_normal_block;
           }
-        unsigned n_other;
-        if (potential_kernel)
+        // Runs of points of one law type (an edge's two points share their law).
+        for (std::size_t first = begin; first < end;)
           {
-            const auto kernel =
-              one_law ? potential_path<true, KernelLaw> : potential_path<false, KernelLaw>;
-            n_other = kernel(begin, end, kernel_laws.data(), m.point_law.data(),
-                             point_dof.data(), normals, edge0, edge_area.data(), u.data(),
-                             state.max_opening.data(), state.broken.data(), point_force.data(),
-                             next_max_opening, next_shear_traction, next_slip, next_opening,
-                             other);
-          }
-        else
-          {
-            const auto kernel =
-              one_law ? common_path<true, KernelLaw> : common_path<false, KernelLaw>;
-            n_other = kernel(begin, end, kernel_laws.data(), m.point_law.data(),
-                             point_dof.data(), normals, edge0, edge_area.data(), u.data(),
-                             state.max_opening.data(), state.broken.data(), point_force.data(),
-                             next_max_opening, next_shear_traction, next_slip, other);
-          }
-        if (n_other > 0)
-          for (std::size_t i = 0; i < n; ++i)
-            if (other[i])
+            std::size_t last = end;
+            unsigned    k    = 0;
+            if (!point_kernel.empty())
               {
-                // The full law on the untouched history; its result goes where the
-                // copy below takes it from.
-                const std::size_t p = begin + i;
-                double            delta_n, delta_s;
-                interface_point(p, delta_n, delta_s);
-                next_max_opening[i]    = state.max_opening[p];
-                next_shear_traction[i] = state.shear_traction[p];
-                next_slip[i]           = state.previous_slip[p];
-                next_opening[i]        = state.previous_opening[p];
+                k    = point_kernel[first];
+                last = first + 2;
+                while (last < end && point_kernel[last] == k)
+                  last += 2;
               }
-        std::copy_n(next_max_opening, n, state.max_opening.data() + begin);
-        std::copy_n(next_shear_traction, n, state.shear_traction.data() + begin);
-        std::copy_n(next_slip, n, state.previous_slip.data() + begin);
-        if (potential_kernel)
-          std::copy_n(next_opening, n, state.previous_opening.data() + begin);
+            b.begin  = first;
+            b.end    = last;
+            b.normal = normals + 2 * (first / 2 - edge0);
+            law_kernels[k]->run(b, general, stored);
+            first = last;
+          }
       }
   }
 
@@ -913,7 +783,7 @@ namespace cfm::dynamics
             const double opening = jx * nx + jy * ny, slip = -jx * ny + jy * nx;
             away = away || std::abs(slip) > 0.5 * L || opening > release_opening * L;
             stored += m.point_area[p] *
-                      laws::stored_energy(m.laws[m.point_law[p]], opening, slip, state.get(p));
+                      m.laws[m.point_law[p]]->stored_energy(opening, slip, state.get(p));
           }
         if (!away)
           continue;
@@ -977,14 +847,7 @@ namespace cfm::dynamics
     // stored energy; otherwise block by block with the cells below.
     if constexpr (measure)
       {
-        for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
-          {
-            double delta_n, delta_s;
-            interface_point(p, delta_n, delta_s);
-            if (released.empty() || released[p] != 2)
-              interface_energy += m.point_area[p] * laws::stored_energy(m.laws[m.point_law[p]],
-                                                                        delta_n, delta_s, state.get(p));
-          }
+        interface_pass(partition.points, true, &interface_energy);
         partition.point_force.run(point_force, false); // forces my nodes gather from others
       }
 
@@ -1140,7 +1003,7 @@ namespace cfm::dynamics
         };
         for (const auto &block : blocks)
           {
-            interface_pass_fast(block.points);
+            interface_pass(block.points, false, nullptr);
             for (std::size_t k = block.runs.begin; k < block.runs.end; ++k)
               run(plain_runs[k]);
           }
@@ -1259,12 +1122,10 @@ namespace cfm::dynamics
         sums[3] = external_work, sums[4] = -damping_work;
         for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
           {
-            const auto &lp = m.laws[m.point_law[p]];
-            const auto  h  = state.get(p);
-            sums[5] += m.point_area[p] * (laws::tensile_dissipated_energy(lp, h) + h.shear_dissipated);
-            if (h.broken)
-              sums[7] += 1, sums[by_mode + (h.broken == 1 ? 0 : 1)] += 1;
-            else if (!lp.unbreakable && h.max_opening > lp.critical_opening)
+            sums[5] += m.point_area[p] * state.dissipated[p];
+            if (const unsigned char mode = state.broken[p])
+              sums[7] += 1, sums[by_mode + (mode == laws::failed_in_tension ? 0 : 1)] += 1;
+            else if (m.laws[m.point_law[p]]->damage(state.get(p)) > 0)
               sums[6] += 1;
           }
         for (std::size_t b = 0; b < nb; ++b)
@@ -1298,7 +1159,7 @@ namespace cfm::dynamics
         r.contact_elastic      = contact_energy; // one rank
         r.external_work        = sums[3];
         r.damping_dissipated   = sums[4];
-        r.interface_dissipated = sums[5] - initial_dissipated +
+        r.interface_dissipated = sums[5] +
                                  (contact ? contact->friction_work() + released_energy : 0.0);
         r.damaged              = std::size_t(sums[6] + 0.5);
         r.broken               = std::size_t(sums[7] + 0.5);
@@ -1395,11 +1256,9 @@ namespace cfm::dynamics
       return;
     gather_segments(u, 2, partition.node_begin, partition);
     gather_segments(v, 2, partition.node_begin, partition);
-    gather_segments(state.max_opening, 1, partition.point_begin, partition);
-    gather_segments(state.shear_traction, 1, partition.point_begin, partition);
-    gather_segments(state.previous_slip, 1, partition.point_begin, partition);
-    gather_segments(state.shear_dissipated, 1, partition.point_begin, partition);
-    gather_segments(state.previous_opening, 1, partition.point_begin, partition);
+    for (unsigned k = 0; k < state.n_fields; ++k)
+      gather_bytes(state.field(k), sizeof(double), partition.point_begin, partition);
+    gather_segments(state.dissipated, 1, partition.point_begin, partition);
     gather_bytes(state.broken.data(), 1, partition.point_begin, partition);
   }
 
@@ -1451,7 +1310,7 @@ namespace cfm::dynamics
         jump[2 * p + 1] = -jx * ny + jy * nx; // delta_s, tangent s = (-n_y, n_x)
         // Evaluated on a copy of the history: the traction the next step will see.
         auto       h  = state.get(p);
-        const auto tr = laws::evaluate(m.laws[m.point_law[p]], jump[2 * p], jump[2 * p + 1], h);
+        const auto tr = m.laws[m.point_law[p]]->evaluate(jump[2 * p], jump[2 * p + 1], dt, h);
         traction[2 * p]     = tr.normal;
         traction[2 * p + 1] = tr.shear;
       }

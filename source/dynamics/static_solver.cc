@@ -61,9 +61,9 @@ namespace cfm::dynamics
     // Interfaces: K = a (k_t n n^T + k_s s s^T) on [u_B - u_A].
     for (std::size_t p = 0; p < m.n_interface_points; ++p)
       {
-        if (m.initial_history[p].broken)
+        if (m.initially_broken[p])
           continue;
-        const auto  &law = m.laws[m.point_law[p]];
+        const auto   law = m.laws[m.point_law[p]]->properties();
         const double nx = m.point_normal[2 * p], ny = m.point_normal[2 * p + 1];
         const double a  = m.point_area[p];
         const double kt = law.normal_stiffness * a, ks = law.shear_stiffness * a;

@@ -228,7 +228,8 @@ namespace cfm::io
     for (std::size_t law = 0; law < scene.model.interface_materials.size() && law < model.laws.size(); ++law)
       {
         const auto &spec = scene.model.interface_materials[law];
-        const auto &p    = model.laws[law];
+        const auto &p    = model.laws[law]->properties();
+        const bool  breakable = model.laws[law]->can_break();
         double      E    = 0;
         std::string region;
         for (const auto &r : scene.model.regions)
@@ -241,7 +242,7 @@ namespace cfm::io
         std::size_t n_points = 0;
         for (std::size_t q = 0; q < model.n_interface_points; ++q)
           if (model.point_law[q] == law &&
-              (q >= model.initial_history.size() || !model.initial_history[q].broken))
+              (q >= model.initially_broken.size() || !model.initially_broken[q]))
             edge_sum += 2 * model.point_area[q] / model.thickness, ++n_points;
         if (n_points == 0 || !(E > 0))
           continue;
@@ -272,14 +273,14 @@ namespace cfm::io
                                  "x shorter than k d/E = 100 would. Is the mesh in '" + unit +
                                  "' ('Length unit')?");
           }
-        if (!p.unbreakable)
+        if (breakable)
           {
             if (p.tensile_strength > E / 10)
               warnings.push_back(where + ", entry 'Tensile strength [MPa]': t_c = " +
                                  number(p.tensile_strength / 1e6) + " MPa is above E/10 = " +
                                  number(E / 1e7) + " MPa, the theoretical strength of a solid; the "
                                  "entry is in MPa");
-            const double G = laws::fracture_energy(p);
+            const double G = model.laws[law]->fracture_energy();
             if (G < 0.1 || G > 1e6)
               warnings.push_back(where + ": the fracture energy G_f = " + number(G) +
                                  " J/m^2 ('Fracture energy [J/m^2]', or from 'Ultimate opening [um]') "

@@ -5,6 +5,7 @@
 // headers out of this translation unit.
 #include <cfm/io/output.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -159,7 +160,20 @@ namespace cfm::io
         solver.interface_fields(jump, traction);
         const auto        &u = solver.displacement();
         std::vector<float> points(3 * np), disp(3 * np), opening(np), slip(np), tn(np), ts(np),
-          damage(np), broken(np);
+          damage(np), broken(np), dissipated(np);
+        // The history fields the laws of the run declare, by name (a point whose
+        // law has no such field shows 0).
+        std::vector<std::string>                     field_names;
+        std::vector<std::vector<unsigned>>           field_slot(m.laws.size());
+        for (std::size_t l = 0; l < m.laws.size(); ++l)
+          for (const auto &f : m.laws[l]->history_fields())
+            {
+              const auto it = std::find(field_names.begin(), field_names.end(), f.name);
+              field_slot[l].push_back(unsigned(it - field_names.begin()));
+              if (it == field_names.end())
+                field_names.push_back(f.name);
+            }
+        std::vector<std::vector<float>> fields(field_names.size(), std::vector<float>(np, 0.0f));
         for (std::size_t p = 0; p < np; ++p)
           {
             const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
@@ -168,12 +182,17 @@ namespace cfm::io
                 points[3 * p + d] = float(m.reference_position[2 * a + d]);
                 disp[3 * p + d]   = float(0.5 * (u[2 * a + d] + u[2 * b + d]));
               }
-            opening[p] = float(jump[2 * p]);
-            slip[p]    = float(jump[2 * p + 1]);
-            tn[p]      = float(traction[2 * p]);
-            ts[p]      = float(traction[2 * p + 1]);
-            damage[p]  = float(laws::damage(m.laws[m.point_law[p]], solver.history(p)));
-            broken[p]  = float(solver.history(p).broken ? 1 : 0);
+            const auto h = solver.history(p);
+            const auto &law = *m.laws[m.point_law[p]];
+            opening[p]    = float(jump[2 * p]);
+            slip[p]       = float(jump[2 * p + 1]);
+            tn[p]         = float(traction[2 * p]);
+            ts[p]         = float(traction[2 * p + 1]);
+            damage[p]     = float(law.damage(h));
+            broken[p]     = float(h.broken);
+            dissipated[p] = float(h.dissipated);
+            for (std::size_t k = 0; k < field_slot[m.point_law[p]].size(); ++k)
+              fields[field_slot[m.point_law[p]][k]][p] = float(h.field[k]);
           }
         std::vector<std::int32_t> conn(np);
         for (std::size_t p = 0; p < np; ++p)
@@ -185,7 +204,11 @@ namespace cfm::io
         f.add_point_array("normal_traction", 1, std::move(tn));
         f.add_point_array("shear_traction", 1, std::move(ts));
         f.add_point_array("damage", 1, std::move(damage));
+        // 0 intact, 1 failed in tension, 2 failed in compression-shear.
         f.add_point_array("broken", 1, std::move(broken));
+        f.add_point_array("dissipated_energy", 1, std::move(dissipated));
+        for (std::size_t k = 0; k < field_names.size(); ++k)
+          f.add_point_array(field_names[k], 1, std::move(fields[k]));
         const std::string name = std::string("fields/interfaces_") + suffix;
         f.write(directory + "/" + name, points, conn, 2, 3 /* VTK_LINE */);
         interface_frames.emplace_back(time, name);

@@ -115,9 +115,8 @@ namespace cfm::io
         {
           const auto h0 = solver.history(p), h1 = solver.history(p + 1);
           const bool broken  = h0.broken || h1.broken;
-          const auto &law    = m.laws[m.point_law[p]];
-          const bool damaged = !law.unbreakable && (h0.max_opening > law.critical_opening ||
-                                                    h1.max_opening > law.critical_opening);
+          const auto &law    = *m.laws[m.point_law[p]];
+          const bool damaged = law.damage(h0) > 0 || law.damage(h1) > 0;
           if (pass == 0 && damaged && !broken)
             line(&m.reference_position[2 * m.point_nodes[2 * p]],
                  &m.reference_position[2 * m.point_nodes[2 * (p + 1)]], {240, 150, 30}, 2);

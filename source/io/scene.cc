@@ -5,6 +5,8 @@
 // after Gmsh physical groups; the file is scanned for them before it is parsed so
 // that every entry is still declared and checked.
 #include <cfm/io/scene.h>
+#include <cfm/laws/cfm_law.h>
+#include <cfm/laws/law.h>
 #include <cfm/monitors/monitor.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -38,6 +40,8 @@ namespace cfm::io
       double      density            = 2650;
     };
 
+    std::unique_ptr<Patterns::PatternBase> monitor_pattern(const std::string &p);
+
     struct InterfaceEntries
     {
       std::string name;
@@ -49,9 +53,9 @@ namespace cfm::io
       double      fracture_energy             = 0;
       double      ultimate_opening_um         = 0;
       bool        unbreakable                 = false;
-      std::string open_shear                  = "k_t";
-      std::string damaged_closure             = "secant";
-      std::string mixed_mode                  = "thesis";
+      std::string law                         = "RI";
+      /// Every registered law's own entries (laws/law.h), as given or by default.
+      std::map<std::string, std::string> law_values;
       std::string micro_parameters            = "given";
       double      rock_tensile_strength_MPa   = 0;
       double      mode_I_toughness            = 0;
@@ -331,31 +335,22 @@ namespace cfm::io
                             Patterns::Double(0, max_double));
           prm.add_parameter("Unbreakable", i.unbreakable,
                             "Linear springs k_t, k_s that never damage (R1).");
-          prm.add_parameter("Open shear stiffness", i.open_shear,
-                            "Shear stiffness while the interface is open (delta_n >= 0). "
-                            "k_t: Eq 5-2/5-10 as printed (open shear strength t_c); closing "
-                            "at non-zero slip creates energy when k_s != k_t. k_s: weighted "
-                            "delta_eff, energy-consistent, open shear strength "
-                            "sqrt(k_s/k_t) t_c. Same for pure opening or k_s = k_t "
-                            "(doc/model-notes.md).",
-                            Patterns::Selection("k_t|k_s"));
-          prm.add_parameter("Damaged closure", i.damaged_closure,
-                            "Shear of a partly damaged bond while closed. secant: on its "
-                            "tension secant, continuous and energy-consistent; scaled "
-                            "cohesion: Eq 5-6 with c_c(1-D), which creates energy at every "
-                            "closure (doc/model-notes.md).",
-                            Patterns::Selection("secant|scaled cohesion"));
-          prm.add_parameter("Mixed mode", i.mixed_mode,
-                            "How opening and sliding combine. thesis: Eq 5-2..5-10 as "
-                            "printed, with the two options above. potential: one "
-                            "normalised opening drives both modes from a potential; the "
-                            "pure-mode curves are the thesis's (Eq 5-3/5-5 in opening, "
-                            "same G_f; Eq 5-6 then friction in shear), and traction and "
-                            "energy are continuous for any k_s/k_t and c_c/t_c, so "
-                            "undamped runs with k_s != k_t conserve energy. Needs "
-                            "Cohesion > 0; the two options above must stay at their "
-                            "defaults (doc/model-notes.md).",
-                            Patterns::Selection("thesis|potential"));
+          prm.add_parameter("Law", i.law,
+                            "The interface law (laws/law.h registers them): " +
+                              [] {
+                                std::string d;
+                                for (const auto *r : laws::registered_laws())
+                                  d += "\n  " + r->name + ": " + r->description + ".";
+                                return d;
+                              }() +
+                              "\nThe entries marked (Law = <name>) belong to that law only.",
+                            Patterns::Selection(laws::law_names("|")));
+          for (const auto *r : laws::registered_laws())
+            for (const auto &entry : r->entries)
+              if (i.law_values.emplace(entry.name, entry.default_value).second)
+                prm.add_parameter(entry.name, i.law_values[entry.name],
+                                  "(Law = " + r->name + ") " + entry.documentation,
+                                  *monitor_pattern(entry.pattern));
           prm.add_parameter("Micro-parameters", i.micro_parameters,
                             "given: k_t, k_s and G_f (or delta_ut) as entered. from rock: "
                             "computed from the regions' E and nu, the scene's Plane state "
@@ -1209,53 +1204,56 @@ namespace cfm::io
               throw fail(where + ", entry 'Shear stiffness [MPa/mm]'",
                          "must be set and > 0 (or 'Micro-parameters = from rock')");
           }
-        laws::CfmLawParameters law{};
-        law.normal_stiffness = k_t_MPa_per_mm * 1e9; // MPa/mm -> Pa/m
-        law.shear_stiffness  = k_s_MPa_per_mm * 1e9;
-        law.tensile_strength = i.tensile_strength_MPa * 1e6;
-        law.cohesion         = i.cohesion_MPa * 1e6;
-        law.friction_angle   = i.friction_angle_deg * M_PI / 180;
-        law.unbreakable      = i.unbreakable;
-        law.orthotropic_tension = i.open_shear == "k_s";
-        law.secant_closure      = i.damaged_closure == "secant";
-        law.mixed_mode_potential = i.mixed_mode == "potential";
-        if (law.mixed_mode_potential && !i.unbreakable &&
-            (i.open_shear != "k_t" || i.damaged_closure != "secant"))
-          throw fail(where, "'Mixed mode = potential' has its own open shear and damaged "
-                            "closure: remove 'Open shear stiffness' and 'Damaged closure' "
-                            "(or use 'Mixed mode = thesis')");
-        if (law.mixed_mode_potential && !i.unbreakable && !(law.cohesion > 0))
-          throw fail(where + ", entry 'Cohesion [MPa]'",
-                     "must be > 0 with 'Mixed mode = potential'");
-        if (!i.unbreakable)
+        // The law: `Law`, or elastic springs for `Unbreakable = true` (R1's name).
+        if (i.unbreakable && i.law != "RI" && i.law != "elastic")
+          throw fail(where + ", entry 'Unbreakable'",
+                     "'Unbreakable = true' is 'Law = elastic'; remove one of them");
+        const std::string            law_name = i.unbreakable ? "elastic" : i.law;
+        const laws::LawRegistration *chosen   = laws::find_law(law_name);
+        for (const auto *r : laws::registered_laws())
+          for (const auto &entry : r->entries)
+            if (i.law_values.at(entry.name) != entry.default_value &&
+                std::none_of(chosen->entries.begin(), chosen->entries.end(),
+                             [&](const laws::LawEntry &c) { return c.name == entry.name; }))
+              throw fail(where + ", entry '" + entry.name + "'",
+                         "belongs to 'Law = " + r->name + "'; this interface has 'Law = " +
+                           law_name + "': remove it");
+        laws::LawInput input;
+        input.where = "'" + prm_file + "', " + where;
+        auto &c     = input.properties;
+        c.normal_stiffness = k_t_MPa_per_mm * 1e9; // MPa/mm -> Pa/m
+        c.shear_stiffness  = k_s_MPa_per_mm * 1e9;
+        c.tensile_strength = i.tensile_strength_MPa * 1e6;
+        c.cohesion         = i.cohesion_MPa * 1e6;
+        c.friction_angle   = i.friction_angle_deg * M_PI / 180;
+        if (chosen->cohesive)
           {
-            if (!(law.tensile_strength > 0))
+            if (!(c.tensile_strength > 0))
               throw fail(where + ", entry 'Tensile strength [MPa]'", "must be > 0");
             const bool energy = fracture_energy > 0, opening = i.ultimate_opening_um > 0;
             if (energy == opening)
               throw fail(where, "give exactly one of 'Fracture energy [J/m^2]' and "
                                 "'Ultimate opening [um]' (> 0)");
-            law.ultimate_opening =
+            c.ultimate_opening =
               opening ? i.ultimate_opening_um * 1e-6 :
                         laws::ultimate_opening_from_fracture_energy(fracture_energy,
-                                                                    law.tensile_strength,
-                                                                    law.normal_stiffness);
+                                                                    c.tensile_strength,
+                                                                    c.normal_stiffness);
           }
+        for (const auto &entry : chosen->entries)
+          input.values[entry.name] = i.law_values.at(entry.name);
+        std::shared_ptr<const laws::Law> law;
         try
           {
-            law.finalize();
+            law = chosen->create(input);
           }
         catch (const std::invalid_argument &x)
           {
-            throw fail(where, x.what());
+            throw InputError(x.what());
           }
-        if (!law.unbreakable && !law.orthotropic_tension && !law.mixed_mode_potential &&
-            std::abs(law.shear_stiffness - law.normal_stiffness) > 1e-6 * law.normal_stiffness &&
-            e.local_damping == 0)
-          scene.warnings.push_back(
-            "'" + prm_file + "', " + where + ": k_s != k_t with 'Open shear stiffness = k_t' "
-            "and no damping: closing at non-zero slip creates energy in an undamped run "
-            "(doc/model-notes.md); watch the energy balance, or use 'Mixed mode = potential'");
+        if (e.local_damping == 0 && !law->energy_caveat().empty())
+          scene.warnings.push_back("'" + prm_file + "', " + where + ": " + law->energy_caveat() +
+                                   " This run has no damping: watch the energy balance.");
         scene.model.interface_materials.push_back({a, b, law});
       }
 

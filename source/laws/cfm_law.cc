@@ -38,6 +38,8 @@ namespace cfm::laws
               " m); raise the fracture energy or the stiffness");
     inv_softening_length = 1.0 / (ultimate_opening - critical_opening);
     inv_critical_slip    = cohesion > 0 ? 1.0 / critical_slip : 0.0;
+    common_limit         = critical_opening;
+    closed_limit         = cohesion > 0 ? critical_slip : -1.0;
     if (mixed_mode_potential)
       {
         require(!orthotropic_tension && secant_closure,
@@ -46,6 +48,53 @@ namespace cfm::laws
         require(cohesion > 0, "the mixed-mode potential needs a cohesion c_c > 0");
         stiffness_bound = std::max(stiffness_bound, mixed_mode_stiffness_bound(*this));
       }
+  }
+
+  namespace
+  {
+    /// The point function's view of an InterfaceHistory (evaluate() below).
+    struct HistoryPoint
+    {
+      static constexpr bool full = true;
+      double                delta_n, delta_s;
+      InterfaceHistory     &h;
+      double                tn = 0, ts = 0;
+
+      bool          common(const bool ok) const { return ok; }
+      unsigned char broken() const { return h.broken; }
+      void          traction(const double n, const double s) { tn = n, ts = s; }
+      double        get(const unsigned k) const
+      {
+        return k == max_opening_field    ? h.max_opening :
+               k == shear_traction_field ? h.shear_traction :
+               k == previous_slip_field  ? h.previous_slip :
+                                           h.previous_opening;
+      }
+      void set(const unsigned k, const double x)
+      {
+        (k == max_opening_field    ? h.max_opening :
+         k == shear_traction_field ? h.shear_traction :
+         k == previous_slip_field  ? h.previous_slip :
+                                     h.previous_opening) = x;
+      }
+    };
+  } // namespace
+
+  Traction evaluate(const CfmLawParameters &p, const double delta_n, const double delta_s,
+                    InterfaceHistory &h)
+  {
+    if (p.unbreakable)
+      {
+        // R1-type interfaces: linear elastic springs that never damage.
+        h.previous_slip = delta_s;
+        return {p.normal_stiffness * delta_n, p.shear_stiffness * delta_s};
+      }
+    if (p.mixed_mode_potential && !h.broken)
+      return evaluate_mixed_mode_potential(p, delta_n, delta_s, h);
+    HistoryPoint pt{delta_n, delta_s, h};
+    if (thesis_common_path(p, pt))
+      return {pt.tn, pt.ts};
+    return evaluate_general(p, delta_n, delta_s, h);
   }
 
   double ultimate_opening_from_fracture_energy(const double fracture_energy,

@@ -239,6 +239,9 @@ namespace cfm::model
         if (ra < 0 || rb < 0)
           throw ModelError("interface material '" + m.region_a + "-" + m.region_b +
                            "' names a region that is not declared");
+        if (!m.law)
+          throw ModelError("interface material '" + m.region_a + "-" + m.region_b +
+                           "' has no law");
         law_of_pair[pair_key(ra, rb)] = model.laws.size();
         model.laws.push_back(m.law);
         model.law_names.push_back(m.region_a + "-" + m.region_b);
@@ -321,11 +324,7 @@ namespace cfm::model
             model.point_normal.push_back(-dx / L);
             model.point_area.push_back(0.5 * L * spec.thickness);
             model.point_law.push_back(law->second);
-            laws::InterfaceHistory h;
-            h.broken = broken ? 1 : 0;
-            if (broken)
-              h.max_opening = model.laws[law->second].ultimate_opening;
-            model.initial_history.push_back(h);
+            model.initially_broken.push_back(broken ? 1 : 0);
           }
       }
     model.n_interface_points = model.point_area.size();
@@ -436,7 +435,7 @@ namespace cfm::model
     for (std::size_t p = 0; p < model.n_interface_points; ++p)
       {
         // [K -K; -K K] with K = k_max a I: each row sums to 2 k_max a.
-        const double k = model.laws[model.point_law[p]].max_stiffness() * model.point_area[p];
+        const double k = model.laws[model.point_law[p]]->max_stiffness() * model.point_area[p];
         for (int side = 0; side < 2; ++side)
           for (int d = 0; d < 2; ++d)
             row_sum[2 * model.point_nodes[2 * p + side] + d] += 2 * k;

@@ -40,11 +40,9 @@ namespace cfm::scenes
     spec.plane_strain = false; // not given; plane stress (C(a/w) is the same)
     spec.thickness    = 1.0;
     spec.regions      = {{"body", model::RegionType::breakable, {E, nu, 2650}}};
-    laws::CfmLawParameters springs{};
+    laws::CohesiveProperties springs;
     springs.normal_stiffness = springs.shear_stiffness = k;
-    springs.unbreakable                                 = true;
-    springs.finalize();
-    spec.interface_materials = {{"body", "body", springs}};
+    spec.interface_materials = {{"body", "body", laws::make_law("elastic", springs)}};
     spec.precracked_curves   = {"crack"};
     const auto model = model::build_model(mesh, spec);
 

@@ -3,6 +3,8 @@
 #include <cfm/laws/cfm_law.h>
 #include <cfm/laws/interface_kinematics.h>
 
+#include "../support/granite_law.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,20 +16,7 @@ namespace
 {
   const double e = std::exp(1.0);
 
-  // Augig-granite-like interface (Table 6-7, BTS column): k_t 1.95e6 MPa/mm,
-  // k_s 1.98e5 MPa/mm, t_c 24.15 MPa, c_c 74.57 MPa, phi_c 48.76 deg, G_f 436 J/m^2.
-  CfmLawParameters granite()
-  {
-    CfmLawParameters p{};
-    p.normal_stiffness = 1.95e15;
-    p.shear_stiffness  = 1.98e14;
-    p.tensile_strength = 24.15e6;
-    p.cohesion         = 74.57e6;
-    p.friction_angle   = 48.76 * M_PI / 180;
-    p.ultimate_opening = ultimate_opening_from_fracture_energy(436, p.tensile_strength, p.normal_stiffness);
-    p.finalize();
-    return p;
-  }
+  CfmLawParameters granite() { return cfm::test::granite_law(); }
 
   // A law whose numbers are easy to read: k 1, t_c 1, delta_ct = e, delta_ut = 10;
   // open shear on k_s (weighted delta_eff) unless the test says otherwise.

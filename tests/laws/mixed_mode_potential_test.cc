@@ -4,7 +4,7 @@
 // reversible range, its books on random paths, and its stable-step stiffness.
 #include <cfm/laws/cfm_law.h>
 
-#include "../support/run_helpers.h"
+#include "../support/granite_law.h"
 
 #include <gtest/gtest.h>
 
@@ -17,15 +17,7 @@ namespace
 {
   const double e = std::exp(1.0);
 
-  // Augig granite (Table 6-7, BTS column): k_s = 0.1 k_t, c_c = 3.1 t_c, the case
-  // where the thesis's law is not conservative.
-  CfmLawParameters granite(const bool potential)
-  {
-    auto p = cfm::test::cfm_law(1.95e15, 1.98e14, 24.15e6, 74.57e6, 48.76, 436);
-    p.mixed_mode_potential = potential;
-    p.finalize();
-    return p;
-  }
+  CfmLawParameters granite(const bool potential) { return cfm::test::granite_law(potential); }
 
   // A law with a short softening branch (delta_ut = 4 delta_ct), so that random
   // paths reach every state.

@@ -7,6 +7,7 @@
 #include <cfm/model/model.h>
 
 #include <cstdio>
+#include <map>
 #include <string>
 
 namespace cfm::test
@@ -17,29 +18,28 @@ namespace cfm::test
     return {name, type, {E, nu, rho}};
   }
 
-  /// Linear springs k_t, k_s that never break.
-  inline laws::CfmLawParameters springs(double k_t, double k_s)
+  /// Linear springs k_t, k_s that never break (`Law = elastic`).
+  inline std::shared_ptr<const laws::Law> springs(double k_t, double k_s)
   {
-    laws::CfmLawParameters p{};
+    laws::CohesiveProperties p;
     p.normal_stiffness = k_t;
     p.shear_stiffness  = k_s;
-    p.unbreakable      = true;
-    p.finalize();
-    return p;
+    return laws::make_law("elastic", p);
   }
 
-  inline laws::CfmLawParameters cfm_law(double k_t, double k_s, double t_c, double c_c,
-                                        double phi_deg, double G_f)
+  /// The CFM law `Law = RI` with the given entries (e.g. {{"Mixed mode", "potential"}}).
+  inline std::shared_ptr<const laws::Law>
+  cfm_law(double k_t, double k_s, double t_c, double c_c, double phi_deg, double G_f,
+          const std::map<std::string, std::string> &entries = {})
   {
-    laws::CfmLawParameters p{};
+    laws::CohesiveProperties p;
     p.normal_stiffness = k_t;
     p.shear_stiffness  = k_s;
     p.tensile_strength = t_c;
     p.cohesion         = c_c;
     p.friction_angle   = phi_deg * M_PI / 180;
     p.ultimate_opening = laws::ultimate_opening_from_fracture_energy(G_f, t_c, k_t);
-    p.finalize();
-    return p;
+    return laws::make_law("RI", p, entries);
   }
 
   inline dynamics::BoundaryCondition condition(const std::string &boundary,

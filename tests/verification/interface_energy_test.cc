@@ -47,10 +47,10 @@ TEST(InterfaceEnergy, PullingAnInterfaceApartDissipatesTheFractureEnergy)
   unsigned broken_ab = 0, damaged_diagonal = 0;
   for (std::size_t p = 0; p < model.n_interface_points; ++p)
     {
-      const auto &law = model.laws[model.point_law[p]];
+      const auto &law = *model.laws[model.point_law[p]];
       if (model.law_names[model.point_law[p]] == "a-b")
         broken_ab += solver.history(p).broken ? 1 : 0;
-      else if (solver.history(p).max_opening > law.critical_opening)
+      else if (law.damage(solver.history(p)) > 0)
         ++damaged_diagonal;
     }
   const double expected = G_f * h * thickness; // G_f x interface area

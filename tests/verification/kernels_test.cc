@@ -1,6 +1,6 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // The vector kernels of an ordinary step (common path of the law, plain cells)
-// against the general scalar code that a measured step runs (laws::evaluate, the
+// against the general scalar code that a measured step runs (the scalar law, the
 // per-node update): the same run, stepped with step(false) and with step(true),
 // must stay together to round-off while every branch of the law is visited.
 #include "../support/run_helpers.h"
@@ -25,12 +25,11 @@ namespace
     Branches b;
     for (std::size_t p = 0; p < model.n_interface_points; ++p)
       {
-        const auto h   = solver.history(p);
-        const auto law = model.laws[model.point_law[p]];
-        b.damaged += !h.broken && h.max_opening > law.critical_opening;
+        const auto h = solver.history(p);
+        b.damaged += !h.broken && model.laws[model.point_law[p]]->damage(h) > 0;
         b.broken_tension += h.broken == 1;
         b.broken_shear += h.broken == 2;
-        b.friction += h.broken && h.shear_traction != 0;
+        b.friction += h.broken && h.field[laws::shear_traction_field] != 0;
       }
     return b;
   }
@@ -52,19 +51,17 @@ namespace
     spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.2, rho)};
     const double k           = 100 * E / h;
     const auto       law = [&](double k_t, double k_s, double t_c, double c_c, double phi,
-                         double G_f) {
-      auto p = test::cfm_law(k_t, k_s, t_c, c_c, phi, G_f);
-      p.mixed_mode_potential = potential;
-      p.finalize();
-      return p;
+                         double G_f, const char *open_shear = "k_t") {
+      return test::cfm_law(k_t, k_s, t_c, c_c, phi, G_f,
+                           {{"Mixed mode", potential ? "potential" : "thesis"},
+                            {"Open shear stiffness", open_shear}});
     };
     spec.interface_materials = {{"body", "body", law(k, k / 4, 5e6, 5e6, 30, 50)}};
     if (two_materials)
       {
         spec.regions.push_back(test::region("right", model::RegionType::breakable, 2 * E, 0.25, rho));
-        auto orthotropic = law(2 * k, k, 8e6, 6e6, 35, 80);
-        orthotropic.orthotropic_tension = !potential; // weighted delta_eff on the common path
-        orthotropic.finalize();
+        // weighted delta_eff on the common path
+        const auto orthotropic = law(2 * k, k, 8e6, 6e6, 35, 80, potential ? "k_t" : "k_s");
         spec.interface_materials.push_back({"right", "right", orthotropic});
         spec.interface_materials.push_back({"body", "right", test::cfm_law(k, k / 2, 4e6, 4e6, 25, 40)});
       }
@@ -109,16 +106,25 @@ namespace
         u_max = std::max(u_max, std::abs(u2[i]));
         v_max = std::max(v_max, std::abs(v2[i]));
       }
+    // Each history field against its own scale (the largest magnitude in the
+    // general run): tractions are ~1e6 Pa, openings ~1e-6 m.
+    double scale[laws::max_history_fields] = {}, dissipated_scale = 0;
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      {
+        const auto b = general.history(p);
+        for (unsigned k = 0; k < laws::max_history_fields; ++k)
+          scale[k] = std::max(scale[k], std::abs(b.field[k]));
+        dissipated_scale = std::max(dissipated_scale, b.dissipated);
+      }
     unsigned history_differs = 0;
     for (std::size_t p = 0; p < model.n_interface_points; ++p)
       {
         const auto a = kernels.history(p), b = general.history(p);
-        history_differs += a.broken != b.broken ||
-                           std::abs(a.max_opening - b.max_opening) > 1e-9 * (b.max_opening + 1e-12) ||
-                           std::abs(a.shear_dissipated - b.shear_dissipated) >
-                             1e-9 * (b.shear_dissipated + 1e-12) ||
-                           std::abs(a.previous_opening - b.previous_opening) >
-                             1e-9 * (std::abs(b.previous_opening) + 1e-12);
+        bool differs = a.broken != b.broken ||
+                       std::abs(a.dissipated - b.dissipated) > 1e-9 * dissipated_scale;
+        for (unsigned k = 0; k < laws::max_history_fields; ++k)
+          differs = differs || std::abs(a.field[k] - b.field[k]) > 1e-9 * scale[k];
+        history_differs += differs;
       }
     const auto b = count_branches(model, general);
     test::report("kernels vs general code, %d steps%s%s%s: max |du|/max|u| = %.2e, max |dv|/max|v| = "
@@ -134,9 +140,9 @@ namespace
     EXPECT_GT(b.broken_tension, 0u);
     EXPECT_GT(b.broken_shear, 0u);
     EXPECT_GT(b.friction, 0u);
-    // The two differ only by rounding: the kernel's exp (1.4 ulp, tested in
-    // unit/vector_exp) against glibc's, and the compiler's fused multiply-adds,
-    // amplified by the fracture to ~1e-12 here. 1e-9 keeps a margin of ~250 and still
+    // The two run the same expressions (one point function, law_kernel.h) and
+    // differ only by the compiler's fused multiply-adds and vector reassociation,
+    // amplified by the fracture to ~1e-13 here. 1e-9 keeps a margin of ~1e4 and still
     // separates round-off from any wrong branch or missing term (O(1) differences).
     EXPECT_LT(du / u_max, 1e-9);
     EXPECT_LT(dv / v_max, 1e-9);

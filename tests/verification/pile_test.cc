@@ -61,11 +61,7 @@ TEST(Pile, CrackedPlateFallsAndPilesUpWithoutPassingThrough)
   spec.interface_materials = {{"plate", "plate", test::cfm_law(100 * E / h, 50 * E / h, 1e5, 2e5, 30, 10)}};
   auto model = model::build_model(mesh, spec);
   ASSERT_EQ(model.n_interface_points, 76u); // 38 interior edges of 32 triangles
-  for (auto &hist : model.initial_history) // cracked: every interface starts broken
-    {
-      hist.broken      = 1;
-      hist.max_opening = model.laws[0].ultimate_opening;
-    }
+  model.initially_broken.assign(model.n_interface_points, 1); // cracked: every interface starts broken
 
   dynamics::SolverSettings s;
   s.body_force             = {0, -9.81};

@@ -26,7 +26,7 @@ namespace
 {
   constexpr double E = 10e9, nu = 0.25, rho = 2500, L = 0.1, thickness = 0.02;
 
-  model::Model block(const laws::CfmLawParameters &law, const double mass_scaling = 1)
+  model::Model block(const std::shared_ptr<const laws::Law> &law, const double mass_scaling = 1)
   {
     const auto       mesh = test::rectangle(8, 8, L, L);
     model::ModelSpec spec;
@@ -128,11 +128,16 @@ TEST(MassScaling, DampedRunsAgreeInWhatIsQuasiStatic)
   // round-off difference at a zero crossing becomes one of the damping force: a
   // damped dynamic pull (1 m/s) drifts apart by ~1 % in the force at an instant.
   // Slow enough to be quasi-static (0.01 m/s: 1e4 wave transits of the pull),
-  // the force is the displacement's and the runs agree.
+  // the force is the displacement's and the runs agree to what round-off leaves
+  // of the damping's sign switches: a 1e-14 change of k_t moves the two runs'
+  // forces from 2e-4 to 3.4e-3 apart (and the law's kernel of issue 10, the same
+  // law with other rounding, 1.8e-3); their mean over the last 5 % of the pull is
+  // as far apart, so the offset is the path's, not an instant's. 1e-2: a margin
+  // of 3 over the largest seen.
   const auto r   = pull(0.001, 0.8);
   const auto top = r.top;
   EXPECT_NEAR(r.slow.boundary_force[top][1], r.fast.boundary_force[top][1],
-              1e-3 * std::abs(r.fast.boundary_force[top][1]));
+              1e-2 * std::abs(r.fast.boundary_force[top][1]));
   // The nodes' displacements carry what is left of the dynamics (9e-4 of the
   // largest seen): 3e-3 is the bound.
   EXPECT_LT(r.max_du, 3e-3 * r.max_u);

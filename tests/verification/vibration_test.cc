@@ -30,11 +30,10 @@ namespace
     const double k_t = 100 * E / h, t_c = 10e6;
     // c_c = t_c: with k_s = k_t the tension and compression-shear branches of an
     // intact point meet at delta_n = 0 (doc/model-notes.md).
-    auto law = test::cfm_law(k_t, shear_to_normal_stiffness * k_t, t_c,
-                             cohesion_to_strength * t_c, 30, 100);
-    law.orthotropic_tension  = orthotropic;
-    law.mixed_mode_potential = potential;
-    law.finalize();
+    const auto law = test::cfm_law(k_t, shear_to_normal_stiffness * k_t, t_c,
+                                   cohesion_to_strength * t_c, 30, 100,
+                                   {{"Open shear stiffness", orthotropic ? "k_s" : "k_t"},
+                                    {"Mixed mode", potential ? "potential" : "thesis"}});
     spec.interface_materials = {{"body", "body", law}};
     const auto model = model::build_model(mesh, spec);
 

@@ -9,6 +9,7 @@
 #include <cfm/model/model.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -210,7 +211,7 @@ namespace cfm::dynamics
     // State for output: displacement and velocity (2 per node), per-point history.
     const std::vector<double> &displacement() const { return u; }
     const std::vector<double> &velocity() const { return v; }
-    laws::InterfaceHistory history(std::size_t point) const { return state.get(point); }
+    laws::PointHistory history(std::size_t point) const { return state.get(point); }
     /// Cell strain (xx, yy, gamma_xy) and stress (xx, yy, xy) of the current u.
     void cell_fields(std::vector<double> &strain, std::vector<double> &stress) const;
     /// Per interface point: opening, slip (local frame), tractions of the current u.
@@ -222,11 +223,12 @@ namespace cfm::dynamics
     void apply_tractions(double t);
     /// +1 if (dy, -dx) of the outer edge n0 -> n1 points out of the body, else -1.
     double outward_sign(unsigned n0, unsigned n1) const;
-    /// The interface pass of an ordinary step: the vector kernel for points on the
-    /// common path (intact, hardening), the full law for the others.
-    void interface_pass_fast(Range points);
-    /// The general law for point p (any branch), advancing its history.
-    void interface_point(std::size_t p, double &delta_n, double &delta_s);
+    /// The interface points [points): forces and new history, block by block,
+    /// each run of points of one law type by its kernel (laws/law_kernel.h): the
+    /// vector kernel for points on the law's common path and the scalar law for
+    /// the others, or (general) the scalar law for every point, adding area x
+    /// stored energy to *stored (a measured step).
+    void interface_pass(Range points, bool general, double *stored);
     /// Unit normal of point p's edge, A to B, in the current configuration.
     void current_normal(std::size_t p, double &nx, double &ny) const;
     /// Current unit normals of edges [edge0, edge0 + count), 2 per edge.
@@ -268,20 +270,10 @@ namespace cfm::dynamics
     void release_separated_interfaces();
     InterfaceState      state;
 
-    /// The law in the form the vector kernel reads (common path only: intact
-    /// point, hardening in tension or in compression-shear, spec §3).
-    struct KernelLaw
-    {
-      double normal_stiffness, shear_stiffness, shear_weight;
-      /// delta_ct, or -1 for a law without a common path (unbreakable, no cohesion):
-      /// then every point takes the full law. (A double, not a bool flag: GCC does
-      /// not vectorise the kernel with a bool member in it.)
-      double common_limit;
-      double inv_critical_opening, critical_slip, inv_critical_slip;
-    };
-    std::vector<KernelLaw> kernel_laws;
-    /// The kernel is the mixed-mode potential's (some law uses it), not the thesis's.
-    bool potential_kernel = false;
+    /// One compiled kernel per law type of the run, and which one each point
+    /// takes (filled only when there are several).
+    std::vector<std::unique_ptr<laws::LawKernel>> law_kernels;
+    std::vector<unsigned char>                    point_kernel;
     /// This rank's cells in runs of plain cells (private consecutive nodes, none
     /// constrained or loaded by a traction) for the vector kernel, and the others.
     std::vector<Range>    plain_runs;
@@ -346,7 +338,6 @@ namespace cfm::dynamics
     std::vector<unsigned>     traction_dofs;
     bool                      has_body_force = false;
 
-    double initial_dissipated = 0;
     double energy_scale = 0; ///< largest |input| or stored + lost measured so far [J]
     double floor_energy = 0; ///< see energy_floor()
     void   estimate_energy_floor();

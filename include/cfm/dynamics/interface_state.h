@@ -1,10 +1,11 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
-// The history of all interface points as a structure of arrays: the time loop's
-// vector kernel reads and writes each field with unit stride, and a point on the
-// common path (intact, hardening) touches only the fields it needs.
+// The history of all interface points as a structure of arrays: each law field
+// (what the point's law declares, laws/law.h) one array with unit stride, so the
+// vector kernels read and write it contiguously, plus the law-independent failure
+// mode and dissipated energy of every point.
 #pragma once
 
-#include <cfm/laws/cfm_law.h>
+#include <cfm/laws/law.h>
 
 #include <vector>
 
@@ -12,44 +13,60 @@ namespace cfm::dynamics
 {
   struct InterfaceState
   {
-    std::vector<double>        max_opening;      ///< delta_max [m]
-    std::vector<double>        shear_traction;   ///< friction memory T_s [Pa]
-    std::vector<double>        previous_slip;    ///< delta_s of the last evaluation [m]
-    std::vector<double>        shear_dissipated; ///< [J/m^2]
-    std::vector<double>        previous_opening; ///< delta_n of the last evaluation [m]
-    std::vector<unsigned char> broken;           ///< 0, 1 (tension), 2 (shear)
+    std::size_t                n_points = 0;
+    unsigned                   n_fields = 0; ///< the most any law of the run declares
+    std::vector<double>        values;       ///< field k of point p at k n_points + p
+    std::vector<unsigned char> broken;       ///< laws::FailureMode
+    std::vector<double>        dissipated;   ///< [J/m^2]
 
-    explicit InterfaceState(const std::vector<laws::InterfaceHistory> &initial = {})
+    InterfaceState() = default;
+
+    /// Every point in its law's initial state (broken where initially_broken).
+    InterfaceState(const std::vector<std::shared_ptr<const laws::Law>> &laws,
+                   const std::vector<unsigned>                         &point_law,
+                   const std::vector<unsigned char>                    &initially_broken)
+      : n_points(point_law.size())
     {
-      const std::size_t n = initial.size();
-      max_opening.resize(n), shear_traction.resize(n), previous_slip.resize(n);
-      shear_dissipated.resize(n), previous_opening.resize(n), broken.resize(n);
-      for (std::size_t p = 0; p < n; ++p)
-        set(p, initial[p]);
+      for (const auto &law : laws)
+        n_fields = std::max<unsigned>(n_fields, unsigned(law->history_fields().size()));
+      values.assign(std::size_t(n_fields) * n_points, 0.0);
+      broken.assign(n_points, 0);
+      dissipated.assign(n_points, 0.0);
+      for (std::size_t p = 0; p < n_points; ++p)
+        set(p, laws[point_law[p]]->initial(p < initially_broken.size() && initially_broken[p]));
     }
 
-    std::size_t size() const { return broken.size(); }
+    std::size_t size() const { return n_points; }
 
-    laws::InterfaceHistory get(const std::size_t p) const
+    double       *field(const unsigned k) { return values.data() + k * n_points; }
+    const double *field(const unsigned k) const { return values.data() + k * n_points; }
+
+    laws::StateArrays arrays()
     {
-      laws::InterfaceHistory h;
-      h.max_opening      = max_opening[p];
-      h.shear_traction   = shear_traction[p];
-      h.previous_slip    = previous_slip[p];
-      h.shear_dissipated = shear_dissipated[p];
-      h.previous_opening = previous_opening[p];
-      h.broken           = broken[p];
+      laws::StateArrays a{};
+      for (unsigned k = 0; k < n_fields; ++k)
+        a.field[k] = field(k);
+      a.broken     = broken.data();
+      a.dissipated = dissipated.data();
+      return a;
+    }
+
+    laws::PointHistory get(const std::size_t p) const
+    {
+      laws::PointHistory h;
+      for (unsigned k = 0; k < n_fields; ++k)
+        h.field[k] = values[k * n_points + p];
+      h.broken     = broken[p];
+      h.dissipated = dissipated[p];
       return h;
     }
 
-    void set(const std::size_t p, const laws::InterfaceHistory &h)
+    void set(const std::size_t p, const laws::PointHistory &h)
     {
-      max_opening[p]      = h.max_opening;
-      shear_traction[p]   = h.shear_traction;
-      previous_slip[p]    = h.previous_slip;
-      shear_dissipated[p] = h.shear_dissipated;
-      previous_opening[p] = h.previous_opening;
-      broken[p]           = h.broken;
+      for (unsigned k = 0; k < n_fields; ++k)
+        values[k * n_points + p] = h.field[k];
+      broken[p]     = h.broken;
+      dissipated[p] = h.dissipated;
     }
   };
 } // namespace cfm::dynamics

@@ -2,6 +2,9 @@
 // The rate-independent CFM cohesive law (thesis Ch. 5, spec cfm-model.md §3).
 #pragma once
 
+#include <cfm/laws/law.h>
+#include <cfm/laws/vector_exp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -51,6 +54,12 @@ namespace cfm::laws
     double shear_weight         = 1; ///< k_s/k_t if orthotropic_tension, else 1
     double inv_critical_slip    = 0; ///< 1 / delta_cs (0 without cohesion)
     double stiffness_bound      = 0; ///< see max_stiffness()
+    /// The common path's bounds (doubles: GCC does not vectorise a kernel that
+    /// reads a bool member): delta_max and delta_eff at most common_limit =
+    /// delta_ct in tension, |delta_s| at most closed_limit = delta_cs closed (-1:
+    /// no closed common path, without cohesion a closed point fails at once).
+    double common_limit         = -1;
+    double closed_limit         = -1;
 
     /// Computes the derived constants and throws std::invalid_argument with a
     /// message naming the offending quantity if the set is inconsistent.
@@ -75,7 +84,18 @@ namespace cfm::laws
   /// Eq 5-11: the energy dissipated per unit area by a full pure opening.
   double fracture_energy(const CfmLawParameters &p);
 
-  /// History of one interface point: a plain struct owned by the caller.
+  /// Where the thesis's law and the mixed-mode potential keep their history in a
+  /// PointHistory (previous_opening: the potential only).
+  enum CfmHistoryField : unsigned
+  {
+    max_opening_field      = 0,
+    shear_traction_field   = 1,
+    previous_slip_field    = 2,
+    previous_opening_field = 3,
+  };
+
+  /// History of one interface point for the thesis's law as the tests and the
+  /// scalar code use it: a plain struct owned by the caller.
   struct InterfaceHistory
   {
     double max_opening      = 0; ///< delta_max: largest delta_eff in tension so far
@@ -86,12 +106,6 @@ namespace cfm::laws
     double shear_dissipated = 0;
     double previous_opening = 0; ///< delta_n of the previous evaluation (potential only)
     unsigned char broken    = 0; ///< 1: failed in tension (D=1), 2: failed in shear
-  };
-
-  struct Traction
-  {
-    double normal;  ///< T_n [Pa], positive in tension
-    double shear;   ///< T_s [Pa], along the edge tangent
   };
 
   /// Integral of the Eq 5-6 hardening curve k x exp(-x/x_c) from 0 to x [J/m^2]
@@ -130,7 +144,7 @@ namespace cfm::laws
       h.max_opening = delta_eff;
     double secant; // sigma / delta_eff
     if (h.max_opening <= p.critical_opening)
-      secant = p.normal_stiffness * std::exp(-delta_eff * p.inv_critical_opening);
+      secant = p.normal_stiffness * exp_vectorizable(-delta_eff * p.inv_critical_opening);
     else
       {
         const double d = (h.max_opening - p.critical_opening) * p.inv_softening_length;
@@ -164,8 +178,41 @@ namespace cfm::laws
   /// Its largest tangent stiffness over the reversible range [Pa/m] (a scan).
   double mixed_mode_stiffness_bound(const CfmLawParameters &p);
 
-  /// Evaluates the law for the jump (delta_n, delta_s) and advances the history.
-  /// Branches (spec §3):
+  /// The thesis law's common path (spec §3): an intact point that has never
+  /// passed delta_ct, hardening in tension (Eq 5-3, traction along the jump, Eq
+  /// 5-9, 5-10) or, closed, the penalty k_t delta_n and the shear hardening of Eq
+  /// 5-6 up to delta_cs. Reversible: nothing is dissipated. Branch-free, so that
+  /// the vector kernel (law_kernel.h) runs it for a block of points; false: the
+  /// point needs the general law (evaluate_general).
+  template <class P>
+  inline bool thesis_common_path(const CfmLawParameters &L, P &pt)
+  {
+    const double dn = pt.delta_n, ds = pt.delta_s;
+    const double w = L.shear_weight, kt = L.normal_stiffness;
+    const double deff    = std::sqrt(dn * dn + w * ds * ds);
+    const double abs_ds  = std::fabs(ds);
+    const bool   tension = dn >= 0.0;
+    const double e       = exp_vectorizable(tension ? -deff * L.inv_critical_opening :
+                                                      -abs_ds * L.inv_critical_slip);
+    const double hm      = pt.get(max_opening_field);
+    // One comparison of a double (the larger excess over the bounds): GCC does not
+    // vectorise the select of two comparisons it makes of the plainer form.
+    const double excess  = std::max(tension ? deff - L.common_limit : abs_ds - L.closed_limit,
+                                    hm - L.common_limit);
+    const bool   ok      = (pt.broken() == 0) & (excess <= 0.0);
+    if (!pt.common(ok))
+      return false;
+    const double ts = tension ? kt * e * w * ds : L.shear_stiffness * ds * e;
+    pt.traction(tension ? kt * e * dn : kt * dn, ts);
+    pt.set(max_opening_field, tension & (deff > hm) ? deff : hm);
+    pt.set(shear_traction_field, tension ? 0.0 : ts);
+    pt.set(previous_slip_field, ds);
+    return true;
+  }
+
+  /// The thesis's law for a point off the common path (damaged, broken, past
+  /// delta_ct or delta_cs), advancing the history; also correct on the common
+  /// path. Branches (spec §3):
   ///  tension (delta_n >= 0): exponential hardening up to delta_ct (reversible),
   ///    linear softening of the envelope (Eq 5-3, 5-5), secant unload/reload,
   ///    failure at delta_ut; traction along the jump (Eq 5-9, 5-10).
@@ -175,23 +222,12 @@ namespace cfm::laws
   /// Choices where the thesis is silent: a point that has failed in either mode is
   /// broken for good (no tension, only penalty + friction); partial tensile damage
   /// scales the cohesion by (1-D).
-  inline Traction evaluate(const CfmLawParameters &p,
-                           const double            delta_n,
-                           const double            delta_s,
-                           InterfaceHistory       &h)
+  inline Traction evaluate_general(const CfmLawParameters &p,
+                                   const double            delta_n,
+                                   const double            delta_s,
+                                   InterfaceHistory       &h)
   {
     Traction t;
-    if (p.unbreakable)
-      {
-        // R1-type interfaces: linear elastic springs that never damage.
-        t.normal = p.normal_stiffness * delta_n;
-        t.shear  = p.shear_stiffness * delta_s;
-        h.previous_slip = delta_s;
-        return t;
-      }
-    if (p.mixed_mode_potential && !h.broken)
-      return evaluate_mixed_mode_potential(p, delta_n, delta_s, h);
-
     if (delta_n >= 0.0)
       {
         // The faces separate: a broken point's friction spring lets go of its
@@ -234,7 +270,7 @@ namespace cfm::laws
         if (cohesion > 0.0 && abs_slip <= delta_cs)
           {
             // Eq 5-6: reversible exponential hardening up to c_c at delta_cs.
-            t.shear = p.shear_stiffness * delta_s * std::exp(-abs_slip / delta_cs);
+            t.shear = p.shear_stiffness * delta_s * exp_vectorizable(-abs_slip / delta_cs);
             h.shear_traction = t.shear;
             h.previous_slip  = delta_s;
             return t;
@@ -273,6 +309,14 @@ namespace cfm::laws
     t.shear          = shear;
     return t;
   }
+
+  /// The whole law for the tests and tools: a point of an unbreakable interface
+  /// (linear springs), the mixed-mode potential's if it is one, else the common
+  /// path where it holds and the general law elsewhere -- what the solver runs.
+  /// Tensile dissipation is left to tensile_dissipated_energy(), the rest is
+  /// accumulated in h.shear_dissipated.
+  Traction evaluate(const CfmLawParameters &p, double delta_n, double delta_s,
+                    InterfaceHistory &h);
 
   /// Energy per unit area stored (recoverable) in the interface point [J/m^2].
   double stored_energy(const CfmLawParameters &p,

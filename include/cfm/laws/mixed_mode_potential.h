@@ -6,6 +6,7 @@
 // calls it vectorises, and so that both paths give the same numbers.
 #pragma once
 
+#include <cfm/laws/cfm_law.h>
 #include <cfm/laws/vector_exp.h>
 
 #include <cmath>
@@ -49,5 +50,28 @@ namespace cfm::laws
     const double g = l > 0.0 ? dpsi * Q / (l > 0.0 ? l : 1.0) : 0.0;
     return {kt * closed + 2.0 * psi * kt * open + g * a * inv_dct,
             2.0 * psi * ks * ds + g * b * inv_dcs, 0.5 * kt * closed * closed + psi * Q, l};
+  }
+
+  /// The potential's common path: an intact point that stays in the reversible
+  /// range (lambda <= 1, never damaged, not broken), the traction grad Psi above.
+  /// Reversible; branch-free for the vector kernel (law_kernel.h); false: the
+  /// point needs evaluate_mixed_mode_potential.
+  template <class P>
+  inline bool potential_common_path(const CfmLawParameters &L, P &pt)
+  {
+    const auto   t  = potential_intact(L.normal_stiffness, L.shear_stiffness,
+                                       L.inv_critical_opening, L.inv_critical_slip,
+                                       pt.delta_n, pt.delta_s);
+    const double hm = pt.get(max_opening_field);
+    const bool   ok = (pt.broken() == 0) & (hm <= L.common_limit) & (t.lambda <= 1.0);
+    if (!pt.common(ok))
+      return false;
+    const double reached = t.lambda * L.common_limit; // lambda as a pure-opening delta_max
+    pt.traction(t.normal, t.shear);
+    pt.set(max_opening_field, reached > hm ? reached : hm);
+    pt.set(shear_traction_field, t.shear);
+    pt.set(previous_slip_field, pt.delta_s);
+    pt.set(previous_opening_field, pt.delta_n);
+    return true;
   }
 } // namespace cfm::laws

@@ -2,7 +2,7 @@
 // The assembled model as flat arrays: what the time loop reads (architecture.md).
 #pragma once
 
-#include <cfm/laws/cfm_law.h>
+#include <cfm/laws/law.h>
 #include <cfm/mesh/mesh.h>
 
 #include <string>
@@ -32,8 +32,8 @@ namespace cfm::model
 
   struct InterfaceMaterialSpec
   {
-    std::string           region_a, region_b; ///< unordered pair of region names
-    laws::CfmLawParameters law;
+    std::string                     region_a, region_b; ///< unordered pair of region names
+    std::shared_ptr<const laws::Law> law;
   };
 
   struct ModelSpec
@@ -85,10 +85,11 @@ namespace cfm::model
     std::vector<unsigned> point_nodes;  ///< 2 per point: node on face A, node on face B
     std::vector<double>   point_normal; ///< 2 per point, unit normal from A to B
     std::vector<double>   point_area;   ///< tributary area [m^2]
-    std::vector<unsigned> point_law;    ///< index into laws
-    std::vector<laws::CfmLawParameters> laws;
-    std::vector<std::string>            law_names;
-    std::vector<laws::InterfaceHistory> initial_history;
+    std::vector<unsigned> point_law;    ///< index into laws (the interface material)
+    std::vector<std::shared_ptr<const laws::Law>> laws;
+    std::vector<std::string>            law_names; ///< "<region>-<region>"
+    /// 1 for a point that starts broken (a pre-cracked edge), else 0.
+    std::vector<unsigned char>          initially_broken;
 
     /// Points are ordered by their first (lower) cell: those of cells [c0, c1) are
     /// [cell_point_begin[c0], cell_point_begin[c1]). n_cells + 1 entries.

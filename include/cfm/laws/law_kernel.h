@@ -1,0 +1,299 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// From a law's one point function to the forms the solver runs (law.h). Included
+// by a law's source file only: the template below instantiates, for law type L,
+//  - the vector kernel: a branch-free loop over a block of points that runs L's
+//    point function with VectorPoint. Its common path (the first part of the
+//    point function, branch-free) applies where the point's state allows it; the
+//    loop keeps its results there and flags the other points;
+//  - the scalar law: the same point function with ScalarPoint on a local copy of
+//    the history, for the flagged points, measured steps, tests and tools.
+//
+// A law type L provides:
+//   using Parameters = ...;            // one material's constants (doubles read
+//                                      // on the common path: no bool there)
+//   static constexpr unsigned n_fields; static std::vector<HistoryField> fields();
+//   static constexpr unsigned common_fields; // the common path sets fields [0, this)
+//   template <class P> static void respond(const Parameters &, P &point);
+//   static double stored_energy(const Parameters &, double dn, double ds, const PointHistory &);
+//   static double damage(const Parameters &, const PointHistory &);
+//   static PointHistory initial(const Parameters &, bool broken);
+//   static double max_stiffness(const Parameters &), fracture_energy(const Parameters &);
+//   static bool can_break(const Parameters &);
+//   static std::string energy_caveat(const Parameters &); // "" if none known
+//   static CohesiveProperties properties(const Parameters &);
+//
+// In respond, `if (point.common(ok)) { point.traction(..); point.set(..); return; }`
+// ends the common path: ok says whether its formulas hold for this point. The
+// rest (inside `if constexpr (P::full)`) is the general law, for the others.
+#pragma once
+
+#include <cfm/laws/law.h>
+
+#include <algorithm>
+
+namespace cfm::laws
+{
+  /// The scalar law's view of a point: its history as a local copy.
+  struct ScalarPoint
+  {
+    static constexpr bool full = true;
+    double                delta_n, delta_s, dt;
+    PointHistory         &h;
+    double                tn = 0, ts = 0;
+
+    bool          common(const bool ok) const { return ok; }
+    double        get(const unsigned k) const { return h.field[k]; }
+    void          set(const unsigned k, const double x) { h.field[k] = x; }
+    unsigned char broken() const { return h.broken; }
+    void          fail(const unsigned char mode) { h.broken = mode; }
+    void          dissipate(const double e) { h.dissipated += e; }
+    void          traction(const double n, const double s) { tn = n, ts = s; }
+  };
+
+  /// The vector kernel's view of point p: its history read from the state arrays,
+  /// its new history written to the block's buffers next[k][i] without a
+  /// condition. Only the common path runs (common() returns true, the rest of the
+  /// point function is dead code); the kernel copies the buffers back once the
+  /// scalar law has put the flagged points' own history there. (GCC vectorises
+  /// neither a conditional store nor a store of a select, which it turns back
+  /// into one; and the field pointers are copies in registers: through a struct
+  /// in memory, the flag stores, unsigned char, might alias them.)
+  struct VectorPoint
+  {
+    static constexpr bool full = false;
+    double                delta_n, delta_s, dt;
+    const double *const  *f; ///< f[k]: field k of every point
+    const unsigned char  *broken_flag;
+    double (*next)[kernel_block];
+    std::size_t           p, i;
+    double                tn, ts;
+    double                ok; ///< 1 where the common path holds (a double: see common_point)
+
+    // A constructor, not an aggregate with default members: GCC zero-fills such
+    // an aggregate with a memset, which stops the loop from vectorising.
+    VectorPoint(const double dn, const double ds, const double dt_, const double *const *fields,
+                const unsigned char *broken_, double (*next_)[kernel_block], const std::size_t p_,
+                const std::size_t i_)
+      : delta_n(dn), delta_s(ds), dt(dt_), f(fields), broken_flag(broken_), next(next_), p(p_),
+        i(i_), tn(0), ts(0), ok(0)
+    {}
+
+    bool          common(const bool holds) { return ok = holds ? 1.0 : 0.0, true; }
+    double        get(const unsigned k) const { return f[k][p]; }
+    void          set(const unsigned k, const double x) { next[k][i] = x; }
+    unsigned char broken() const { return broken_flag[p]; }
+    void          fail(unsigned char) {}
+    void          dissipate(double) {}
+    void          traction(const double n, const double s_) { tn = n, ts = s_; }
+  };
+
+  template <class L>
+  class KernelOf final : public LawKernel
+  {
+    static_assert(L::common_fields <= L::n_fields && L::n_fields <= max_history_fields);
+
+  public:
+    using Parameters = typename L::Parameters;
+
+    explicit KernelOf(const std::vector<const Parameters *> &by_material)
+    {
+      std::size_t used = 0;
+      for (const auto *p : by_material)
+        used += p != nullptr;
+      one = used == 1;
+      for (const auto *p : by_material)
+        if (p)
+          {
+            if (one)
+              table.assign(1, *p);
+            first = *p;
+          }
+      if (!one)
+        for (const auto *p : by_material)
+          table.push_back(p ? *p : first); // other laws' materials: never read
+    }
+
+    void run(const PointBlock &b, const bool general, double *stored) const override
+    {
+      if (general)
+        {
+          for (std::size_t p = b.begin; p < b.end; ++p)
+            scalar(b, p, stored);
+          return;
+        }
+      unsigned char  other[kernel_block];
+      double         next[L::common_fields > 0 ? L::common_fields : 1][kernel_block];
+      const unsigned n_other =
+        one ? vector_pass<true>(b, other, next) : vector_pass<false>(b, other, next);
+      const std::size_t n = b.end - b.begin;
+      if (n_other > 0)
+        for (std::size_t i = 0; i < n; ++i)
+          if (other[i])
+            {
+              // The scalar law on the untouched history; its result goes where
+              // the copy below takes it from.
+              scalar(b, b.begin + i, nullptr);
+              for (unsigned k = 0; k < L::common_fields; ++k)
+                next[k][i] = b.state.field[k][b.begin + i];
+            }
+      for (unsigned k = 0; k < L::common_fields; ++k)
+        std::copy_n(next[k], n, b.state.field[k] + b.begin);
+    }
+
+  private:
+    std::vector<Parameters> table;
+    Parameters              first{};
+    bool                    one = true;
+
+    const Parameters &parameters(const PointBlock &b, const std::size_t p) const
+    {
+      return table[one ? 0 : b.point_law[p]];
+    }
+
+    /// The jump of point p in its edge's frame: delta_n = jump.n, delta_s =
+    /// jump.s with s = (-n_y, n_x) (spec §2), and the force on face B (Eq 5-9,
+    /// 5-10; face A gets the opposite).
+    struct CommonResult
+    {
+      double tn, ts, ok;
+    };
+
+    /// The point function on the common path, for the loop below. A function of
+    /// its own so that the VectorPoint is its local, not the loop body's (GCC
+    /// turns an addressable local of an `omp simd` body into a per-lane array
+    /// before it inlines), and `ok` a double: GCC 12 does not vectorise the
+    /// thesis's law with a bool passed through a struct (a select of masks).
+    static CommonResult common_point(const Parameters &q, const double dn, const double ds,
+                                     const double dt, const double *const *f,
+                                     const unsigned char *brk,
+                                     double (*next)[kernel_block], const std::size_t p,
+                                     const std::size_t i)
+    {
+      VectorPoint pt(dn, ds, dt, f, brk, next, p, i);
+      L::respond(q, pt);
+      return {pt.tn, pt.ts, pt.ok};
+    }
+
+    template <bool one_law>
+    unsigned vector_pass(const PointBlock &b, unsigned char *__restrict other,
+                         double (*__restrict next)[kernel_block]) const
+    {
+      const Parameters *__restrict laws = table.data();
+      const unsigned *__restrict point_law = b.point_law;
+      const int *__restrict dof = b.point_dof;
+      const double *__restrict nrm = b.normal, *__restrict area = b.area, *__restrict u = b.u;
+      double *__restrict pf               = b.point_force;
+      const unsigned char *__restrict brk = b.state.broken;
+      const double *f[max_history_fields];
+      for (unsigned k = 0; k < max_history_fields; ++k)
+        f[k] = b.state.field[k];
+      const std::size_t begin = b.begin, end = b.end, edge0 = begin / 2;
+      const double      dt      = b.dt;
+      unsigned          n_other = 0;
+#pragma omp simd reduction(+ : n_other)
+      for (std::size_t p = begin; p < end; ++p)
+        {
+          const Parameters &q = laws[one_law ? 0 : point_law[p]];
+          // int dof indices: the gathers use them as they are (no widening).
+          const int         a = dof[2 * p], c = dof[2 * p + 1];
+          const double      jx = u[c] - u[a], jy = u[c + 1] - u[a + 1];
+          const std::size_t edge = p / 2; // points 2e and 2e + 1 share an edge
+          const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
+          const auto r = common_point(q, jx * nx + jy * ny, -jx * ny + jy * nx, dt, f, brk,
+                                      next, p, p - begin);
+          const double A = area[edge];
+          pf[2 * p]      = -A * (r.tn * nx - r.ts * ny);
+          pf[2 * p + 1]  = -A * (r.tn * ny + r.ts * nx);
+          const bool flagged = r.ok == 0.0;
+          other[p - begin]   = flagged;
+          n_other += flagged;
+        }
+      return n_other;
+    }
+
+    void scalar(const PointBlock &b, const std::size_t p, double *stored) const
+    {
+      double *pf = b.point_force;
+      if (b.released && b.released[p] == 2) // its faces are in general contact
+        {
+          pf[2 * p] = pf[2 * p + 1] = 0.0;
+          return;
+        }
+      const Parameters &q = parameters(b, p);
+      PointHistory      h;
+      for (unsigned k = 0; k < L::n_fields; ++k)
+        h.field[k] = b.state.field[k][p];
+      h.dissipated = b.state.dissipated[p];
+      h.broken     = b.state.broken[p];
+      const int         a = b.point_dof[2 * p], c = b.point_dof[2 * p + 1];
+      const double      jx = b.u[c] - b.u[a], jy = b.u[c + 1] - b.u[a + 1];
+      const std::size_t edge = p / 2, edge0 = b.begin / 2;
+      const double      nx = b.normal[2 * (edge - edge0)], ny = b.normal[2 * (edge - edge0) + 1];
+      const double      dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
+      ScalarPoint       pt{dn, ds, b.dt, h};
+      L::respond(q, pt);
+      for (unsigned k = 0; k < L::n_fields; ++k)
+        b.state.field[k][p] = h.field[k];
+      b.state.dissipated[p] = h.dissipated;
+      b.state.broken[p]     = h.broken;
+      const double A        = b.area[edge];
+      pf[2 * p]             = -A * (pt.tn * nx - pt.ts * ny);
+      pf[2 * p + 1]         = -A * (pt.tn * ny + pt.ts * nx);
+      if (stored)
+        *stored += A * L::stored_energy(q, dn, ds, h);
+    }
+  };
+
+  /// One material's law of type L, as the solver and the tools see it.
+  template <class L>
+  class LawOf final : public Law
+  {
+  public:
+    using Parameters = typename L::Parameters;
+
+    LawOf(std::string name, const Parameters &p)
+      : law_name(std::move(name)), parameters(p), field_list(L::fields())
+    {}
+
+    const Parameters &law_parameters() const { return parameters; }
+
+    const std::string &name() const override { return law_name; }
+    const std::vector<HistoryField> &history_fields() const override { return field_list; }
+    CohesiveProperties properties() const override { return L::properties(parameters); }
+    double max_stiffness() const override { return L::max_stiffness(parameters); }
+    bool   can_break() const override { return L::can_break(parameters); }
+    double fracture_energy() const override { return L::fracture_energy(parameters); }
+    PointHistory initial(const bool broken) const override
+    {
+      return L::initial(parameters, broken);
+    }
+    Traction evaluate(const double dn, const double ds, const double dt,
+                      PointHistory &h) const override
+    {
+      ScalarPoint pt{dn, ds, dt, h};
+      L::respond(parameters, pt);
+      return {pt.tn, pt.ts};
+    }
+    double stored_energy(const double dn, const double ds, const PointHistory &h) const override
+    {
+      return L::stored_energy(parameters, dn, ds, h);
+    }
+    double damage(const PointHistory &h) const override { return L::damage(parameters, h); }
+    std::string energy_caveat() const override { return L::energy_caveat(parameters); }
+    std::unique_ptr<LawKernel> kernel(const std::vector<const Law *> &laws) const override
+    {
+      std::vector<const Parameters *> by_material;
+      for (const Law *law : laws)
+        {
+          const auto *mine = dynamic_cast<const LawOf<L> *>(law);
+          by_material.push_back(mine ? &mine->parameters : nullptr);
+        }
+      return std::make_unique<KernelOf<L>>(by_material);
+    }
+
+  private:
+    std::string               law_name;
+    Parameters                parameters;
+    std::vector<HistoryField> field_list;
+  };
+} // namespace cfm::laws

@@ -1,0 +1,329 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// What every registered interface law must do (laws/law.h), run on each of them:
+// its vector kernel and its scalar form agree, the energy books close on random
+// paths, damage never decreases, a full opening dissipates its fracture energy,
+// and rotating the jump with the edge rotates the force. A new law that registers
+// itself is tested here without a line added.
+#include <cfm/laws/cfm_law.h>
+#include <cfm/laws/law.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace cfm::laws;
+
+namespace
+{
+  /// Augig-granite-like properties (Table 6-7) with k_s = k_t, where the
+  /// thesis's law as printed is energy-consistent too.
+  CohesiveProperties granite()
+  {
+    CohesiveProperties c;
+    c.normal_stiffness = 1.95e15;
+    c.shear_stiffness  = 1.95e15;
+    c.tensile_strength = 24.15e6;
+    c.cohesion         = 74.57e6;
+    c.friction_angle   = 48.76 * M_PI / 180;
+    c.ultimate_opening = ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+    return c;
+  }
+
+  struct Case
+  {
+    std::string                        label;
+    std::shared_ptr<const Law>         law;
+  };
+
+  /// Every registered law with its defaults, plus the variants its entries select.
+  std::vector<Case> every_law()
+  {
+    std::vector<Case> cases;
+    for (const auto *r : registered_laws())
+      cases.push_back({r->name, make_law(r->name, granite())});
+    cases.push_back({"RI, Mixed mode = potential",
+                     make_law("RI", granite(), {{"Mixed mode", "potential"}})});
+    auto orthotropic            = granite();
+    orthotropic.shear_stiffness = 0.3 * orthotropic.normal_stiffness;
+    cases.push_back({"RI, Open shear stiffness = k_s, k_s = 0.3 k_t",
+                     make_law("RI", orthotropic, {{"Open shear stiffness", "k_s"}})});
+    return cases;
+  }
+
+  /// The jump scale of a law: a few critical openings.
+  double scale(const Law &law)
+  {
+    const auto c = law.properties();
+    return c.tensile_strength > 0 ? std::exp(1.0) * c.tensile_strength / c.normal_stiffness :
+                                    1e-6;
+  }
+
+  /// n points on edges with random normals, random jumps u (2 nodes per point)
+  /// and a state advanced along a random history, for the kernel tests.
+  struct Block
+  {
+    std::size_t                n;
+    std::vector<unsigned>      point_law;
+    std::vector<int>           point_dof;
+    std::vector<double>        normal, area, u, force;
+    std::vector<double>        values; // n_fields x n
+    std::vector<unsigned char> broken;
+    std::vector<double>        dissipated;
+
+    Block(const std::size_t n_points, const unsigned n_fields)
+      : n(n_points), point_law(n, 0), point_dof(2 * n), normal(n), area(n / 2, 1e-4),
+        u(4 * n, 0.0), force(2 * n, 0.0), values(std::max(1u, n_fields) * n, 0.0),
+        broken(n, 0), dissipated(n, 0.0)
+    {
+      for (std::size_t p = 0; p < n; ++p)
+        point_dof[2 * p] = int(4 * p), point_dof[2 * p + 1] = int(4 * p + 2);
+    }
+
+    PointBlock view(const unsigned n_fields)
+    {
+      PointBlock b{};
+      b.begin = 0, b.end = n;
+      b.point_law = point_law.data(), b.point_dof = point_dof.data();
+      b.normal = normal.data(), b.area = area.data(), b.u = u.data();
+      b.dt = 1e-8;
+      for (unsigned k = 0; k < n_fields; ++k)
+        b.state.field[k] = values.data() + k * n;
+      b.state.broken = broken.data(), b.state.dissipated = dissipated.data();
+      b.point_force = force.data();
+      return b;
+    }
+  };
+} // namespace
+
+TEST(LawRegistry, HasTheLawsTheScenesUse)
+{
+  EXPECT_NE(find_law("RI"), nullptr);
+  EXPECT_NE(find_law("elastic"), nullptr);
+  EXPECT_THROW(make_law("no such law", granite()), std::invalid_argument);
+  EXPECT_THROW(make_law("RI", granite(), {{"no such entry", "1"}}), std::invalid_argument);
+  try
+    {
+      make_law("RI", granite(), {{"Mixed mode", "potential"}, {"Open shear stiffness", "k_s"}});
+      FAIL() << "the potential with open shear on k_s must be refused";
+    }
+  catch (const std::invalid_argument &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Mixed mode"), std::string::npos) << e.what();
+    }
+}
+
+TEST(LawRegistry, VectorKernelEqualsTheScalarLaw)
+{
+  // 512 points (one kernel block) driven along the same random paths twice: once
+  // through the vector kernel (common path, scalar law for flagged points), once
+  // with every point through the scalar law. Both run one point function: equal
+  // to round-off at every step, with points on and off the common path.
+  for (const auto &c : every_law())
+    {
+      const Law     &law = *c.law;
+      const unsigned nf  = unsigned(law.history_fields().size());
+      const auto     kernel = law.kernel({&law});
+      constexpr std::size_t n = kernel_block;
+      Block          vec(n, nf), sca(n, nf);
+      std::mt19937   rng(11);
+      std::uniform_real_distribution<double> unit(-1, 1), angle(0, 2 * M_PI);
+      for (std::size_t e = 0; e < n / 2; ++e)
+        {
+          const double a = angle(rng);
+          vec.normal[2 * e] = sca.normal[2 * e] = std::cos(a);
+          vec.normal[2 * e + 1] = sca.normal[2 * e + 1] = std::sin(a);
+        }
+      const double d = scale(law);
+      double       worst_force = 0, worst_state = 0, force_scale = 0;
+      std::size_t  flagged_steps = 0;
+      for (int step = 0; step < 200; ++step)
+        {
+          for (std::size_t i = 0; i < vec.u.size(); ++i)
+            vec.u[i] = sca.u[i] = sca.u[i] + 0.15 * d * unit(rng);
+          auto bv = vec.view(nf), bs = sca.view(nf);
+          kernel->run(bv, false, nullptr);
+          double stored = 0;
+          kernel->run(bs, true, &stored);
+          for (std::size_t i = 0; i < vec.force.size(); ++i)
+            {
+              force_scale = std::max(force_scale, std::abs(sca.force[i]));
+              worst_force = std::max(worst_force, std::abs(vec.force[i] - sca.force[i]));
+            }
+          for (std::size_t i = 0; i < vec.values.size(); ++i)
+            worst_state = std::max(worst_state, std::abs(vec.values[i] - sca.values[i]) /
+                                                  (std::abs(sca.values[i]) + d));
+          for (std::size_t p = 0; p < n; ++p)
+            {
+              ASSERT_EQ(vec.broken[p], sca.broken[p]) << c.label << " point " << p;
+              ASSERT_NEAR(vec.dissipated[p], sca.dissipated[p],
+                          1e-9 * (sca.dissipated[p] + 1e-3));
+            }
+          std::size_t off_common = 0; // damaged or broken: the scalar law ran
+          for (std::size_t p = 0; p < n; ++p)
+            {
+              PointHistory h;
+              for (unsigned k = 0; k < nf; ++k)
+                h.field[k] = sca.values[k * n + p];
+              h.broken = sca.broken[p];
+              off_common += law.damage(h) > 0;
+            }
+          flagged_steps += off_common > 0;
+        }
+      std::printf("%s: max |force difference| %.2e of %.2e N, state %.2e\n", c.label.c_str(),
+                  worst_force, force_scale, worst_state);
+      EXPECT_LE(worst_force, 1e-12 * force_scale) << c.label;
+      EXPECT_LE(worst_state, 1e-12) << c.label;
+      if (law.can_break())
+        {
+          EXPECT_GT(flagged_steps, 0u) << c.label << ": no point left the common path";
+        }
+    }
+}
+
+TEST(LawRegistry, EnergyBooksCloseOnRandomPaths)
+{
+  // Random legs through every state (intact, damaged, broken; open and closed),
+  // each walked in 2000 steps: the trapezoidal work of the traction (what central
+  // differences integrate) equals stored + dissipated. A law that declares an
+  // energy caveat (the thesis's law where its open and closed shear curves differ
+  // at delta_n = 0) must show it; the others close their books.
+  std::vector<Case> cases = every_law();
+  auto consistent = granite(); // the thesis's law meets at delta_n = 0: c_c = t_c, k_s = k_t
+  consistent.cohesion = consistent.tensile_strength;
+  cases.push_back({"RI, c_c = t_c", make_law("RI", consistent)});
+  for (const auto &c : cases)
+    {
+      const Law   &law = *c.law;
+      const auto   pr  = law.properties();
+      const double dct = scale(law);
+      const double dcs = pr.cohesion > 0 ? std::exp(1.0) * pr.cohesion / pr.shear_stiffness : dct;
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> u(0, 1);
+      double worst = 0;
+      for (int path = 0; path < 20; ++path)
+        {
+          PointHistory h = law.initial(false);
+          double       dn = 0, ds = 0, work = 0, largest = 1e-300;
+          Traction     t{0, 0};
+          for (int leg = 0; leg < 30; ++leg)
+            {
+              const double n1 = (-0.5 + 3.5 * u(rng)) * dct, s1 = (-2.0 + 4.0 * u(rng)) * dcs;
+              const double n0 = dn, s0 = ds;
+              for (int k = 1; k <= 2000; ++k)
+                {
+                  const double dn1 = n0 + (n1 - n0) * k / 2000, ds1 = s0 + (s1 - s0) * k / 2000;
+                  const Traction t1 = law.evaluate(dn1, ds1, 1e-8, h);
+                  work += 0.5 * ((t.normal + t1.normal) * (dn1 - dn) +
+                                 (t.shear + t1.shear) * (ds1 - ds));
+                  dn = dn1, ds = ds1, t = t1;
+                }
+              const double books = law.stored_energy(dn, ds, h) + h.dissipated;
+              largest = std::max({largest, std::abs(work), books});
+              worst   = std::max(worst, std::abs(work - books) / largest);
+            }
+        }
+      const bool caveat = !law.energy_caveat().empty();
+      std::printf("%s: worst |W - (stored + dissipated)| / W = %.2e%s\n", c.label.c_str(), worst,
+                  caveat ? " (declares an energy caveat)" : "");
+      // The trapezoid's error at the kinks of the response (delta_n = 0, onset of
+      // damage), O(step^2): the potential's own test measured 2.5e-6 with 4000
+      // steps a leg; 1e-4 with 2000 keeps a margin and separates a wrong booking,
+      // which is O(1) of a branch's energy.
+      if (caveat)
+        {
+          EXPECT_GT(worst, 1e-3) << c.label << ": declares a caveat its books do not show";
+        }
+      else
+        {
+          EXPECT_LT(worst, 1e-4) << c.label;
+        }
+    }
+}
+
+TEST(LawRegistry, DamageNeverDecreases)
+{
+  for (const auto &c : every_law())
+    {
+      const Law &law = *c.law;
+      const double d = scale(law);
+      std::mt19937 rng(3);
+      std::uniform_real_distribution<double> step(-0.6 * d, 0.6 * d);
+      for (int path = 0; path < 200; ++path)
+        {
+          PointHistory h = law.initial(false);
+          double       dn = 0, ds = 0, previous = 0;
+          for (int i = 0; i < 300; ++i)
+            {
+              dn += step(rng), ds += step(rng);
+              law.evaluate(dn, ds, 1e-8, h);
+              const double D = law.damage(h);
+              ASSERT_GE(D, previous) << c.label << " path " << path << " step " << i;
+              ASSERT_GE(h.dissipated, 0.0) << c.label;
+              ASSERT_LE(D, 1.0) << c.label;
+              previous = D;
+            }
+        }
+    }
+}
+
+TEST(LawRegistry, FullOpeningDissipatesTheFractureEnergy)
+{
+  for (const auto &c : every_law())
+    {
+      const Law &law = *c.law;
+      if (!law.can_break())
+        continue;
+      PointHistory h     = law.initial(false);
+      const double d_ut  = law.properties().ultimate_opening;
+      for (int i = 1; i <= 20000; ++i)
+        law.evaluate(1.01 * d_ut * i / 20000, 0.0, 1e-8, h);
+      EXPECT_EQ(h.broken, failed_in_tension) << c.label;
+      EXPECT_EQ(law.damage(h), 1.0) << c.label;
+      // Eq 5-11 with the law's parameters: to rounding where the law books the
+      // tensile part as a function of delta_max (the thesis's), to the step's
+      // trapezoid where it books it step by step (the potential: 1.2e-8 here).
+      EXPECT_NEAR(h.dissipated, law.fracture_energy(), 1e-7 * law.fracture_energy()) << c.label;
+      EXPECT_NEAR(law.fracture_energy(), 436.0, 1e-9 * 436) << c.label;
+    }
+}
+
+TEST(LawRegistry, RotatingJumpAndEdgeRotatesTheForce)
+{
+  for (const auto &c : every_law())
+    {
+      const Law     &law = *c.law;
+      const unsigned nf  = unsigned(law.history_fields().size());
+      const auto     kernel = law.kernel({&law});
+      constexpr std::size_t n = 64;
+      Block          a(n, nf), b(n, nf);
+      std::mt19937   rng(9);
+      std::uniform_real_distribution<double> unit(-1, 1), angle(0, 2 * M_PI);
+      const double   r = 0.7, co = std::cos(r), si = std::sin(r), d = scale(law);
+      for (std::size_t e = 0; e < n / 2; ++e)
+        {
+          const double t = angle(rng);
+          a.normal[2 * e] = std::cos(t), a.normal[2 * e + 1] = std::sin(t);
+          b.normal[2 * e]     = co * a.normal[2 * e] - si * a.normal[2 * e + 1];
+          b.normal[2 * e + 1] = si * a.normal[2 * e] + co * a.normal[2 * e + 1];
+        }
+      for (std::size_t k = 0; k < a.u.size(); k += 2)
+        {
+          a.u[k] = 2 * d * unit(rng), a.u[k + 1] = 2 * d * unit(rng);
+          b.u[k]     = co * a.u[k] - si * a.u[k + 1];
+          b.u[k + 1] = si * a.u[k] + co * a.u[k + 1];
+        }
+      auto va = a.view(nf), vb = b.view(nf);
+      kernel->run(va, false, nullptr);
+      kernel->run(vb, false, nullptr);
+      double worst = 0, largest = 0;
+      for (std::size_t p = 0; p < n; ++p)
+        {
+          const double fx = a.force[2 * p], fy = a.force[2 * p + 1];
+          largest = std::max(largest, std::hypot(fx, fy));
+          worst   = std::max(worst, std::hypot(co * fx - si * fy - b.force[2 * p],
+                                               si * fx + co * fy - b.force[2 * p + 1]));
+        }
+      EXPECT_LT(worst, 1e-12 * largest) << c.label;
+    }
+}
