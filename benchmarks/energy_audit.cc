@@ -52,11 +52,10 @@ int main(int argc, char **argv)
   const char *phase_name[] = {"open", "closed", "crossing"};
   // 9 state x phase categories, then: became damaged, became broken.
   std::vector<double> created(11, 0.0), events(11, 0.0);
-  auto state_of = [&](std::size_t p, const laws::InterfaceHistory &h) {
-    const auto &law = model.laws[model.point_law[p]];
+  auto state_of = [&](std::size_t p, const laws::PointHistory &h) {
     if (h.broken)
       return int(broken);
-    return h.max_opening > law.critical_opening ? int(damaged) : int(intact);
+    return model.laws[model.point_law[p]]->damage(h) > 0 ? int(damaged) : int(intact);
   };
   std::vector<double> jump0, traction0, jump1, traction1;
   std::vector<double> psi0(np), dis0(np);
@@ -65,11 +64,11 @@ int main(int argc, char **argv)
                       std::vector<double> &dis, std::vector<int> &st) {
     for (std::size_t p = 0; p < np; ++p)
       {
-        const auto &law = model.laws[model.point_law[p]];
+        const auto &law = *model.laws[model.point_law[p]];
         auto        h   = solver.history(p);
-        laws::evaluate(law, jump[2 * p], jump[2 * p + 1], h); // as the next step will
-        psi[p] = model.point_area[p] * laws::stored_energy(law, jump[2 * p], jump[2 * p + 1], h);
-        dis[p] = model.point_area[p] * (laws::tensile_dissipated_energy(law, h) + h.shear_dissipated);
+        law.evaluate(jump[2 * p], jump[2 * p + 1], solver.time_step(), h); // as the next step will
+        psi[p] = model.point_area[p] * law.stored_energy(jump[2 * p], jump[2 * p + 1], h);
+        dis[p] = model.point_area[p] * h.dissipated;
         st[p]  = state_of(p, h);
       }
   };

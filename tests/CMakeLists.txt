@@ -60,10 +60,13 @@ set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_chec
 add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibrate_small.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration)
 set_tests_properties(calibrate_small PROPERTIES LABELS reference PROCESSORS 2 TIMEOUT 1500)
 # Held after fracture (issue 8): loads held 10x past the end of crack growth, the
-# energy must hold. The default scene (crack done by ~80 us) and a fragmenting
-# 400-cell plate (done by ~200 us), also on 2 ranks and with contact.
+# energy must hold. The default scene and a fragmenting 400-cell plate (done by
+# ~200 us), also on 2 ranks and with contact. The default scene's crack ends
+# between 80 and 100 us depending on rounding alone (a 1e-10 change of k_t: 230-238
+# of ~240 points broken at 80 us with the kernel before the law registry, 182-230
+# with it, 230-234 at 100 us): t_r = 800 us / 5, still 8x past the arrest.
 set(held ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held_after_fracture.sh)
-add_test(NAME held_default_scene COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 800e-6)
+add_test(NAME held_default_scene COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 800e-6 1 "" 0.2)
 add_test(NAME held_plate400 COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3)
 add_test(NAME held_plate400_contact COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3 1 contact)
 add_test(NAME held_plate400_2_ranks COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3 2)

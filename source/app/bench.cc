@@ -95,7 +95,7 @@ namespace cfm::app
       law.cohesion         = 74.57e6;
       law.friction_angle   = 48.76 * M_PI / 180;
       law.ultimate_opening = laws::ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
-      // Open shear on k_s: an energy-consistent run (doc/model-notes.md).
+      // Open shear on k_s, as the bench has always run (its throughput is measured).
       spec.interface_materials = {
         {"rock", "rock", laws::make_law("RI", law, {{"Open shear stiffness", "k_s"}})}};
       return spec;

@@ -398,7 +398,7 @@ namespace
     // The one known constitutive cause of created energy, named only where it applies.
     std::string stop_hint;
     for (const auto &law : model->laws)
-      if (local_damping == 0 && !law->energy_caveat().empty())
+      if (local_damping == 0 && stop_hint.empty() && !law->energy_caveat().empty())
         stop_hint = law->energy_caveat() + " ";
     dynamics::Measurements last;
 

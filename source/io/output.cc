@@ -207,8 +207,10 @@ namespace cfm::io
         // 0 intact, 1 failed in tension, 2 failed in compression-shear.
         f.add_point_array("broken", 1, std::move(broken));
         f.add_point_array("dissipated_energy", 1, std::move(dissipated));
+        // "history_" + the law's name: a field may share its name with an output
+        // above (the thesis law's shear_traction is its friction memory).
         for (std::size_t k = 0; k < field_names.size(); ++k)
-          f.add_point_array(field_names[k], 1, std::move(fields[k]));
+          f.add_point_array("history_" + field_names[k], 1, std::move(fields[k]));
         const std::string name = std::string("fields/interfaces_") + suffix;
         f.write(directory + "/" + name, points, conn, 2, 3 /* VTK_LINE */);
         interface_frames.emplace_back(time, name);

@@ -852,7 +852,7 @@ namespace cfm::io
     {
       if (p == "double")
         return std::make_unique<Patterns::Double>();
-      if (p == "double >= 0")
+      if (p == "double >= 0" || p == "double > 0") // > 0: the law's create() checks 0
         return std::make_unique<Patterns::Double>(0);
       if (p == "integer")
         return std::make_unique<Patterns::Integer>();

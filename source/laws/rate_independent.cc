@@ -193,9 +193,11 @@ CFM_REGISTER_LAW(
    "delta_ut, residual friction; damage never heals",
    {{"Open shear stiffness", "k_t", "selection k_t|k_s",
      "Shear stiffness while the interface is open (delta_n >= 0). k_t: Eq 5-2/5-10 as "
-     "printed (open shear strength t_c); closing at non-zero slip creates energy when k_s "
-     "!= k_t. k_s: weighted delta_eff, energy-consistent, open shear strength sqrt(k_s/k_t) "
-     "t_c. Same for pure opening or k_s = k_t (doc/model-notes.md)."},
+     "printed (open shear strength t_c). k_s: weighted delta_eff, k_s the initial shear "
+     "stiffness open and closed, open shear strength sqrt(k_s/k_t) t_c. Either way an intact "
+     "point shears on another curve open than closed, and closing at non-zero slip creates "
+     "or destroys energy, unless c_c = t_c and k_s = k_t (k_t) or c_c = sqrt(k_s/k_t) t_c "
+     "(k_s); 'Mixed mode = potential' has no such jump (doc/model-notes.md)."},
     {"Damaged closure", "secant", "selection secant|scaled cohesion",
      "Shear of a partly damaged bond while closed. secant: on its tension secant, "
      "continuous and energy-consistent; scaled cohesion: Eq 5-6 with c_c(1-D), which "

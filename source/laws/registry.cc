@@ -20,6 +20,15 @@ namespace cfm::laws
   bool register_law(LawRegistration registration)
   {
     const std::string name = registration.name;
+    // Two laws may share an entry (every Interface subsection declares it once)
+    // only with the same default and pattern.
+    for (const auto &[other, r] : registry())
+      for (const auto &e : r.entries)
+        for (const auto &mine : registration.entries)
+          if (e.name == mine.name &&
+              (e.default_value != mine.default_value || e.pattern != mine.pattern))
+            throw std::logic_error("laws '" + other + "' and '" + name + "' declare entry '" +
+                                   e.name + "' with different defaults or patterns");
     if (!registry().emplace(name, std::move(registration)).second)
       throw std::logic_error("law '" + name + "' registered twice");
     return true;

@@ -6,6 +6,7 @@
 // itself is tested here without a line added.
 #include <cfm/laws/cfm_law.h>
 #include <cfm/laws/law.h>
+#include <cfm/laws/mixed_mode_potential.h>
 
 #include <gtest/gtest.h>
 
@@ -326,4 +327,93 @@ TEST(LawRegistry, RotatingJumpAndEdgeRotatesTheForce)
         }
       EXPECT_LT(worst, 1e-12 * largest) << c.label;
     }
+}
+
+namespace
+{
+  /// A point as the common paths see it, over an InterfaceHistory (the general
+  /// laws' own state), so that both can be run from one state.
+  struct TestPoint
+  {
+    static constexpr bool full = true;
+    double                delta_n, delta_s;
+    InterfaceHistory      h;
+    double                tn = 0, ts = 0;
+    bool          common(const bool ok) const { return ok; }
+    unsigned char broken() const { return h.broken; }
+    void          traction(const double n, const double s) { tn = n, ts = s; }
+    double       &slot(const unsigned k)
+    {
+      return k == max_opening_field    ? h.max_opening :
+             k == shear_traction_field ? h.shear_traction :
+             k == previous_slip_field  ? h.previous_slip :
+                                         h.previous_opening;
+    }
+    double get(const unsigned k) { return slot(k); }
+    void   set(const unsigned k, const double x) { slot(k) = x; }
+  };
+} // namespace
+
+TEST(LawRegistry, CommonPathsEqualTheGeneralLaws)
+{
+  // The common paths (what the vector kernels run) against the general laws,
+  // which are complete on their own (evaluate_general, evaluate_mixed_mode_
+  // potential): the same traction and history wherever a common path says it
+  // holds, from random intact states. Independent of the kernels, which run the
+  // common path in both of their forms.
+  for (const bool potential : {false, true})
+    for (const bool orthotropic : {false, true})
+      {
+        if (potential && orthotropic)
+          continue;
+        CfmLawParameters p{};
+        p.normal_stiffness     = 1.95e15;
+        p.shear_stiffness      = 0.3e15;
+        p.tensile_strength     = 24.15e6;
+        p.cohesion             = 40e6;
+        p.friction_angle       = 0.8;
+        p.ultimate_opening     = ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+        p.mixed_mode_potential = potential;
+        p.orthotropic_tension  = orthotropic;
+        p.finalize();
+        std::mt19937                           rng(21);
+        std::uniform_real_distribution<double> u(-1.2, 1.2), f(0, 1);
+        unsigned                               held = 0, not_held = 0;
+        for (int trial = 0; trial < 20000; ++trial)
+          {
+            InterfaceHistory h;
+            h.max_opening    = f(rng) * 1.1 * p.critical_opening;
+            h.previous_slip  = u(rng) * p.critical_slip;
+            h.shear_traction = 1e6 * u(rng);
+            h.previous_opening = u(rng) * p.critical_opening;
+            TestPoint pt{u(rng) * p.critical_opening, u(rng) * p.critical_slip, h};
+            const bool ok = potential ? potential_common_path(p, pt) : thesis_common_path(p, pt);
+            if (!ok)
+              {
+                ++not_held;
+                continue;
+              }
+            ++held;
+            InterfaceHistory g = h;
+            const Traction   t = potential ? evaluate_mixed_mode_potential(p, pt.delta_n, pt.delta_s, g) :
+                                             evaluate_general(p, pt.delta_n, pt.delta_s, g);
+            const double scale = p.tensile_strength + p.cohesion;
+            ASSERT_NEAR(pt.tn, t.normal, 1e-12 * scale) << "trial " << trial;
+            ASSERT_NEAR(pt.ts, t.shear, 1e-12 * scale) << "trial " << trial;
+            // delta_eff or lambda by the same expression; the compiler may contract
+            // it into fused multiply-adds differently in the two places.
+            ASSERT_NEAR(pt.h.max_opening, g.max_opening, 1e-14 * p.critical_opening);
+            ASSERT_NEAR(pt.h.shear_traction, g.shear_traction, 1e-12 * scale);
+            ASSERT_EQ(pt.h.previous_slip, g.previous_slip);
+            ASSERT_EQ(g.broken, 0);
+            ASSERT_EQ(g.shear_dissipated, 0.0); // the common path is reversible
+            if (potential)
+              {
+                ASSERT_EQ(pt.h.previous_opening, g.previous_opening);
+              }
+          }
+        // Both outcomes visited, or the comparison proves nothing.
+        EXPECT_GT(held, 1000u);
+        EXPECT_GT(not_held, 1000u);
+      }
 }

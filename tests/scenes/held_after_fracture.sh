@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Held after fracture (issue 8): a scene whose loads are held after a crack has
 # run must keep its energy. Runs SCENE.prm to END_TIME (10x past the end of its
-# crack growth) and checks, from time_series.csv, with t_r = END_TIME/10 the time
-# by which the scene's crack has arrested:
+# crack growth) and checks, from time_series.csv, with t_r = END_TIME x ARREST
+# (default 1/10) the time by which the scene's crack has arrested:
 #  - the energy-balance error stays below 1 % at every sample, from the first;
 #  - the broken count grows by less than 5 % after t_r (an undamped plate rings
 #    for ever, and its waves may still tip a few points of a ligament: the default
@@ -18,10 +18,10 @@
 #    issue 8; the granite-like plate with the mixed-mode potential goes 960 ->
 #    1 007 -> 1 011 at 0.2, 1 and 2 ms while its kinetic energy falls 4x, the
 #    waves' energy paying for it at an energy error of 0.2 %).
-# Usage: held_after_fracture.sh SOLVER SCENE.prm END_TIME [RANKS] [contact]
+# Usage: held_after_fracture.sh SOLVER SCENE.prm END_TIME [RANKS] [contact] [ARREST]
 set -euo pipefail
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-solver="$1" scene="$2" end_time="$3" ranks="${4:-1}" contact="${5:-}"
+solver="$1" scene="$2" end_time="$3" ranks="${4:-1}" contact="${5:-}" arrest="${6:-0.1}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 # The scene with its end time (and contact) changed; the mesh path made absolute.
@@ -37,7 +37,7 @@ else
   mpirun -np "$ranks" --oversubscribe "$solver" run "$work/scene.prm" --output "$work/run" --quiet
 fi
 series="$work/run/time_series.csv"
-awk -F, -v T="$end_time" '
+awk -F, -v T="$end_time" -v A="$arrest" '
   NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
   {
     n++; t[n] = $col["time_s"]; err[n] = $col["energy_error"]; b[n] = $col["broken"]
@@ -48,7 +48,7 @@ awk -F, -v T="$end_time" '
   }
   END {
     arrest = 1; half = 1
-    for (i = 1; i <= n; ++i) { if (t[i] <= 0.1 * T) arrest = i; if (t[i] <= 0.5 * T) half = i }
+    for (i = 1; i <= n; ++i) { if (t[i] <= A * T) arrest = i; if (t[i] <= 0.5 * T) half = i }
     rise = 0
     for (i = arrest; i <= n; ++i) if (mech[i] - mech[arrest] > rise) rise = mech[i] - mech[arrest]
     spread = d[arrest] > 0 ? (d[n] - d[arrest]) / d[arrest] : 0
@@ -58,7 +58,7 @@ awk -F, -v T="$end_time" '
     printf "after t_r: mechanical energy rise %.3g of the external work %.3g J; damaged+broken %d -> %d (%+.2f %%), %+.2f %% over the second half\n", rise / wmax, wmax, d[arrest], d[n], 100 * spread, 100 * late
     fail = 0
     if (!(emax < 0.01)) { print "FAIL: energy-balance error reached " emax " (limit 1 %)"; fail = 1 }
-    if (!(grown < 0.05)) { print "FAIL: the crack kept growing after END_TIME/10"; fail = 1 }
+    if (!(grown < 0.05)) { print "FAIL: the crack kept growing after t_r"; fail = 1 }
     if (!(rise <= 0.01 * wmax)) { print "FAIL: the mechanical energy rose by " rise / wmax " of the external work after arrest"; fail = 1 }
     if (!(spread < 0.05 || late < 0.01)) { print "FAIL: damage kept spreading after arrest"; fail = 1 }
     if (wmax <= 0) { print "FAIL: no external work"; fail = 1 }

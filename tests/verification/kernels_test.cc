@@ -35,8 +35,8 @@ namespace
   }
 
   /// potential: the laws use `Mixed mode = potential` (its own kernel); with two
-  /// materials the third law stays the thesis's, whose points then take the scalar
-  /// law next to the potential's kernel.
+  /// materials the third law stays the thesis's, with its own kernel beside the
+  /// potential's (runs of points of one law type per block).
   void compare(const bool body_force_and_damping, const bool two_materials = false,
                const bool potential = false)
   {

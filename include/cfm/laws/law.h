@@ -29,7 +29,7 @@ namespace cfm::laws
     failed_in_shear   = 2, ///< compression-shear (Eq 5-6 past delta_cs)
   };
 
-  /// One point's state as a local copy (tests, `./cfm law`, the scalar path): the
+  /// One point's state as a local copy (tests, tools, the scalar path): the
   /// law's history fields, what it has dissipated and whether it has failed.
   struct PointHistory
   {
@@ -129,7 +129,7 @@ namespace cfm::laws
   {
   public:
     virtual ~Law() = default;
-    /// Its registered name ("RI", "potential", "elastic", ...).
+    /// Its registered name ("RI", "elastic", ...).
     virtual const std::string &name() const = 0;
     virtual const std::vector<HistoryField> &history_fields() const = 0;
     virtual CohesiveProperties properties() const = 0;

@@ -24,7 +24,9 @@
 //
 // In respond, `if (point.common(ok)) { point.traction(..); point.set(..); return; }`
 // ends the common path: ok says whether its formulas hold for this point. The
-// rest (inside `if constexpr (P::full)`) is the general law, for the others.
+// rest (inside `if constexpr (P::full)`) is the general law, for the others. The
+// common path sets every field in [0, common_fields) and no other; a broken point
+// takes the scalar law whatever ok says.
 #pragma once
 
 #include <cfm/laws/law.h>
@@ -80,7 +82,7 @@ namespace cfm::laws
 
     bool          common(const bool holds) { return ok = holds ? 1.0 : 0.0, true; }
     double        get(const unsigned k) const { return f[k][p]; }
-    void          set(const unsigned k, const double x) { next[k][i] = x; }
+    void set(const unsigned k, const double x) { next[k][i] = x; } ///< k < L::common_fields
     unsigned char broken() const { return broken_flag[p]; }
     void          fail(unsigned char) {}
     void          dissipate(double) {}
@@ -204,7 +206,9 @@ namespace cfm::laws
           const double A = area[edge];
           pf[2 * p]      = -A * (r.tn * nx - r.ts * ny);
           pf[2 * p + 1]  = -A * (r.tn * ny + r.ts * nx);
-          const bool flagged = r.ok == 0.0;
+          // A broken point always takes the scalar law, whatever the law's common
+          // path says: only there is a point whose faces went to contact skipped.
+          const bool flagged = (r.ok == 0.0) | (brk[p] != 0);
           other[p - begin]   = flagged;
           n_other += flagged;
         }
