@@ -68,7 +68,8 @@ target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 # monitors below: an object library linked into every executable.
 add_library(cfm_laws OBJECT
   source/laws/rate_independent.cc
-  source/laws/elastic.cc)
+  source/laws/elastic.cc
+  source/laws/rate_dependent.cc)
 target_link_libraries(cfm_laws PUBLIC cfm_core)
 
 # Monitors register themselves at static initialisation: an object library, linked
@@ -81,7 +82,8 @@ add_library(cfm_monitors OBJECT
   source/monitors/brazilian.cc
   source/monitors/compression.cc
   source/monitors/joint_shear.cc
-  source/monitors/quasi_static.cc)
+  source/monitors/quasi_static.cc
+  source/monitors/law_fields.cc)
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)

@@ -3,6 +3,7 @@ add_executable(cfm_unit_tests
   laws/cfm_law_test.cc
   laws/mixed_mode_potential_test.cc
   laws/law_registry_test.cc
+  laws/rate_dependent_test.cc
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc
   calibration/design_test.cc)

@@ -17,6 +17,23 @@
 
 namespace cfm::dynamics
 {
+  std::vector<LawFieldSummary> law_field_summaries(const model::Model &m)
+  {
+    std::vector<LawFieldSummary> list;
+    for (unsigned l = 0; l < m.laws.size(); ++l)
+      {
+        const auto &fields = m.laws[l]->history_fields();
+        for (unsigned k = 0; k < fields.size(); ++k)
+          if (!fields[k].summary.empty())
+            list.push_back({l, k, fields[k].summary == "max",
+                            fields[k].summary + "_" + fields[k].name + "[" +
+                              m.laws[l]->name() + " " +
+                              (l < m.law_names.size() ? m.law_names[l] : std::to_string(l)) +
+                              "]"});
+      }
+    return list;
+  }
+
   ExplicitSolver::ExplicitSolver(const model::Model &model, SolverSettings s)
     : m(model), settings(std::move(s))
   {
@@ -161,6 +178,7 @@ namespace cfm::dynamics
     external.assign(n_dofs, 0.0);
     point_force.assign(2 * (m.n_interface_points + 1), 0.0);
     state = InterfaceState(m.laws, m.point_law, m.initially_broken);
+    law_summary_list = law_field_summaries(m);
     constrained.assign(n_dofs, 0);
     has_body_force = settings.body_force[0] != 0 || settings.body_force[1] != 0;
     // With scaled masses the weight stays the physical one: g / scaling per unit
@@ -1142,6 +1160,22 @@ namespace cfm::dynamics
                 }
           }
         sum_over_ranks(sums.data(), sums.size(), partition);
+        // The fields the laws summarise: sums, then largest values, over my points.
+        std::vector<double> field_sum(law_summary_list.size(), 0.0),
+          field_max(law_summary_list.size(), -std::numeric_limits<double>::infinity());
+        if (!law_summary_list.empty())
+          {
+            for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
+              for (std::size_t i = 0; i < law_summary_list.size(); ++i)
+                if (law_summary_list[i].material == m.point_law[p])
+                  {
+                    const double x = state.values[law_summary_list[i].field * state.n_points + p];
+                    field_sum[i] += x;
+                    field_max[i] = std::max(field_max[i], x);
+                  }
+            sum_over_ranks(field_sum.data(), field_sum.size(), partition);
+            max_over_ranks(field_max.data(), field_max.size(), partition);
+          }
 
         Measurements &r = last;
         r.step          = step_count;
@@ -1165,6 +1199,11 @@ namespace cfm::dynamics
         r.broken               = std::size_t(sums[7] + 0.5);
         r.broken_in_tension    = std::size_t(sums[by_mode] + 0.5);
         r.broken_in_shear      = std::size_t(sums[by_mode + 1] + 0.5);
+        r.law_field_summary.resize(law_summary_list.size());
+        for (std::size_t i = 0; i < law_summary_list.size(); ++i)
+          r.law_field_summary[i] = law_summary_list[i].largest ?
+                                     (std::isfinite(field_max[i]) ? field_max[i] : 0.0) :
+                                     field_sum[i];
         const double input  = r.initial_energy + r.external_work;
         const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic + r.contact_elastic;
         const double lost   = r.interface_dissipated + r.damping_dissipated;
@@ -1308,9 +1347,8 @@ namespace cfm::dynamics
         const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
         jump[2 * p]     = jx * nx + jy * ny;  // delta_n
         jump[2 * p + 1] = -jx * ny + jy * nx; // delta_s, tangent s = (-n_y, n_x)
-        // Evaluated on a copy of the history: the traction the next step will see.
-        auto       h  = state.get(p);
-        const auto tr = m.laws[m.point_law[p]]->evaluate(jump[2 * p], jump[2 * p + 1], dt, h);
+        // What the point carries with the history its last step left.
+        const auto tr = m.laws[m.point_law[p]]->traction(jump[2 * p], jump[2 * p + 1], state.get(p));
         traction[2 * p]     = tr.normal;
         traction[2 * p + 1] = tr.shear;
       }

@@ -161,4 +161,30 @@ namespace cfm::laws
                                        p.critical_slip * (1.0 - damage(p, h)));
     return energy;
   }
+
+  /// The thesis's law shears an intact point on one curve open (Eq 5-3 in
+  /// delta_eff: k_t and delta_ct, or weighted by k_s/k_t) and on another
+  /// closed (Eq 5-6: k_s and delta_cs); they meet at delta_n = 0 only if
+  /// c_c = sqrt(k_s/k_t) t_c (open shear on k_s) or k_s = k_t and c_c = t_c
+  /// (on k_t). Otherwise every closure with slip creates or destroys energy;
+  /// so does Eq 5-6's scaled cohesion on a damaged closure (doc/model-notes.md).
+  std::string thesis_law_energy_caveat(const CfmLawParameters &L)
+  {
+    if (L.mixed_mode_potential)
+      return {};
+    const double kt = L.normal_stiffness, ks = L.shear_stiffness, tc = L.tensile_strength;
+    const bool   stiffness = L.orthotropic_tension || std::abs(ks - kt) <= 1e-6 * kt;
+    const double matching  = L.orthotropic_tension ? std::sqrt(ks / kt) * tc : tc;
+    if (!L.secant_closure)
+      return "'Damaged closure = scaled cohesion' (Eq 5-6 with c_c(1-D)) creates energy "
+             "at every closure of a damaged point (doc/model-notes.md); use 'Damaged "
+             "closure = secant' or 'Mixed mode = potential', or damping.";
+    if (stiffness && std::abs(L.cohesion - matching) <= 1e-6 * matching)
+      return {};
+    return std::string("With 'Mixed mode = thesis' an intact point shears on another curve "
+                       "open than closed unless ") +
+           (L.orthotropic_tension ? "c_c = sqrt(k_s/k_t) t_c" : "k_s = k_t and c_c = t_c") +
+           ": closing at non-zero slip creates or destroys energy (doc/model-notes.md); "
+           "use 'Mixed mode = potential', or damping.";
+  }
 } // namespace cfm::laws

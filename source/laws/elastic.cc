@@ -10,6 +10,7 @@ namespace cfm::laws
     struct ElasticLaw
     {
       using Parameters = CohesiveProperties;
+      static constexpr bool rate_dependent = false;
       static constexpr unsigned        n_fields      = 0;
       static constexpr unsigned        common_fields = 0;
       static std::vector<HistoryField> fields() { return {}; }

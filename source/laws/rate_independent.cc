@@ -31,6 +31,7 @@ namespace cfm::laws
     struct CfmLawBase
     {
       using Parameters = CfmLawParameters;
+      static constexpr bool rate_dependent = false;
 
       template <class P>
       static void general_step(const Parameters &L, P &pt, const unsigned n_fields)
@@ -73,30 +74,9 @@ namespace cfm::laws
       static double max_stiffness(const Parameters &L) { return L.max_stiffness(); }
       static double fracture_energy(const Parameters &L) { return laws::fracture_energy(L); }
       static bool   can_break(const Parameters &) { return true; }
-      /// The thesis's law shears an intact point on one curve open (Eq 5-3 in
-      /// delta_eff: k_t and delta_ct, or weighted by k_s/k_t) and on another
-      /// closed (Eq 5-6: k_s and delta_cs); they meet at delta_n = 0 only if
-      /// c_c = sqrt(k_s/k_t) t_c (open shear on k_s) or k_s = k_t and c_c = t_c
-      /// (on k_t). Otherwise every closure with slip creates or destroys energy;
-      /// so does Eq 5-6's scaled cohesion on a damaged closure (doc/model-notes.md).
       static std::string energy_caveat(const Parameters &L)
       {
-        if (L.mixed_mode_potential)
-          return {};
-        const double kt = L.normal_stiffness, ks = L.shear_stiffness, tc = L.tensile_strength;
-        const bool   stiffness = L.orthotropic_tension || std::abs(ks - kt) <= 1e-6 * kt;
-        const double matching  = L.orthotropic_tension ? std::sqrt(ks / kt) * tc : tc;
-        if (!L.secant_closure)
-          return "'Damaged closure = scaled cohesion' (Eq 5-6 with c_c(1-D)) creates energy "
-                 "at every closure of a damaged point (doc/model-notes.md); use 'Damaged "
-                 "closure = secant' or 'Mixed mode = potential', or damping.";
-        if (stiffness && std::abs(L.cohesion - matching) <= 1e-6 * matching)
-          return {};
-        return std::string("With 'Mixed mode = thesis' an intact point shears on another curve "
-                           "open than closed unless ") +
-               (L.orthotropic_tension ? "c_c = sqrt(k_s/k_t) t_c" : "k_s = k_t and c_c = t_c") +
-               ": closing at non-zero slip creates or destroys energy (doc/model-notes.md); "
-               "use 'Mixed mode = potential', or damping.";
+        return thesis_law_energy_caveat(L);
       }
       static CohesiveProperties properties(const Parameters &L)
       {

@@ -147,7 +147,21 @@ namespace cfm::dynamics
     /// rigid-body and tool directions) over that of the cells' nodal forces: 0 in
     /// static equilibrium, of order 1 in free vibration.
     double unbalanced_force_ratio = 0;
+    /// The history fields the laws declare a summary for (laws::HistoryField::
+    /// summary), in ExplicitSolver::law_summaries() order: the sum or the largest
+    /// value over the points of that material.
+    std::vector<double> law_field_summary;
   };
+
+  /// One entry of Measurements::law_field_summary: interface material, field.
+  struct LawFieldSummary
+  {
+    unsigned    material, field;
+    bool        largest; ///< "max" (else "sum")
+    std::string name;    ///< "sum_<field>[<law> <a>-<b>]" for the CSV header
+  };
+  /// The summarised fields of a model's laws, in the order the solver reports them.
+  std::vector<LawFieldSummary> law_field_summaries(const model::Model &model);
 
   /// A prescribed time step above the stable bound (the message gives the bound).
   struct TimeStepAboveBound : std::invalid_argument
@@ -185,6 +199,8 @@ namespace cfm::dynamics
     /// the start of the step.
     void step(bool measure);
     const Measurements &measurements() const { return last; }
+    /// What Measurements::law_field_summary holds, entry by entry.
+    const std::vector<LawFieldSummary> &law_summaries() const { return law_summary_list; }
     /// Contact counters (null without contact).
     const ContactStatistics *contact_statistics() const
     {
@@ -269,6 +285,7 @@ namespace cfm::dynamics
     double                     released_energy = 0; ///< stored in them when released [J]
     void release_separated_interfaces();
     InterfaceState      state;
+    std::vector<LawFieldSummary> law_summary_list;
 
     /// One compiled kernel per law type of the run, and which one each point
     /// takes (filled only when there are several).

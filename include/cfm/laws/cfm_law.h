@@ -324,6 +324,11 @@ namespace cfm::laws
                        double                  delta_s,
                        const InterfaceHistory &h);
 
+  /// Non-empty: why the thesis's law as configured creates or destroys energy in
+  /// an undamped run (open and closed shear curves that differ at delta_n = 0,
+  /// Eq 5-6's scaled cohesion); empty for the mixed-mode potential.
+  std::string thesis_law_energy_caveat(const CfmLawParameters &p);
+
   /// Energy per unit area dissipated in tension so far: work along the envelope up
   /// to delta_max minus the energy the secant unloading gives back. A function of
   /// delta_max alone (path independent), equal to G_f at delta_ut (Eq 5-11).

@@ -18,7 +18,7 @@
 namespace cfm::laws
 {
   /// The most history fields a law may declare (doubles per point).
-  constexpr unsigned max_history_fields = 6;
+  constexpr unsigned max_history_fields = 10;
 
   /// Whether and how a point has failed; the solver hands a broken edge to contact
   /// once its faces separate, and summary.json counts the modes.
@@ -44,10 +44,12 @@ namespace cfm::laws
     double shear;  ///< T_s [Pa], along the edge tangent
   };
 
-  /// A history field as the output names it.
+  /// A history field as the output names it. summary: "sum" or "max" puts the
+  /// field's sum or largest value over the law's points into time_series.csv and
+  /// summary.json (monitor "law fields"), "" does not.
   struct HistoryField
   {
-    std::string name, unit, meaning;
+    std::string name, unit, meaning, summary = {};
   };
 
   /// An entry a law adds to `subsection Interface <a>-<b>`. pattern: "double",
@@ -136,6 +138,9 @@ namespace cfm::laws
     /// The largest tangent stiffness the law can show [Pa/m]: the stable step.
     virtual double max_stiffness() const = 0;
     virtual bool   can_break() const = 0;
+    /// The traction depends on the opening rate (the step's dt matters; dt = 0
+    /// evaluates the law statically, without a rate effect).
+    virtual bool   rate_dependent() const = 0;
     /// Eq 5-11 or the law's equivalent: dissipated by a full pure opening [J/m^2].
     virtual double fracture_energy() const = 0;
     /// The state of a point that starts intact, or broken (a pre-cracked edge).
@@ -143,6 +148,10 @@ namespace cfm::laws
     /// The scalar law: traction at the jump, h advanced (dissipation included).
     virtual Traction evaluate(double delta_n, double delta_s, double dt,
                               PointHistory &h) const = 0;
+    /// The traction the point carries at the jump with the history its last step
+    /// left (output; a rate law's traction depends on the step's opening rate,
+    /// which the history holds, so re-running the law would not give it).
+    virtual Traction traction(double delta_n, double delta_s, const PointHistory &h) const = 0;
     /// Recoverable energy per unit area at the jump [J/m^2].
     virtual double stored_energy(double delta_n, double delta_s,
                                  const PointHistory &h) const = 0;

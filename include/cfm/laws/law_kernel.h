@@ -19,8 +19,12 @@
 //   static PointHistory initial(const Parameters &, bool broken);
 //   static double max_stiffness(const Parameters &), fracture_energy(const Parameters &);
 //   static bool can_break(const Parameters &);
+//   static constexpr bool rate_dependent;   // dt matters (law.h)
 //   static std::string energy_caveat(const Parameters &); // "" if none known
 //   static CohesiveProperties properties(const Parameters &);
+// and, if re-running respond on a copy of the history does not give the traction
+// of the last step (a rate law),
+//   static Traction current_traction(const Parameters &, double dn, double ds, const PointHistory &);
 //
 // In respond, `if (point.common(ok)) { point.traction(..); point.set(..); return; }`
 // ends the common path: ok says whether its formulas hold for this point. The
@@ -32,6 +36,8 @@
 #include <cfm/laws/law.h>
 
 #include <algorithm>
+#include <type_traits>
+#include <utility>
 
 namespace cfm::laws
 {
@@ -248,6 +254,17 @@ namespace cfm::laws
     }
   };
 
+  /// Whether L has its own current_traction (law_kernel.h's header comment).
+  template <class L, class = void>
+  struct has_current_traction : std::false_type
+  {};
+  template <class L>
+  struct has_current_traction<
+    L, std::void_t<decltype(L::current_traction(std::declval<const typename L::Parameters &>(),
+                                                0.0, 0.0, std::declval<const PointHistory &>()))>>
+    : std::true_type
+  {};
+
   /// One material's law of type L, as the solver and the tools see it.
   template <class L>
   class LawOf final : public Law
@@ -266,6 +283,7 @@ namespace cfm::laws
     CohesiveProperties properties() const override { return L::properties(parameters); }
     double max_stiffness() const override { return L::max_stiffness(parameters); }
     bool   can_break() const override { return L::can_break(parameters); }
+    bool   rate_dependent() const override { return L::rate_dependent; }
     double fracture_energy() const override { return L::fracture_energy(parameters); }
     PointHistory initial(const bool broken) const override
     {
@@ -277,6 +295,18 @@ namespace cfm::laws
       ScalarPoint pt{dn, ds, dt, h};
       L::respond(parameters, pt);
       return {pt.tn, pt.ts};
+    }
+    Traction traction(const double dn, const double ds, const PointHistory &h) const override
+    {
+      if constexpr (has_current_traction<L>::value)
+        return L::current_traction(parameters, dn, ds, h);
+      else
+        {
+          PointHistory copy = h;
+          ScalarPoint  pt{dn, ds, 0.0, copy};
+          L::respond(parameters, pt);
+          return {pt.tn, pt.ts};
+        }
     }
     double stored_energy(const double dn, const double ds, const PointHistory &h) const override
     {

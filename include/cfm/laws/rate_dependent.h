@@ -1,0 +1,62 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The rate-dependent CFM laws of thesis chapter 8 (spec cfm-model.md §4):
+// `Law = RD-P` (the ultimate opening grows with the opening speed, Eq 8-11, 8-13)
+// and `Law = RD-F` (the tensile strength too, Eq 8-12, 8-15, 8-16). Their point
+// function is in source/laws/rate_dependent.cc; this header gives what the tests
+// and tools check them by.
+#pragma once
+
+#include <cfm/laws/cfm_law.h>
+
+namespace cfm::laws
+{
+  /// One material's constants. base is the rate-independent law the rates modify
+  /// (thesis mixed mode, secant damaged closure; finalize()d).
+  struct RateDependentParameters
+  {
+    CfmLawParameters base;
+    bool   full_rate_dependence = false; ///< RD-F (else RD-P)
+    double opening_reference    = 0;     ///< r_delta [m/s]     (Eq 8-11)
+    double opening_exponent     = 1;     ///< eta
+    double strength_reference   = 0;     ///< r_t [m/s]         (Eq 8-12, RD-F)
+    double strength_exponent    = 1;     ///< xi
+    double alpha                = 0.75;  ///< v_L / c_R
+    double cap                  = 100;   ///< the largest multiplier (the pole guard)
+  };
+
+  /// The bracket of Eq 8-11 / 8-12: 1 + (rate/(reference - (1 - alpha) rate))^exponent
+  /// for an opening rate > 0, 1 for a closing or resting point (spec §4). At and
+  /// above the pole rate = reference/(1 - alpha) the formula has no meaning, and
+  /// near it the multiplier grows without bound: the result is limited to cap, and
+  /// *capped says whether the limit acted (the law counts it per point).
+  inline double rate_multiplier(const double rate, const double reference,
+                                const double exponent, const double alpha, const double cap,
+                                bool *capped)
+  {
+    if (!(rate > 0.0))
+      return 1.0;
+    const double denominator = reference - (1.0 - alpha) * rate;
+    const double m = denominator > 0.0 ? 1.0 + std::pow(rate / denominator, exponent) : cap;
+    if (m >= cap)
+      {
+        *capped = true;
+        return cap;
+      }
+    return m;
+  }
+
+  /// Where RD-P and RD-F keep their history (the same layout: RD-P's strength and
+  /// onset are t_c and delta_ct once it softens).
+  enum RateDependentField : unsigned
+  {
+    rd_max_opening      = 0, ///< delta_max; at failure delta_fin
+    rd_shear_traction   = 1, ///< as the thesis law's (Eq 5-6, 5-8)
+    rd_previous_slip    = 2,
+    rd_previous_opening = 3, ///< delta_eff of the last step (-1: it was closed intact)
+    rd_damage           = 4, ///< D, never decreasing (Eq 8-13, 8-15)
+    rd_opening_rate     = 5, ///< the last step's delta_eff rate [m/s]
+    rd_strength         = 6, ///< t'_c while hardening (RD-P: t_c), t_max once softening
+    rd_softening_onset  = 7, ///< delta_cri (0: still hardening)
+    rd_cap_hits         = 8, ///< steps the multiplier was capped
+  };
+} // namespace cfm::laws
