@@ -38,6 +38,7 @@ add_library(cfm_core STATIC
   source/model/model.cc
   source/model/fields.cc
   source/dynamics/static_solver.cc
+  source/dynamics/prestress.cc
   source/dynamics/parallel.cc
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
@@ -83,7 +84,8 @@ add_library(cfm_monitors OBJECT
   source/monitors/compression.cc
   source/monitors/joint_shear.cc
   source/monitors/quasi_static.cc
-  source/monitors/law_fields.cc)
+  source/monitors/law_fields.cc
+  source/monitors/crack_tip.cc)
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc)

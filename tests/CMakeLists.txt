@@ -12,7 +12,7 @@ include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Verification against analytical solutions (label verification).
-foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor quasi_static)
+foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor quasi_static prestress)
   add_executable(verify_${name} verification/${name}_test.cc)
   target_link_libraries(verify_${name} PRIVATE cfm_core cfm_laws GTest::gtest_main)
   target_compile_definitions(verify_${name} PRIVATE CFM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/verification/data")
@@ -54,8 +54,9 @@ add_test(NAME params COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/params.sh $
 add_test(NAME joint_shear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/joint_shear.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/joint_shear.prm ${CMAKE_CURRENT_SOURCE_DIR}/scenes/data)
 add_test(NAME elastic_brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.prm)
 add_test(NAME elastic_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.prm)
+add_test(NAME pmma_strip_ri COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/pmma_strip_ri.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm)
 add_test(NAME sliding_joint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear PROPERTIES LABELS verification)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri PROPERTIES LABELS verification)
 # The calibration end to end on CI-sized specimens; it runs two laboratory runs at
 # a time, so ctest counts it as two processors.
 add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibrate_small.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration)

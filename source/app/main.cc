@@ -10,6 +10,7 @@
 #include <cfm/calibration/calibrate.h>
 #include <cfm/dynamics/energy_monitor.h>
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/prestress.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/dynamics/printing.h>
 #include <cfm/io/checks.h>
@@ -27,6 +28,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -122,10 +124,11 @@ namespace
     out << buf;
   }
 
-  std::string resolve_mesh(const std::string &file, const std::string &cache)
+  std::string resolve_mesh(const std::string &file, const std::string &cache,
+                           const std::vector<std::pair<std::string, double>> &parameters = {})
   {
     if (std::filesystem::path(file).extension() == ".geo")
-      return cfm::mesh::mesh_geo_file(file, cache);
+      return cfm::mesh::mesh_geo_file(file, cache, parameters);
     return file;
   }
 
@@ -213,6 +216,7 @@ namespace
     bool                                      staged = false;
     std::vector<std::string>                  warnings;
     std::vector<io::WatchedExpression>        expressions;
+    std::optional<dynamics::InitialState>     initial; // a pre-stressed start
     std::vector<std::unique_ptr<monitors::Monitor>> run_monitors;
     std::vector<std::string>                  series_columns;
     // Everything is read and checked before anything is written.
@@ -251,7 +255,7 @@ namespace
         if (root && scene.particle_spacing == 0)
           try
             {
-              mesh_file = resolve_mesh(scene.mesh_file, cache);
+              mesh_file = resolve_mesh(scene.mesh_file, cache, scene.geometry_parameters);
             }
           catch (const std::exception &e)
             {
@@ -267,7 +271,7 @@ namespace
         else
           {
             if (!root)
-              mesh_file = resolve_mesh(scene.mesh_file, cache);
+              mesh_file = resolve_mesh(scene.mesh_file, cache, scene.geometry_parameters);
             mesh = mesh::read_gmsh(mesh_file, scene.length_unit);
           }
         for (auto &tool : scene.solver.tools)
@@ -280,6 +284,36 @@ namespace
         for (const auto &t : scene.solver.tools)
           tool_names.push_back(t.name);
         io::check_expressions(*model, scene.solver, scene.length_unit);
+        if (scene.initial_state != "rest")
+          {
+            if (!quiet)
+              std::printf("initial state: %s ...\n", scene.initial_state.c_str());
+            try
+              {
+                initial = scene.initial_state == "static" ?
+                            dynamics::static_initial_state(*model, scene.solver) :
+                            dynamics::relaxed_initial_state(*model, scene.solver, scene.relaxation);
+              }
+            catch (const std::exception &e)
+              {
+                throw io::InputError("'" + prm_file + "', subsection 'Initial state', entry "
+                                     "'Type': " + e.what());
+              }
+            scene.solver.initial_displacement = initial->displacement;
+            if (!quiet)
+              std::printf("initial state: %s in %.2f s%s: stored %.4e J (bulk %.4e, "
+                          "interfaces %.4e), residual %.2e, kinetic energy dropped %.2e J\n",
+                          initial->method.c_str(), initial->seconds,
+                          initial->steps ? (" (" + std::to_string(initial->steps) + " steps)").c_str() : "",
+                          initial->bulk_energy + initial->interface_energy, initial->bulk_energy,
+                          initial->interface_energy, initial->residual, initial->residual_kinetic);
+            if (!initial->converged)
+              warnings.push_back("the damped relaxation of the initial state stopped after " +
+                                 std::to_string(initial->steps) +
+                                 " steps at an unbalanced-force ratio of " +
+                                 std::to_string(initial->residual) + " (tolerance " +
+                                 std::to_string(scene.relaxation.tolerance) + ")");
+          }
         expressions = io::watched_expressions(scene.solver); // valid after the move
         try
           {
@@ -607,6 +641,19 @@ namespace
       .add_raw("mesh", mesh_json.str());
     for (const auto &[key, json] : measured)
       summary.add_raw(key, json);
+    if (initial)
+      summary.add_raw("initial_state",
+                      io::JsonObject()
+                        .add("type", initial->method)
+                        .add("wall_time_s", initial->seconds)
+                        .add("stored_energy_J", initial->bulk_energy + initial->interface_energy)
+                        .add("bulk_energy_J", initial->bulk_energy)
+                        .add("interface_energy_J", initial->interface_energy)
+                        .add("residual", initial->residual)
+                        .add("kinetic_energy_dropped_J", initial->residual_kinetic)
+                        .add("relaxation_steps", (long long)initial->steps)
+                        .add_raw("converged", initial->converged ? "true" : "false")
+                        .str());
     if (!stop_message.empty())
       summary.add("message", stop_message);
     else if (!finished_by.empty())

@@ -217,6 +217,15 @@ namespace cfm::dynamics
         }
     }
 
+    if (!settings.initial_displacement.empty())
+      {
+        if (settings.initial_displacement.size() != 2 * m.n_nodes)
+          throw std::invalid_argument("the initial displacement has " +
+                                      std::to_string(settings.initial_displacement.size()) +
+                                      " values; the model has " + std::to_string(2 * m.n_nodes) +
+                                      " dofs");
+        u = settings.initial_displacement;
+      }
     for (std::size_t n = 0; n < m.n_nodes; ++n)
       for (int d = 0; d < 2; ++d)
         if (settings.initial_velocity[d])
@@ -768,6 +777,49 @@ namespace cfm::dynamics
       }
   }
 
+  void ExplicitSolver::loads_at_start(std::vector<double>                      &load,
+                                      std::vector<std::pair<unsigned, double>> &prescribed)
+  {
+    if (!rigid_bodies.empty())
+      throw std::invalid_argument("a static initial state cannot hold a rigid boundary "
+                                  "(Type = rigid): use 'Type = damped relaxation'");
+    if (!settings.tools.empty())
+      throw std::invalid_argument("a static initial state cannot hold tools: use 'Type = "
+                                  "damped relaxation'");
+    apply_tractions(0.0); // traction edges are on every rank
+    load.assign(2 * m.n_nodes, 0.0);
+    for (const unsigned dof : traction_dofs)
+      load[dof] = external[dof];
+    if (has_body_force)
+      for (std::size_t n = 0; n < m.n_nodes; ++n)
+        for (int d = 0; d < 2; ++d)
+          load[2 * n + d] += m.mass[n] * settings.body_force[d];
+    // Every node's (the constraints above are this rank's): the same rule, the
+    // first boundary that prescribes a dof wins.
+    prescribed.clear();
+    std::vector<unsigned char> taken(2 * m.n_nodes, 0);
+    for (const auto &bc : settings.boundary_conditions)
+      {
+        if (bc.kind != BoundaryKind::fixed && bc.kind != BoundaryKind::displacement &&
+            bc.kind != BoundaryKind::velocity)
+          continue;
+        const auto &boundary = m.boundary(bc.boundary);
+        for (const unsigned node : boundary.nodes)
+          for (int d = 0; d < 2; ++d)
+            {
+              if (bc.kind != BoundaryKind::fixed && !bc.component[d])
+                continue;
+              const unsigned dof = 2 * node + d;
+              if (taken[dof])
+                continue;
+              taken[dof] = 1;
+              const double x = m.reference_position[2 * node], y = m.reference_position[2 * node + 1];
+              prescribed.emplace_back(dof, bc.kind == BoundaryKind::displacement ?
+                                             (*bc.component[d])(x, y, 0.0) : 0.0);
+            }
+      }
+  }
+
   void ExplicitSolver::release_separated_interfaces()
   {
     // An edge whose two points are broken is handed to general contact once its
@@ -825,6 +877,8 @@ namespace cfm::dynamics
       advance<true>();
     else
       advance<false>();
+    if (settings.hold_loads)
+      return;
     if (!relaxing())
       {
         ++loading_steps;
@@ -854,7 +908,7 @@ namespace cfm::dynamics
     // staged); during a relaxation it stands still: prescribed velocities are 0.
     const double t    = step_count * dt;
     const double tau  = loading_steps * dt;
-    const double rate = relaxing() ? 0.0 : 1.0; // d tau / dt
+    const double rate = relaxing() || settings.hold_loads ? 0.0 : 1.0; // d tau / dt
     double       interface_energy = 0, bulk_energy = 0;
     // Measured steps: the unbalanced force of the free dofs and, for scale, the
     // cells' nodal forces (sums of squares and counts).
@@ -1186,8 +1240,10 @@ namespace cfm::dynamics
             std::sqrt((sums[forces] / sums[forces + 1]) / (sums[forces + 2] / sums[forces + 3])) :
             0.0;
         r.kinetic       = sums[0];
+        // What the state holds at t = 0: kinetic energy, and for a pre-stressed
+        // start the strain energy (and what the laws dissipated reading it).
         if (first)
-          r.initial_energy = sums[0];
+          r.initial_energy = sums[0] + sums[1] + sums[2] + sums[5];
         r.bulk_elastic         = sums[1];
         r.interface_elastic    = sums[2];
         r.contact_elastic      = contact_energy; // one rank

@@ -39,6 +39,13 @@ namespace cfm::dynamics
   Expression::~Expression()                                = default;
   Expression::Expression(Expression &&) noexcept            = default;
   Expression &Expression::operator=(Expression &&) noexcept = default;
+  Expression::Expression(const Expression &other) : Expression(other.source, other.where) {}
+  Expression &Expression::operator=(const Expression &other)
+  {
+    if (this != &other)
+      *this = Expression(other.source, other.where);
+    return *this;
+  }
 
   double Expression::operator()(const double x, const double y, const double t) const
   {

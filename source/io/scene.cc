@@ -109,7 +109,12 @@ namespace cfm::io
       double      contact_damping = 0;
       double      body_force[2]  = {0, 0};
       std::string initial_velocity[2] = {"0", "0"};
+      std::string initial_state  = "rest";
+      double      relaxation_tolerance = 1e-6;
+      double      relaxation_damping   = 0.8;
+      long        relaxation_steps     = 2000000;
       std::string mesh_file;
+      std::string geometry_parameters;
       std::string length_unit    = "m";
       std::string generator      = "gmsh";
       double      minimum_spacing = 0;
@@ -234,12 +239,45 @@ namespace cfm::io
         Patterns::Double(0, 1));
       prm.leave_subsection();
 
+      prm.enter_subsection("Initial state");
+      prm.add_parameter(
+        "Type", e.initial_state,
+        "rest: the bodies start undeformed (with the Initial velocity, if any). static: "
+        "they start from the elastic equilibrium under the loads and prescribed "
+        "displacements at t = 0 with every intact interface held intact (linear springs k_t, "
+        "k_s; pre-cracked edges carry nothing), solved implicitly (one sparse Cholesky "
+        "solve); then every interface law takes over (a pre-strained strip released, thesis "
+        "8.3). damped relaxation: the same state reached the thesis's way, by explicit steps "
+        "with local damping and the loads held at t = 0, until the unbalanced-force ratio is "
+        "below 'Relaxation tolerance'; the velocities are then dropped. summary.json "
+        "(initial_state) has the wall time, stored energy and the kinetic energy dropped, "
+        "to compare the two.",
+        Patterns::Selection("rest|static|damped relaxation"));
+      prm.add_parameter("Relaxation tolerance", e.relaxation_tolerance,
+                        "damped relaxation: it ends when the root mean square of the "
+                        "unbalanced nodal force is below this fraction of that of the cells' "
+                        "nodal forces.",
+                        Patterns::Double(0, 1));
+      prm.add_parameter("Relaxation damping", e.relaxation_damping,
+                        "damped relaxation: Cundall's local damping alpha (Eq 4-23).",
+                        Patterns::Double(0, 1));
+      prm.add_parameter("Maximum relaxation steps", e.relaxation_steps,
+                        "damped relaxation: it stops after this many steps even if not "
+                        "converged (a warning; initial_state.converged = false).",
+                        Patterns::Integer(1));
+      prm.leave_subsection();
+
       prm.enter_subsection("Mesh");
       prm.add_parameter("File", e.mesh_file,
                         "Gmsh .msh (format 4.1, ASCII) or .geo (meshed by gmsh, cached in "
                         "the output's parent folder), relative to this parameter file. "
                         "Physical surfaces are regions, physical curves are boundaries.",
                         Patterns::Anything(), true);
+      prm.add_parameter("Geometry parameters", e.geometry_parameters,
+                        "For a .geo File: numbers it reads, as 'name = value, name = value' "
+                        "(gmsh -setnumber; the .geo declares them with DefineConstant[name = "
+                        "{default}], e.g. the mesh density of the R6 strip).",
+                        Patterns::Anything());
       prm.add_parameter("Length unit", e.length_unit, "Unit of the mesh coordinates.",
                         Patterns::Selection("m|cm|mm|um"));
       prm.add_parameter("Generator", e.generator,
@@ -1032,6 +1070,37 @@ namespace cfm::io
       throw fail("subsection 'Mesh', entry 'File'",
                  "'" + mesh_path.string() + "' is neither a .msh nor a .geo file");
     scene.mesh_file   = mesh_path.string();
+    for (const auto &item : split_list(e.geometry_parameters))
+      {
+        const auto eq = item.find('=');
+        auto trim = [](std::string t) {
+          t.erase(0, t.find_first_not_of(" \t"));
+          t.erase(t.find_last_not_of(" \t") + 1);
+          return t;
+        };
+        const std::string name = eq == std::string::npos ? "" : trim(item.substr(0, eq));
+        const std::string text = eq == std::string::npos ? "" : trim(item.substr(eq + 1));
+        std::size_t used = 0;
+        double      value = 0;
+        try
+          {
+            value = std::stod(text, &used);
+          }
+        catch (const std::exception &)
+          {
+            used = 0;
+          }
+        if (name.empty() || name.find_first_of(" '\"$;") != std::string::npos || used == 0 ||
+            used != text.size())
+          throw fail("subsection 'Mesh', entry 'Geometry parameters'",
+                     "'" + item + "' is not 'name = number' (allowed: a comma-separated list "
+                     "of them)");
+        scene.geometry_parameters.emplace_back(name, value);
+      }
+    if (!scene.geometry_parameters.empty() &&
+        std::filesystem::path(scene.mesh_file).extension() != ".geo")
+      throw fail("subsection 'Mesh', entry 'Geometry parameters'",
+                 "is for a .geo File (the File is a mesh)");
     if (e.generator == "particles")
       {
         if (mesh_path.extension() != ".geo")
@@ -1066,6 +1135,10 @@ namespace cfm::io
     s.time_step     = e.time_step;
     s.safety_factor = e.safety_factor;
     s.local_damping = e.local_damping;
+    scene.initial_state        = e.initial_state;
+    scene.relaxation.tolerance = e.relaxation_tolerance;
+    scene.relaxation.damping   = e.relaxation_damping;
+    scene.relaxation.max_steps = std::size_t(e.relaxation_steps);
     scene.model.mass_scaling = e.mass_scaling;
     if (e.loading == "staged")
       {

@@ -18,12 +18,18 @@ namespace cfm::laws
       template <class P>
       static void respond(const Parameters &L, P &pt)
       {
-        pt.common(true); // one branch: every point takes the vector path
-        pt.traction(L.normal_stiffness * pt.delta_n, L.shear_stiffness * pt.delta_s);
+        if (pt.common(pt.broken() == 0)) // intact: springs, on the vector path
+          return pt.traction(L.normal_stiffness * pt.delta_n, L.shear_stiffness * pt.delta_s);
+        // A pre-cracked point: its faces only push on each other (no friction: the
+        // law has no sliding state), until contact takes the edge over.
+        if constexpr (P::full)
+          pt.traction(pt.delta_n < 0.0 ? L.normal_stiffness * pt.delta_n : 0.0, 0.0);
       }
       static double stored_energy(const Parameters &L, const double dn, const double ds,
-                                  const PointHistory &)
+                                  const PointHistory &h)
       {
+        if (h.broken)
+          return dn < 0.0 ? 0.5 * L.normal_stiffness * dn * dn : 0.0;
         return 0.5 * (L.normal_stiffness * dn * dn + L.shear_stiffness * ds * ds);
       }
       static double       damage(const Parameters &, const PointHistory &) { return 0.0; }

@@ -3,6 +3,7 @@
 // the physical group *names* (prm files address regions by name), per-entity
 // orientation checks and error messages that name the file and line; and it keeps
 // deal.II headers out of this translation unit.
+#include <cstdio>
 #include <cfm/mesh/mesh.h>
 
 #include <algorithm>
@@ -422,13 +423,22 @@ namespace cfm::mesh
     return mesh;
   }
 
-  std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory)
+  std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory,
+                            const std::vector<std::pair<std::string, double>> &parameters)
   {
     std::ifstream in(geo_file);
     if (!in)
       throw MeshError("cannot open geometry file '" + geo_file + "'");
     std::stringstream content;
     content << in.rdbuf();
+    std::string set_numbers;
+    for (const auto &[name, value] : parameters)
+      {
+        char number[64];
+        std::snprintf(number, sizeof number, "%.17g", value);
+        set_numbers += " -setnumber " + name + " " + number;
+        content << "\n// -setnumber " << name << " " << number; // in the cache key
+      }
     const std::size_t hash = std::hash<std::string>()(content.str());
     std::filesystem::create_directories(cache_directory);
     const std::string stem = std::filesystem::path(geo_file).stem().string();
@@ -443,7 +453,7 @@ namespace cfm::mesh
     const std::string pid = std::to_string(::getpid());
     const std::string tmp = msh + "." + pid + ".tmp.msh";
     const std::string log = msh + "." + pid + ".log";
-    const std::string command = "gmsh -2 -format msh41 -v 2 '" + geo_file + "' -o '" + tmp +
+    const std::string command = "gmsh -2 -format msh41 -v 2" + set_numbers + " '" + geo_file + "' -o '" + tmp +
                                 "' > '" + log + "' 2>&1";
     if (std::system(command.c_str()) != 0 || !std::filesystem::exists(tmp))
       {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <random>
 #include <tuple>
@@ -152,11 +153,70 @@ namespace cfm::model
         cell_of_triangle[keyed[c].triangle] = c;
       }
 
+    // Elastic regions joined without an interface share their nodes (one per mesh
+    // vertex and group); an `Interface A-B` between two elastic regions puts them
+    // in different groups, so that the vertices of their shared boundary get a node
+    // on each side and the edges there interface points (a joint, a notch plane).
+    const std::size_t n_regions = spec.regions.size();
+    auto region_index = [&](const std::string &name) {
+      for (std::size_t r = 0; r < n_regions; ++r)
+        if (spec.regions[r].name == name)
+          return int(r);
+      return -1;
+    };
+    std::vector<std::vector<char>> has_interface(n_regions, std::vector<char>(n_regions, 0));
+    for (const auto &m : spec.interface_materials)
+      {
+        const int ra = region_index(m.region_a), rb = region_index(m.region_b);
+        if (ra >= 0 && rb >= 0)
+          has_interface[ra][rb] = has_interface[rb][ra] = 1;
+        if (ra >= 0 && ra == rb && spec.regions[ra].type == RegionType::elastic)
+          throw ModelError("interface material '" + m.region_a + "-" + m.region_b +
+                           "': region '" + m.region_a +
+                           "' is elastic and has no interfaces inside; make it 'Type = "
+                           "breakable', or name two regions");
+      }
+    std::vector<int> group(n_regions);
+    std::iota(group.begin(), group.end(), 0);
+    std::function<int(int)> root = [&](const int r) {
+      return group[r] == r ? r : group[r] = root(group[r]);
+    };
+    {
+      // Regions that meet (share a mesh vertex): only those join.
+      std::vector<std::vector<char>> meet(n_regions, std::vector<char>(n_regions, 0));
+      std::vector<std::vector<int>>  regions_at(mesh.vertices.size());
+      for (std::size_t t = 0; t < n_triangles; ++t)
+        for (const unsigned v : mesh.triangles[t])
+          {
+            auto &list = regions_at[v];
+            if (std::find(list.begin(), list.end(), triangle_region[t]) == list.end())
+              {
+                for (const int other : list)
+                  meet[other][triangle_region[t]] = meet[triangle_region[t]][other] = 1;
+                list.push_back(triangle_region[t]);
+              }
+          }
+      for (std::size_t a = 0; a < n_regions; ++a)
+        for (std::size_t b = a + 1; b < n_regions; ++b)
+          if (spec.regions[a].type == RegionType::elastic &&
+              spec.regions[b].type == RegionType::elastic && meet[a][b] && !has_interface[a][b])
+            group[root(int(a))] = root(int(b));
+      for (std::size_t a = 0; a < n_regions; ++a)
+        for (std::size_t b = a + 1; b < n_regions; ++b)
+          if (has_interface[a][b] && spec.regions[a].type == RegionType::elastic &&
+              spec.regions[b].type == RegionType::elastic && root(int(a)) == root(int(b)))
+            throw ModelError("interface material '" + spec.regions[a].name + "-" +
+                             spec.regions[b].name + "': the two elastic regions are also "
+                             "joined through other elastic regions without an interface, so "
+                             "their boundary cannot be split; declare interfaces with those "
+                             "regions too");
+    }
+
     // Nodes in cell order: breakable cells own their three nodes; elastic cells
-    // share one node per mesh vertex.
+    // share one node per mesh vertex and group.
     model.cell_nodes.resize(3 * n_triangles);
     model.cell_region.resize(n_triangles);
-    std::vector<unsigned> elastic_node(mesh.vertices.size(), mesh::invalid);
+    std::unordered_map<std::uint64_t, unsigned> elastic_node;
     for (unsigned c = 0; c < n_triangles; ++c)
       {
         const unsigned tri = model.cell_mesh_index[c];
@@ -168,10 +228,14 @@ namespace cfm::model
             unsigned       node;
             if (spec.regions[r].type == RegionType::breakable)
               node = model.n_nodes++;
-            else if (elastic_node[v] == mesh::invalid)
-              node = elastic_node[v] = model.n_nodes++;
             else
-              node = elastic_node[v];
+              {
+                const auto key  = (std::uint64_t(v) << 16) | std::uint64_t(root(r));
+                const auto [it, inserted] = elastic_node.emplace(key, model.n_nodes);
+                if (inserted)
+                  ++model.n_nodes;
+                node = it->second;
+              }
             model.cell_nodes[3 * c + j] = node;
           }
       }
@@ -179,9 +243,8 @@ namespace cfm::model
     for (unsigned c = 0; c < n_triangles; ++c)
       model.cell_private_nodes[c] =
         spec.regions[model.cell_region[c]].type == RegionType::breakable ? 1 : 0;
-    for (unsigned v = 0; v < elastic_node.size(); ++v)
-      if (elastic_node[v] != mesh::invalid)
-        model.shared_nodes.push_back(elastic_node[v]);
+    for (const auto &[key, node] : elastic_node)
+      model.shared_nodes.push_back(node);
     std::sort(model.shared_nodes.begin(), model.shared_nodes.end());
     model.reference_position.resize(2 * model.n_nodes);
     model.node_vertex.resize(model.n_nodes);
@@ -282,8 +345,8 @@ namespace cfm::model
           continue;
         const int r0 = triangle_region[edge.cell[0]], r1 = triangle_region[edge.cell[1]];
         if (spec.regions[r0].type == RegionType::elastic &&
-            spec.regions[r1].type == RegionType::elastic)
-          continue;
+            spec.regions[r1].type == RegionType::elastic && root(r0) == root(r1))
+          continue; // one continuous body
         ordered_edges.emplace_back(cell_of_triangle[edge.cell[0]], edge.local_edge[0], e);
       }
     std::sort(ordered_edges.begin(), ordered_edges.end());

@@ -66,3 +66,46 @@ TEST(InterfaceEnergy, PullingAnInterfaceApartDissipatesTheFractureEnergy)
   EXPECT_LT(std::abs(m.interface_dissipated - expected) / expected, 5e-3);
   EXPECT_LT(std::abs(balance - m.interface_dissipated) / expected, 5e-3);
 }
+
+TEST(InterfaceEnergy, AnInterfaceBetweenElasticRegionsIsTheirSharedBoundary)
+{
+  // The same pull with both squares elastic: `Interface a-b` between elastic
+  // regions splits their shared boundary (one edge, two points) and nothing else;
+  // it dissipates G_f x its area as a breakable pair does.
+  constexpr double E = 10e9, rho = 2500, h = 0.01, thickness = 0.01;
+  constexpr double t_c = 5e6, G_f = 50;
+  const auto mesh = test::rectangle(2, 1, 2 * h, h, false, [](double x, double) {
+    return x < h ? std::string("a") : std::string("b");
+  });
+  model::ModelSpec spec;
+  spec.thickness = thickness;
+  spec.regions   = {test::region("a", model::RegionType::elastic, E, 0.2, rho),
+                    test::region("b", model::RegionType::elastic, E, 0.2, rho)};
+  const double k = 100 * E / h;
+  spec.interface_materials = {{"a", "b", test::cfm_law(k, k, t_c, t_c, 30, G_f)}};
+  const auto model = model::build_model(mesh, spec);
+  ASSERT_EQ(model.n_interface_points, 2u);
+  // 2 x 2 mesh vertices on x = 0, h, 2h: the two on x = h have a node on each side.
+  EXPECT_EQ(model.n_nodes, 6u + 2u);
+
+  dynamics::SolverSettings s;
+  s.end_time = 4e-3;
+  s.boundary_conditions.push_back(test::condition("left", dynamics::BoundaryKind::fixed));
+  s.boundary_conditions.push_back(test::condition(
+    "right", dynamics::BoundaryKind::velocity, "0.01 * min(t / 2e-4, 1)", "0"));
+  dynamics::ExplicitSolver solver(model, std::move(s));
+  const auto n_steps = std::size_t(4e-3 / solver.time_step());
+  for (std::size_t k = 0; k + 1 < n_steps; ++k)
+    solver.step(false);
+  solver.step(true);
+  const auto  &m        = solver.measurements();
+  const double expected = G_f * h * thickness;
+  EXPECT_EQ(m.broken, 2u);
+  // As above: exact booking, O(dt^2) balance.
+  EXPECT_LT(std::abs(m.interface_dissipated - expected) / expected, 5e-3);
+
+  // An interface inside one elastic region has nowhere to go: refused.
+  spec.interface_materials = {{"a", "a", test::cfm_law(k, k, t_c, t_c, 30, G_f)},
+                              {"a", "b", test::cfm_law(k, k, t_c, t_c, 30, G_f)}};
+  EXPECT_THROW(model::build_model(mesh, spec), model::ModelError);
+}

@@ -84,6 +84,13 @@ namespace cfm::dynamics
     double local_damping = 0;   ///< Cundall alpha (Eq 4-23), quasi-static runs only
     std::array<double, 2> body_force{0, 0}; ///< [m/s^2]
     std::array<std::optional<Expression>, 2> initial_velocity; ///< [m/s]
+    /// The displacement at t = 0, 2 per node [m] (a pre-stressed start,
+    /// dynamics/prestress.h); empty: zero. The energy balance counts what the
+    /// state holds at t = 0 as its initial energy.
+    std::vector<double> initial_displacement;
+    /// The loading clock stays at 0: every load, support motion and tool is held
+    /// at its t = 0 value (a damped relaxation to the state at t = 0).
+    bool hold_loads = false;
     std::vector<BoundaryCondition> boundary_conditions;
     /// Penalty contact between free (outer) edges; 0 stiffness = automatic
     /// (E x thickness of the stiffest region, per node). One rank for now.
@@ -122,7 +129,7 @@ namespace cfm::dynamics
     std::size_t step = 0;
     double      time = 0;
     double      external_work = 0;         ///< work of tractions, body force, supports [J]
-    double      initial_energy = 0;        ///< kinetic energy at t = 0 [J]
+    double      initial_energy = 0;        ///< energy held at t = 0 (kinetic; strain if pre-stressed) [J]
     double      bulk_elastic = 0;          ///< [J]
     double      interface_elastic = 0;     ///< [J]
     double      contact_elastic = 0;       ///< energy in the contact penalty springs [J]
@@ -228,8 +235,19 @@ namespace cfm::dynamics
     const std::vector<double> &displacement() const { return u; }
     const std::vector<double> &velocity() const { return v; }
     laws::PointHistory history(std::size_t point) const { return state.get(point); }
+    /// This rank's interface points (their history is current without
+    /// gather_state), and the partition for reductions over ranks.
+    Range owned_points() const { return partition.points; }
+    const Partition &ranks() const { return partition; }
     /// Cell strain (xx, yy, gamma_xy) and stress (xx, yy, xy) of the current u.
     void cell_fields(std::vector<double> &strain, std::vector<double> &stress) const;
+    /// The problem at t = 0 as a static solve sees it: nodal loads (tractions and
+    /// pressures on the current edges, body force) and every prescribed dof's
+    /// value (displacement at t = 0; velocity or fixed: 0). Throws
+    /// std::invalid_argument for what a static solve cannot hold: rigid boundaries,
+    /// tools. One rank.
+    void loads_at_start(std::vector<double>                      &load,
+                        std::vector<std::pair<unsigned, double>> &prescribed);
     /// Per interface point: opening, slip (local frame), tractions of the current u.
     void interface_fields(std::vector<double> &jump, std::vector<double> &traction) const;
 

@@ -17,6 +17,9 @@ namespace cfm::dynamics
     ~Expression();
     Expression(Expression &&) noexcept;
     Expression &operator=(Expression &&) noexcept;
+    /// A copy parses the text again (its non-finite record starts empty).
+    Expression(const Expression &other);
+    Expression &operator=(const Expression &other);
 
     /// The value; a NaN or infinite one is also recorded (first_non_finite()).
     double operator()(double x, double y, double t) const;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/prestress.h>
 #include <cfm/laws/micro_parameters.h>
 #include <cfm/model/model.h>
 
@@ -41,6 +42,8 @@ namespace cfm::io
     std::string prm_file;
     std::string title;
     std::string mesh_file;    ///< .msh or .geo, resolved relative to the prm file
+    /// `Geometry parameters`: numbers a .geo reads (gmsh -setnumber).
+    std::vector<std::pair<std::string, double>> geometry_parameters;
     double      length_unit = 1;
     double      particle_spacing = 0; ///< > 0: the particle generator (d_l, mesh units)
     unsigned long mesh_seed     = 1;
@@ -55,6 +58,9 @@ namespace cfm::io
     bool                      quasi_static = false;
     double                    kinetic_energy_limit = 0.01;
     double                    damping_work_limit   = 0.05; ///< continuous loading only
+    /// `subsection Initial state`: rest, static or damped relaxation (dynamics/prestress.h).
+    std::string                     initial_state = "rest";
+    dynamics::RelaxationSettings    relaxation;
   };
 
   /// One entry set from outside the file (`cfm run --set "Path/Entry = value"`,

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cfm::mesh
@@ -43,7 +44,10 @@ namespace cfm::mesh
 
   /// Meshes a .geo file with the gmsh executable into cache_directory (reused while
   /// the .geo is unchanged) and returns the .msh path.
-  std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory);
+  /// parameters: (name, value) pairs passed to gmsh as -setnumber (a .geo reads
+  /// them with DefineConstant[name = {default}]); they are part of the cache key.
+  std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory,
+                            const std::vector<std::pair<std::string, double>> &parameters = {});
 
   struct MeshStatistics
   {

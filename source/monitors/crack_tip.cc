@@ -1,0 +1,279 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Monitor "crack tip": where a running crack's tip is, how fast it runs and how
+// the points along it failed (thesis chapter 8: Fig 8-5, 8-10, 8-11, Table 8-4).
+//  - The tip: of the points whose damage has reached the threshold (1: failed),
+//    the one furthest from the crack's start (the `Start` point, or the first
+//    point that fails), its distance the crack length.
+//  - The steady speed: the least-squares slope of the length over the `Speed
+//    window`, by default the part of the run in which the length grows from 20 %
+//    to 80 % of its final value (past the acceleration, before the far edge); its
+//    scatter: the standard deviation of the slopes over the window's quarters.
+//  - Per point: the time its damage first exceeded 0 and the time it failed (at the
+//    monitor's sampling, the time series interval), written with its position,
+//    distance and mode to crack_points.csv; energy dissipated per unit crack area.
+#include <cfm/dynamics/parallel.h>
+#include <cfm/io/output.h>
+#include <cfm/io/plot.h>
+#include <cfm/monitors/monitor.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace cfm::monitors
+{
+  namespace
+  {
+    constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+
+    /// Least-squares slope of y(x) over samples i with x in [x0, x1].
+    double slope(const std::vector<double> &x, const std::vector<double> &y, const double x0,
+                 const double x1)
+    {
+      double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i] >= x0 && x[i] <= x1)
+          n += 1, sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i];
+      const double d = n * sxx - sx * sx;
+      return n >= 2 && d > 0 ? (n * sxy - sx * sy) / d : unset;
+    }
+
+    class CrackTip : public Monitor
+    {
+    public:
+      explicit CrackTip(const Setup &s) : model(s.model), thickness(s.thickness)
+      {
+        threshold = s.number("Damage threshold");
+        if (!(threshold > 0 && threshold <= 1))
+          s.fail("crack tip", "Damage threshold", "must be in (0, 1]");
+        const auto start_text = s.text("Start [m]");
+        if (!start_text.empty())
+          {
+            std::istringstream in(start_text);
+            char               comma = 0;
+            if (!(in >> start[0] >> comma >> start[1]) || comma != ',')
+              s.fail("crack tip", "Start [m]", "'" + start_text + "' is not 'x, y'");
+            has_start = true;
+          }
+        const auto window_text = s.text("Speed window [s]");
+        if (!window_text.empty())
+          {
+            std::istringstream in(window_text);
+            char               comma = 0;
+            if (!(in >> window[0] >> comma >> window[1]) || comma != ',' || !(window[1] > window[0]))
+              s.fail("crack tip", "Speed window [s]",
+                     "'" + window_text + "' is not 't0, t1' with t1 > t0");
+            fixed_window = true;
+          }
+        const std::size_t n = model.n_interface_points;
+        first_damage.assign(n, unset);
+        failure.assign(n, unset);
+        mode.assign(n, 0);
+        position.resize(2 * n);
+        for (std::size_t p = 0; p < n; ++p)
+          for (int d = 0; d < 2; ++d)
+            position[2 * p + d] = 0.5 * (model.reference_position[2 * model.point_nodes[2 * p] + d] +
+                                         model.reference_position[2 * model.point_nodes[2 * p + 1] + d]);
+      }
+
+      std::vector<std::string> columns() const override
+      {
+        return {"crack_tip_x_m", "crack_tip_y_m", "crack_length_m", "crack_speed_m_s"};
+      }
+
+      void measure(const State &s, std::vector<double> &row) override
+      {
+        const double t      = s.measurements.time;
+        const auto   points = s.solver.owned_points();
+        if (!started)
+          {
+            // Pre-cracked points are not the crack: they failed before the run.
+            for (std::size_t p = points.begin; p < points.end; ++p)
+              if (s.solver.history(p).broken)
+                first_damage[p] = failure[p] = -1;
+            started = true;
+          }
+        // The first failure of this sample (the start, if none was given), this
+        // rank's furthest failed point, then both over ranks.
+        double first[3] = {-std::numeric_limits<double>::infinity(), 0, 0};
+        for (std::size_t p = points.begin; p < points.end; ++p)
+          {
+            if (failure[p] == failure[p]) // failed before (or pre-cracked: -1)
+              continue;
+            const auto   h = s.solver.history(p);
+            const double D = model.laws[model.point_law[p]]->damage(h);
+            if (D > 0 && !(first_damage[p] == first_damage[p]))
+              first_damage[p] = t;
+            if (D >= threshold)
+              {
+                failure[p] = t, mode[p] = h.broken;
+                if (!has_start)
+                  first[0] = 0, first[1] = position[2 * p], first[2] = position[2 * p + 1];
+              }
+          }
+        if (!has_start)
+          {
+            dynamics::max_over_ranks(first, 3, s.solver.ranks());
+            if (first[0] == 0)
+              start[0] = first[1], start[1] = first[2], has_start = true;
+          }
+        double tip[3] = {-1, 0, 0}; // distance, x, y
+        if (has_start)
+          for (std::size_t p = points.begin; p < points.end; ++p)
+            if (failure[p] >= 0)
+              {
+                const double d = std::hypot(position[2 * p] - start[0], position[2 * p + 1] - start[1]);
+                if (d > tip[0])
+                  tip[0] = d, tip[1] = position[2 * p], tip[2] = position[2 * p + 1];
+              }
+        double best = tip[0];
+        dynamics::max_over_ranks(&best, 1, s.solver.ranks());
+        double where[2] = {tip[0] == best ? tip[1] : -std::numeric_limits<double>::infinity(),
+                           tip[0] == best ? tip[2] : -std::numeric_limits<double>::infinity()};
+        dynamics::max_over_ranks(where, 2, s.solver.ranks());
+        const double length = best > 0 ? best : 0.0;
+        times.push_back(t);
+        lengths.push_back(length);
+        tip_x.push_back(best >= 0 ? where[0] : unset);
+        tip_y.push_back(best >= 0 ? where[1] : unset);
+        // Speed now: the slope over the last 5 samples.
+        const std::size_t k = times.size();
+        const double speed = k >= 5 ? slope(times, lengths, times[k - 5], times[k - 1]) : 0.0;
+        speeds.push_back(speed);
+        dissipated = s.measurements.interface_dissipated;
+        row.insert(row.end(), {tip_x.back(), tip_y.back(), length, speed});
+      }
+
+      void summarize(SummaryEntries &out) const override
+      {
+        io::JsonObject o;
+        const double final_length = lengths.empty() ? 0 : lengths.back();
+        const auto   steady       = steady_speed();
+        std::size_t  failed = 0, in_tension = 0, in_shear = 0;
+        double       first = unset, last = unset;
+        for (std::size_t p = 0; p < failure.size(); ++p)
+          if (failure[p] >= 0)
+            {
+              ++failed;
+              in_tension += mode[p] == 1, in_shear += mode[p] == 2;
+              first = first == first ? std::min(first, failure[p]) : failure[p];
+              last  = last == last ? std::max(last, failure[p]) : failure[p];
+            }
+        o.add("start_x_m", start[0])
+          .add("start_y_m", start[1])
+          .add("damage_threshold", threshold)
+          .add("final_length_m", final_length)
+          .add("points_failed", (long long)failed)
+          .add("failed_in_tension", (long long)in_tension)
+          .add("failed_in_shear", (long long)in_shear)
+          .add("first_failure_s", first == first ? first : -1.0)
+          .add("last_failure_s", last == last ? last : -1.0)
+          .add("steady_speed_m_s", steady.speed == steady.speed ? steady.speed : -1.0)
+          .add("speed_scatter_m_s", steady.scatter == steady.scatter ? steady.scatter : -1.0)
+          .add("speed_window_start_s", steady.t0)
+          .add("speed_window_end_s", steady.t1)
+          .add("dissipated_per_crack_area_J_m2",
+               final_length > 0 ? dissipated / (final_length * thickness) : 0.0);
+        out.emplace_back("crack", o.str());
+      }
+
+      void plot(const std::string &directory) const override
+      {
+        // Per point: where, when damaged, when failed and how (every rank's:
+        // written from rank 0, which holds only its own; one rank in practice).
+        std::ofstream csv(directory + "/crack_points.csv");
+        csv << "x_m,y_m,distance_m,first_damage_s,failure_s,mode\n";
+        for (std::size_t p = 0; p < failure.size(); ++p)
+          if (failure[p] >= 0 || first_damage[p] >= 0)
+            csv << position[2 * p] << ',' << position[2 * p + 1] << ','
+                << std::hypot(position[2 * p] - start[0], position[2 * p + 1] - start[1]) << ','
+                << first_damage[p] << ',' << (failure[p] >= 0 ? failure[p] : -1.0) << ','
+                << (mode[p] == 1 ? "tension" : mode[p] == 2 ? "shear" : "") << '\n';
+        if (times.empty())
+          return;
+        io::Curve length{{}, {}, "crack length [mm]", {31, 119, 180}};
+        io::Curve speed{{}, {}, "speed [m/s] / 100", {214, 39, 40}};
+        for (std::size_t i = 0; i < times.size(); ++i)
+          {
+            length.x.push_back(times[i] * 1e6), length.y.push_back(lengths[i] * 1e3);
+            speed.x.push_back(times[i] * 1e6), speed.y.push_back(speeds[i] / 100);
+          }
+        const auto steady = steady_speed();
+        char       title[160];
+        std::snprintf(title, sizeof title, "Crack tip: steady speed %.0f +- %.0f m/s", steady.speed,
+                      steady.scatter);
+        io::write_plot(directory + "/crack_tip.png", title, "time [us]", "", {length, speed});
+      }
+
+    private:
+      struct Steady
+      {
+        double speed = unset, scatter = unset, t0 = 0, t1 = 0;
+      };
+
+      Steady steady_speed() const
+      {
+        Steady r;
+        if (times.size() < 4)
+          return r;
+        if (fixed_window)
+          r.t0 = window[0], r.t1 = window[1];
+        else
+          {
+            const double final_length = lengths.back();
+            if (!(final_length > 0))
+              return r;
+            r.t0 = r.t1 = times.back();
+            bool found = false;
+            for (std::size_t i = 0; i < times.size(); ++i)
+              {
+                if (!found && lengths[i] >= 0.2 * final_length)
+                  r.t0 = times[i], found = true;
+                if (lengths[i] <= 0.8 * final_length)
+                  r.t1 = times[i];
+              }
+          }
+        r.speed = slope(times, lengths, r.t0, r.t1);
+        // Scatter: the slopes over the window's four quarters.
+        double sum = 0, sum2 = 0, n = 0;
+        for (int q = 0; q < 4; ++q)
+          {
+            const double a = r.t0 + (r.t1 - r.t0) * q / 4, b = r.t0 + (r.t1 - r.t0) * (q + 1) / 4;
+            const double v = slope(times, lengths, a, b);
+            if (v == v)
+              sum += v, sum2 += v * v, n += 1;
+          }
+        r.scatter = n >= 2 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : unset;
+        return r;
+      }
+
+      const model::Model        &model;
+      double                     thickness, threshold = 1;
+      double                     start[2] = {0, 0}, window[2] = {0, 0};
+      bool                       has_start = false, fixed_window = false, started = false;
+      std::vector<double>        first_damage, failure, position;
+      std::vector<unsigned char> mode;
+      std::vector<double>        times, lengths, tip_x, tip_y, speeds;
+      double                     dissipated = 0;
+    };
+  } // namespace
+} // namespace cfm::monitors
+
+CFM_REGISTER_MONITOR(
+  crack_tip,
+  {"crack tip",
+   "A running crack's tip (the failed point furthest from its start), length and speed in "
+   "time_series.csv; the steady speed and its scatter, failure counts and the energy "
+   "dissipated per unit crack area in summary.json; crack_tip.png, and crack_points.csv with "
+   "each point's first-damage and failure time.",
+   false,
+   {{"Start [m]", "", "anything",
+     "Where the crack starts, 'x, y' [m] (e.g. the slit's tip); empty: the first point that "
+     "fails."},
+    {"Damage threshold", "1", "double",
+     "A point is part of the crack once its damage reaches this, in (0, 1] (1: failed)."},
+    {"Speed window [s]", "", "anything",
+     "'t0, t1': the time window of the steady speed; empty: where the length grows from 20 % "
+     "to 80 % of its final value."}},
+   [](const cfm::monitors::Setup &s) { return std::make_unique<cfm::monitors::CrackTip>(s); }})
