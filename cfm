@@ -7,6 +7,7 @@
 #   ./cfm bench [--quick]                                     throughput -> output/bench/
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
 #   ./cfm params ROCK.prm                                     a rock's micro-parameters
+#   ./cfm law SCENE.prm --path PATH.csv [--interface A-B]     drive one point of a law
 #   ./cfm calibrate CALIBRATION.prm [--output DIR]            calibrate a rock (resumable)
 # On first use it installs the Debian packages it needs, configures (Release) and
 # builds into build/; later calls rebuild only what changed.
@@ -105,7 +106,7 @@ case "$command" in
     # The shipped scenes by default; a --prm-dir of the caller's comes later and wins.
     exec "$build/cfm-solver" reproduce "$1" --prm-dir "$root/prm" "${@:2}"
     ;;
-  mesh-stats|params|calibrate)
+  mesh-stats|params|calibrate|law)
     ensure_build
     exec "$build/cfm-solver" "$command" "$@"
     ;;
@@ -118,10 +119,10 @@ case "$command" in
     ensure_build
     ;;
   help|-h|--help)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
-    echo "cfm: unknown command '$command' (run, test, reproduce, bench, mesh-stats, params, calibrate, build, help)" >&2
+    echo "cfm: unknown command '$command' (run, test, reproduce, bench, mesh-stats, params, calibrate, law, build, help)" >&2
     exit 2
     ;;
 esac

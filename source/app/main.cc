@@ -45,6 +45,7 @@ namespace cfm::app
 {
   int bench(bool quick, int only_mesh, const std::string &output);
   int params(const std::string &rock_prm, std::string output);
+  int law_tool(const std::vector<std::string> &args);
 }
 
 namespace
@@ -58,6 +59,7 @@ namespace
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um] [--particles D_L [--seed N]]\n"
                  "       cfm reproduce R1|R2|R5 [--quick] [--output DIR] [--prm-dir DIR]\n"
                  "       cfm params ROCK.prm [--output DIR]\n"
+                 "       cfm law SCENE.prm --path PATH.csv [--interface A-B] [--steps N] [--output DIR]\n"
                  "       cfm calibrate CALIBRATION.prm [--output DIR] | --help-parameters\n"
                  "       cfm bench [--quick]\n";
     return 2;
@@ -969,6 +971,8 @@ int main_without_mpi(int argc, char **argv)
     return reproduce_command(args);
   if (command == "params" && (args.size() == 2 || (args.size() == 4 && args[2] == "--output")))
     return cfm::app::params(args[1], args.size() == 4 ? args[3] : "");
+  if (command == "law")
+    return cfm::app::law_tool(args);
   if (command == "mesh-stats" && args.size() >= 2)
     {
       std::string   unit = "m";
