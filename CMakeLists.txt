@@ -53,6 +53,7 @@ add_library(cfm_core STATIC
   source/scenes/r1_mode_one_plate.cc
   source/scenes/r2_particles.cc
   source/scenes/r5_joint_shear.cc
+  source/scenes/r6_pmma_strip.cc
   source/monitors/registry.cc)
 target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})

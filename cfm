@@ -3,7 +3,7 @@
 #   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = v']
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
-#   ./cfm reproduce R1 [--quick] | R2 | R3 | R4 | R5          a thesis reference case
+#   ./cfm reproduce R1 [--quick] | R2 | R3 | R4 | R5 | R6     a thesis reference case
 #   ./cfm bench [--quick]                                     throughput -> output/bench/
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
 #   ./cfm params ROCK.prm                                     a rock's micro-parameters

@@ -92,6 +92,8 @@ add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --outpu
 add_test(NAME reproduce_R2 COMMAND cfm-solver reproduce R2 --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R2)
 add_test(NAME reproduce_R5_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/reproduce_r5.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm ${CMAKE_CURRENT_SOURCE_DIR}/scenes/data)
+add_test(NAME reproduce_R6_quick COMMAND cfm-solver reproduce R6 --quick --prm-dir ${CMAKE_SOURCE_DIR}/prm --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R6)
+set_tests_properties(reproduce_R6_quick PROPERTIES LABELS reference PROCESSORS 2)
 set_tests_properties(reproduce_R1_quick reproduce_R2 PROPERTIES LABELS reference)
 set_tests_properties(reproduce_R5_quick PROPERTIES LABELS reference PROCESSORS 2)
 

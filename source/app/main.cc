@@ -868,21 +868,23 @@ namespace
                     << "' (allowed: --quick, --output DIR, --prm-dir DIR)\n";
           return 2;
         }
-    if (args[1] != "R1" && args[1] != "R2" && args[1] != "R5")
+    if (args[1] != "R1" && args[1] != "R2" && args[1] != "R5" && args[1] != "R6")
       {
         std::cerr << "cfm reproduce: unknown case '" << args[1]
-                  << "' (available: R1, R2, R5; R3, R4 through ./cfm reproduce R3|R4)\n";
+                  << "' (available: R1, R2, R5, R6; R3, R4 through ./cfm reproduce R3|R4)\n";
         return 2;
       }
     // A quick R5 keeps its runs apart from the full one's: the same run names with
     // another end time would overwrite an hour of runs.
     const auto dir = !output.empty()                ? output :
-                     args[1] == "R5" && quick ? "output/reproduce/R5-quick" :
+                     (args[1] == "R5" || args[1] == "R6") && quick ?
+                                                      "output/reproduce/" + args[1] + "-quick" :
                                                       "output/reproduce/" + args[1];
     try
       {
         const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
                             args[1] == "R2" ? cfm::scenes::reproduce_r2(dir) :
+                            args[1] == "R6" ? cfm::scenes::reproduce_r6(dir, prm_directory, quick) :
                                               cfm::scenes::reproduce_r5(dir, prm_directory, quick);
         report.write(dir);
         std::ifstream md(dir + "/report.md");
@@ -909,7 +911,8 @@ int main(int argc, char **argv)
   // outside MPI (Open MPI does not support fork/exec from an initialised process).
   if (argc >= 2 && std::string(argv[1]) == "calibrate")
     return calibrate_command(std::vector<std::string>(argv + 2, argv + argc));
-  if (argc >= 3 && std::string(argv[1]) == "reproduce" && std::string(argv[2]) == "R5")
+  if (argc >= 3 && std::string(argv[1]) == "reproduce" &&
+      (std::string(argv[2]) == "R5" || std::string(argv[2]) == "R6"))
     return reproduce_command(std::vector<std::string>(argv + 1, argv + argc));
   // Every other command runs under MPI (a lone process is a world of one rank).
   MPI_Init(&argc, &argv);

@@ -54,7 +54,7 @@ namespace cfm::laws
       static std::vector<HistoryField> fields()
       {
         std::vector<HistoryField> f = {
-          {"max_opening", "m", "delta_max, the largest delta_eff in tension; delta_fin once failed"},
+          {"max_opening", "m", "delta_max, the largest delta_eff in tension; delta_fin once failed", "max"},
           {"shear_traction", "Pa", "the shear traction a closed point carries (Eq 5-6, 5-8)"},
           {"previous_slip", "m", "delta_s at the last step (friction's slip increment)"},
           {"previous_opening", "m", "delta_eff at the last step (-1: closed intact)"},

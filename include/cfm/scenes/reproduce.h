@@ -39,4 +39,9 @@ namespace cfm::scenes
   /// runs of PRM_DIRECTORY/joint_shear.prm in `directory`/runs (parallel,
   /// resumable; throws calibration::Interrupted on Ctrl-C); curves as PNG.
   Report reproduce_r5(const std::string &directory, const std::string &prm_directory, bool quick);
+  /// R6: the pre-strained PMMA strip (thesis chapter 8) with RI, RD-P1..3 and
+  /// RD-F1 over Table 8-4's loads, runs of PRM_DIRECTORY/pmma_strip.prm in
+  /// `directory`/runs (parallel, resumable); quick: RI and RD-F1 at one load on a
+  /// coarse mesh, judged on what physics fixes.
+  Report reproduce_r6(const std::string &directory, const std::string &prm_directory, bool quick);
 } // namespace cfm::scenes
