@@ -363,6 +363,48 @@ namespace
           return 130;
         }
     }
+    // The cohesive zone against the mesh: Hillerborg's l_ch = E' G_f / t_c^2 and
+    // the Dugdale-Barenblatt length pi/8 l_ch of a static crack (Anderson 1995, the
+    // thesis's reference), in mean edges; fewer than 3 leave the law's softening to
+    // one or two points, and the crack's speed and path to the mesh.
+    std::vector<std::string> cohesive_zones;
+    {
+      const auto edges = mesh::statistics(mesh).edge_mean;
+      for (const auto &i : scene.model.interface_materials)
+        {
+          if (!i.law->can_break() || !(i.law->fracture_energy() > 0))
+            continue;
+          const model::RegionSpec *region = nullptr;
+          for (const auto &r : scene.model.regions)
+            if (r.name == i.region_a)
+              region = &r;
+          if (!region)
+            continue;
+          const double E  = region->material.youngs_modulus, nu = region->material.poissons_ratio;
+          const double Ep = scene.model.plane_strain ? E / (1 - nu * nu) : E;
+          const double tc = i.law->properties().tensile_strength;
+          const double l_ch = Ep * i.law->fracture_energy() / (tc * tc);
+          const double dugdale = 3.14159265358979 / 8 * l_ch;
+          char line[320];
+          std::snprintf(line, sizeof line,
+                        "Interface %s-%s: cohesive zone E'G_f/t_c^2 = %.3g mm, pi/8 of it (Dugdale) "
+                        "%.3g mm = %.2g mean edges of %.3g mm",
+                        i.region_a.c_str(), i.region_b.c_str(), l_ch * 1e3, dugdale * 1e3,
+                        dugdale / edges, edges * 1e3);
+          cohesive_zones.push_back(line);
+          // Warned in dynamic runs, where the crack's speed and path are what is
+          // measured; a quasi-static laboratory model calibrated on its own particles
+          // (thesis chapters 6, 7) only gets the line above.
+          if (dugdale < 3 * edges && !scene.quasi_static)
+            warnings.push_back("'" + prm_file + "', subsection 'Interface " + i.region_a + "-" +
+                               i.region_b + "': the cohesive zone spans fewer than 3 edges (" +
+                               std::string(line + std::string(line).find("pi/8")) +
+                               "): its softening rests on one or two points and the crack's "
+                               "speed and path on the mesh (rate parameters fitted on this "
+                               "mesh absorb it, thesis Eq 8-10); refine to h < " +
+                               std::to_string(dugdale / 3 * 1e3) + " mm");
+        }
+    }
     if (root)
       for (const auto &w : warnings)
         std::cerr << "cfm: warning: " << w << '\n';
@@ -401,6 +443,8 @@ namespace
         log << "cfm: " << prm_file << (scene.title.empty() ? "" : " — " + scene.title)
             << (ranks > 1 ? " (" + std::to_string(ranks) + " ranks)" : "") << '\n';
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
+        for (const auto &line : cohesive_zones)
+          log << line << '\n';
         char buf[256];
         std::snprintf(buf, sizeof buf,
                       "time step %.4g s (%.2g x the stable bound %s s), %.0f %ssteps%s\n",

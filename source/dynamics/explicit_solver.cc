@@ -324,7 +324,9 @@ namespace cfm::dynamics
               constrained[dof] = 1;
               constraints.push_back({dof, value, bc.kind == BoundaryKind::velocity, b,
                                      m.reference_position[2 * node],
-                                     m.reference_position[2 * node + 1]});
+                                     m.reference_position[2 * node + 1], bc.release_time});
+              if (bc.release_time >= 0)
+                next_release = std::min(next_release, bc.release_time);
             }
       }
     // A supported dof starts at its prescribed velocity (zero when fixed or held):
@@ -777,6 +779,23 @@ namespace cfm::dynamics
       }
   }
 
+  void ExplicitSolver::release_constraints(const double tau)
+  {
+    // The released dofs move on with the velocity they have: an impact that ends.
+    next_release = std::numeric_limits<double>::infinity();
+    std::vector<Constraint> held;
+    for (auto &c : constraints)
+      if (c.release_time >= 0 && tau >= c.release_time)
+        constrained[c.dof] = 0;
+      else
+        {
+          if (c.release_time >= 0)
+            next_release = std::min(next_release, c.release_time);
+          held.push_back(std::move(c));
+        }
+    constraints = std::move(held);
+  }
+
   void ExplicitSolver::loads_at_start(std::vector<double>                      &load,
                                       std::vector<std::pair<unsigned, double>> &prescribed)
   {
@@ -873,6 +892,8 @@ namespace cfm::dynamics
     // steps (a measured step evaluates every cell and point in the general code).
     const bool check = relaxing() && relaxation_count > 0 &&
                        relaxation_count % ratio_check_interval == 0;
+    if (loading_steps * dt >= next_release)
+      release_constraints(loading_steps * dt);
     if (measure || check)
       advance<true>();
     else

@@ -70,6 +70,7 @@ namespace cfm::io
       std::string x, y;
       std::string pressure;
       std::string force[2]; ///< Type = rigid: F(t) in a free direction
+      double      release_time = -1; ///< fixed, displacement, velocity: free from then on
     };
 
     struct ToolEntries
@@ -436,6 +437,11 @@ namespace cfm::io
                             "x component as a function of x, y [m] and t [s] (muParser); "
                             "empty: not prescribed.");
           prm.add_parameter("y", b.y, "y component, as x.");
+          prm.add_parameter("Release time [s]", b.release_time,
+                            "For Type = fixed, displacement or velocity: from this time on the "
+                            "boundary is free (an impact that ends, a support let go); < 0: "
+                            "never.",
+                            Patterns::Double(-1, max_double));
           prm.leave_subsection();
         }
     }
@@ -1362,6 +1368,15 @@ namespace cfm::io
         else if (!b.pressure.empty())
           throw fail(where + ", entry 'Pressure [Pa]'",
                      "only a boundary of Type = pressure takes a pressure");
+        if (b.release_time >= 0)
+          {
+            if (bc.kind != dynamics::BoundaryKind::fixed &&
+                bc.kind != dynamics::BoundaryKind::displacement &&
+                bc.kind != dynamics::BoundaryKind::velocity)
+              throw fail(where + ", entry 'Release time [s]'",
+                         "only a fixed, displacement or velocity boundary can be released");
+            bc.release_time = b.release_time;
+          }
         const std::string *comp[2] = {&b.x, &b.y};
         for (int d = 0; d < 2; ++d)
           if (!comp[d]->empty())

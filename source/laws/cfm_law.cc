@@ -1,6 +1,7 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 #include <cfm/laws/cfm_law.h>
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace cfm::laws
@@ -181,10 +182,21 @@ namespace cfm::laws
              "closure = secant' or 'Mixed mode = potential', or damping.";
     if (stiffness && std::abs(L.cohesion - matching) <= 1e-6 * matching)
       return {};
+    // Name what differs here, with the values.
+    char here[160];
+    if (L.orthotropic_tension)
+      std::snprintf(here, sizeof here, "here c_c = %.4g MPa, sqrt(k_s/k_t) t_c = %.4g MPa",
+                    L.cohesion * 1e-6, matching * 1e-6);
+    else if (!stiffness)
+      std::snprintf(here, sizeof here, "here k_s = %.3g k_t%s", ks / kt,
+                    std::abs(L.cohesion - tc) <= 1e-6 * tc ? "" : " and c_c != t_c");
+    else
+      std::snprintf(here, sizeof here, "here k_s = k_t but c_c = %.4g MPa, t_c = %.4g MPa",
+                    L.cohesion * 1e-6, tc * 1e-6);
     return std::string("With 'Mixed mode = thesis' an intact point shears on another curve "
                        "open than closed unless ") +
            (L.orthotropic_tension ? "c_c = sqrt(k_s/k_t) t_c" : "k_s = k_t and c_c = t_c") +
-           ": closing at non-zero slip creates or destroys energy (doc/model-notes.md); "
-           "use 'Mixed mode = potential', or damping.";
+           " (" + here + "): closing at non-zero slip creates or destroys energy "
+           "(doc/model-notes.md); use 'Mixed mode = potential', or damping.";
   }
 } // namespace cfm::laws

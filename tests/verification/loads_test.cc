@@ -100,3 +100,55 @@ TEST(Loads, GravityIsCarriedByTheSupport)
   EXPECT_NEAR(r.m.boundary_force[bottom][0], 0, 1e-4 * weight);
   EXPECT_LT(r.max_balance_error, 1e-3);
 }
+
+TEST(Loads, AReleasedVelocityBoundaryLetsTheBodyCoast)
+{
+  // A free elastic block pushed at 1 m/s (after a 5 us ramp: a sudden start books
+  // the trapezoid of a velocity jump, 2 % here) by its left edge for 20 us, then
+  // released (`Release time [s]`): from then on nothing acts on it, so its
+  // momentum is constant (internal forces cancel) and the external work stops
+  // growing; before, the support did work and gave it momentum.
+  constexpr double E = 10e9, rho = 2500, L = 0.1;
+  const auto       mesh = test::rectangle(16, 4, L, L / 4);
+  model::ModelSpec spec;
+  spec.thickness = 0.01;
+  spec.regions   = {test::region("body", model::RegionType::elastic, E, 0.2, rho)};
+  const auto model = model::build_model(mesh, spec);
+  dynamics::SolverSettings s;
+  s.end_time  = 100e-6;
+  // The release books the support's last step by the trapezoid, an O(dt) share of
+  // its work: at the stable step (16 steps to the release) the balance was off by
+  // 1 %; at 20 ns (1000 steps), by less than 1e-3.
+  s.time_step = 20e-9;
+  auto push  = test::condition("left", dynamics::BoundaryKind::velocity, "min(t / 5e-6, 1)", "0");
+  push.release_time = 20e-6;
+  s.boundary_conditions.push_back(std::move(push));
+  dynamics::ExplicitSolver solver(model, std::move(s));
+  auto momentum = [&] {
+    double p = 0;
+    for (std::size_t n = 0; n < model.n_nodes; ++n)
+      p += model.mass[n] * solver.velocity()[2 * n];
+    return p;
+  };
+  double work_at_release = -1, momentum_at_release = 0, error_before = 0;
+  const auto steps = std::size_t(100e-6 / solver.time_step());
+  for (std::size_t k = 0; k < steps; ++k)
+    {
+      solver.step(true);
+      if (solver.time() < 20e-6)
+        error_before = std::max(error_before, solver.measurements().energy_error);
+      if (solver.time() > 20e-6 + 2 * solver.time_step() && work_at_release < 0)
+        work_at_release = solver.measurements().external_work, momentum_at_release = momentum();
+    }
+  const auto &m = solver.measurements();
+  const double mass = rho * L * L / 4 * 0.01;
+  test::report("released at 20 us: momentum %.6e then %.6e kg m/s (mass x 1 m/s = %.6e, the "
+               "block moves as a whole plus its wave), external work %.6e then %.6e J; energy "
+               "balance error %.2e before the release, %.2e at the end",
+               momentum_at_release, momentum(), mass, work_at_release, m.external_work,
+               error_before, m.energy_error);
+  EXPECT_NEAR(momentum(), momentum_at_release, 1e-9 * std::abs(momentum_at_release));
+  EXPECT_NEAR(m.external_work, work_at_release, 1e-9 * work_at_release);
+  EXPECT_GT(momentum_at_release, 0.1 * mass); // the push gave it momentum
+  EXPECT_LT(m.energy_error, 1e-3);
+}

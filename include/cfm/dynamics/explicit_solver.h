@@ -10,6 +10,7 @@
 
 #include <array>
 #include <memory>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,9 @@ namespace cfm::dynamics
     /// For BoundaryKind::rigid: the force F(t) [N] on the body in a direction whose
     /// component (velocity) is not given (empty: no force).
     std::array<std::optional<Expression>, 2> force;
+    /// Fixed, displacement, velocity: the dofs are free from this time on [s]
+    /// (< 0: never).
+    double release_time = -1;
   };
 
   enum class Kinematics
@@ -343,8 +347,12 @@ namespace cfm::dynamics
       bool              is_velocity;
       unsigned          boundary;
       double            x, y;
+      double            release_time; ///< < 0: never
     };
     std::vector<Constraint>    constraints;
+    /// The earliest release time of a constraint still held (infinity: none).
+    double                     next_release = std::numeric_limits<double>::infinity();
+    void                       release_constraints(double tau);
     /// A rigid boundary: its nodes' dofs per direction (this rank's), the body's
     /// mass (all ranks) and velocity at t - dt/2.
     struct RigidBody
