@@ -1333,6 +1333,13 @@ namespace cfm::io
         if (e.local_damping == 0 && !law->energy_caveat().empty())
           scene.warnings.push_back("'" + prm_file + "', " + where + ": " + law->energy_caveat() +
                                    " This run has no damping: watch the energy balance.");
+        if (a == b)
+          for (const auto &reg : e.regions)
+            if (reg.name == a && reg.type == "elastic")
+              scene.warnings.push_back("'" + prm_file + "', " + where + ": region '" + a +
+                                       "' is elastic and has no interfaces inside, so this "
+                                       "interface is not used (make the region 'Type = "
+                                       "breakable')");
         scene.model.interface_materials.push_back({a, b, law});
       }
 

@@ -170,11 +170,8 @@ namespace cfm::model
         const int ra = region_index(m.region_a), rb = region_index(m.region_b);
         if (ra >= 0 && rb >= 0)
           has_interface[ra][rb] = has_interface[rb][ra] = 1;
-        if (ra >= 0 && ra == rb && spec.regions[ra].type == RegionType::elastic)
-          throw ModelError("interface material '" + m.region_a + "-" + m.region_b +
-                           "': region '" + m.region_a +
-                           "' is elastic and has no interfaces inside; make it 'Type = "
-                           "breakable', or name two regions");
+        // (An elastic region's own interface material is unused: it has no
+        // interfaces inside; the scene reader warns.)
       }
     std::vector<int> group(n_regions);
     std::iota(group.begin(), group.end(), 0);

@@ -104,8 +104,9 @@ TEST(InterfaceEnergy, AnInterfaceBetweenElasticRegionsIsTheirSharedBoundary)
   // As above: exact booking, O(dt^2) balance.
   EXPECT_LT(std::abs(m.interface_dissipated - expected) / expected, 5e-3);
 
-  // An interface inside one elastic region has nowhere to go: refused.
+  // An interface inside one elastic region has nowhere to go: unused (the scene
+  // reader warns), the model the same.
   spec.interface_materials = {{"a", "a", test::cfm_law(k, k, t_c, t_c, 30, G_f)},
                               {"a", "b", test::cfm_law(k, k, t_c, t_c, 30, G_f)}};
-  EXPECT_THROW(model::build_model(mesh, spec), model::ModelError);
+  EXPECT_EQ(model::build_model(mesh, spec).n_interface_points, 2u);
 }

@@ -91,8 +91,8 @@ namespace
 TEST(Monitors, RegistryListsEveryMonitorAndTheDefaults)
 {
   EXPECT_EQ(monitors::monitor_names(),
-            "boundary forces, brazilian, compression, energy, failure modes, joint shear, law "
-            "fields, probe, quasi-static, tool forces");
+            "boundary forces, brazilian, compression, crack tip, energy, failure modes, joint "
+            "shear, law fields, probe, quasi-static, tool forces");
   EXPECT_EQ(monitors::default_monitor_list(), "energy, boundary forces, law fields, tool forces");
 }
 
@@ -150,8 +150,8 @@ TEST(Monitors, BadNamesAndValuesNameTheFileAndEntry)
   auto e = error_of(write_scene("unknown", "  set Monitors = energy, strain gauge\n"));
   EXPECT_NE(e.find("unknown.prm"), std::string::npos) << e;
   EXPECT_NE(e.find("entry 'Monitors': 'strain gauge' is not a monitor; allowed: boundary "
-                   "forces, brazilian, compression, energy, failure modes, joint shear, law "
-                   "fields, probe, quasi-static, tool forces"),
+                   "forces, brazilian, compression, crack tip, energy, failure modes, joint "
+                   "shear, law fields, probe, quasi-static, tool forces"),
             std::string::npos)
     << e;
   e = error_of(write_scene("twice", "  set Monitors = energy, energy\n"));
