@@ -71,7 +71,8 @@ target_link_libraries(cfm_input PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 add_library(cfm_laws OBJECT
   source/laws/rate_independent.cc
   source/laws/elastic.cc
-  source/laws/rate_dependent.cc)
+  source/laws/rate_dependent.cc
+  source/laws/bilinear.cc)
 target_link_libraries(cfm_laws PUBLIC cfm_core)
 
 # Monitors register themselves at static initialisation: an object library, linked

@@ -6,6 +6,7 @@ add_executable(cfm_unit_tests
   laws/rate_dependent_test.cc
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc
+  laws/bilinear_test.cc
   calibration/design_test.cc)
 target_link_libraries(cfm_unit_tests PRIVATE cfm_core cfm_laws GTest::gtest_main)
 include(GoogleTest)
@@ -55,9 +56,10 @@ add_test(NAME joint_shear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/joint_
 add_test(NAME elastic_brazilian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_brazilian.prm)
 add_test(NAME elastic_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.prm)
 add_test(NAME pmma_strip_ri COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/pmma_strip_ri.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm)
+add_test(NAME pmma_strip_bilinear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/pmma_strip_ri.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm bilinear)
 add_test(NAME law_tool COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/law_tool.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR})
 add_test(NAME sliding_joint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri law_tool PROPERTIES LABELS verification)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri pmma_strip_bilinear law_tool PROPERTIES LABELS verification)
 # The calibration end to end on CI-sized specimens; it runs two laboratory runs at
 # a time, so ctest counts it as two processors.
 add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibrate_small.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration)

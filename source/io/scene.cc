@@ -1318,6 +1318,7 @@ namespace cfm::io
                         laws::ultimate_opening_from_fracture_energy(fracture_energy,
                                                                     c.tensile_strength,
                                                                     c.normal_stiffness);
+            c.fracture_energy = energy ? fracture_energy : 0.0;
           }
         for (const auto &entry : chosen->entries)
           input.values[entry.name] = i.law_values.at(entry.name);

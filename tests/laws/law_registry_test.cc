@@ -28,6 +28,7 @@ namespace
     c.cohesion         = 74.57e6;
     c.friction_angle   = 48.76 * M_PI / 180;
     c.ultimate_opening = ultimate_opening_from_fracture_energy(436, 24.15e6, 1.95e15);
+    c.fracture_energy  = 436; // what a law with another softening curve reads
     return c;
   }
 
@@ -307,10 +308,17 @@ TEST(LawRegistry, FullOpeningDissipatesTheFractureEnergy)
         law.evaluate(1.01 * d_ut * i / 20000, 0.0, 0.0, h);
       EXPECT_EQ(h.broken, failed_in_tension) << c.label;
       EXPECT_EQ(law.damage(h), 1.0) << c.label;
-      // Eq 5-11 with the law's parameters: to rounding where the law books the
-      // tensile part as a function of delta_max (the thesis's), to the step's
-      // trapezoid where it books it step by step (the potential: 1.2e-8 here).
-      EXPECT_NEAR(h.dissipated, law.fracture_energy(), 1e-7 * law.fracture_energy()) << c.label;
+      // Eq 5-11 (or the law's G_f) with the law's parameters: to rounding where
+      // the law books the tensile part as a function of delta_max (the thesis's),
+      // to the step's trapezoid where it books it step by step: 1.2e-8 for the
+      // potential, whose curve is smooth; a law with a corner (bilinear's peak)
+      // misses up to k Delta^2/2 there, Delta the step (here 5.3e-4 J/m^2 of the
+      // bound's 3.2e-3: 1.2e-6 of G_f).
+      const double step   = 1.01 * d_ut / 20000;
+      const double corner = 0.5 * law.max_stiffness() * step * step;
+      EXPECT_NEAR(h.dissipated, law.fracture_energy(),
+                  std::max(1e-7 * law.fracture_energy(), corner))
+        << c.label;
       EXPECT_NEAR(law.fracture_energy(), 436.0, 1e-9 * 436) << c.label;
     }
 }

@@ -113,6 +113,9 @@ check tool_velocity_on_fixed "only Motion = velocity" "${on}\$a subsection Tool 
 # The mixed-mode potential has its own open shear and closure, and needs c_c > 0.
 check potential_with_open_shear "Mixed mode = potential.*Open shear stiffness" 's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 50\n  set Mixed mode = potential\n  set Open shear stiffness = k_s/'
 check potential_without_cohesion "Cohesion.*Mixed mode = potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 0\n  set Mixed mode = potential/'
+check bilinear_without_cohesion "Cohesion.*Law = bilinear" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 0\n  set Law = bilinear/'
+check bilinear_brittle "Fracture energy.*t_c\^2/\(2 k_t\)" 's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 1e-6\n  set Law = bilinear/'
+check bilinear_entry_on_RI "Shear fracture energy.*belongs to 'Law = bilinear'" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 5\n  set Shear fracture energy [J\/m^2] = 10/'
 check mixed_mode_value "Mixed mode.*allowed: one of thesis, potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 5\n  set Mixed mode = smooth/'
 # Quasi-static controls: staged loading needs a stage and damping to relax with;
 # masses are only ever scaled up.

@@ -11,14 +11,17 @@
 #    what W brings beyond G_f stays in waves (RI has no rate effect);
 #  - the static start holds W L t within 10 % (the slit relieves part of it), the
 #    energy balance closes within 1e-3 over the run.
-# Usage: pmma_strip_ri.sh SOLVER SCENE.prm
+# With LAW = bilinear (linear softening, source/laws/bilinear.cc) the same checks
+# hold with its G_f = t_c delta_f/2 (the prm's Ultimate opening as delta_f): a
+# rate-independent law of another curve, the cross-check other codes run.
+# Usage: pmma_strip_ri.sh SOLVER SCENE.prm [LAW]
 set -u
-solver="$1" scene="$2"
+solver="$1" scene="$2" law="${3:-RI}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-"$solver" run "$scene" --output "$work/out" --quiet --set "Interface upper-lower/Law = RI" \
+"$solver" run "$scene" --output "$work/out" --quiet --set "Interface upper-lower/Law = $law" \
   > "$work/log" 2>&1 || { echo "FAIL: run: $(cat "$work/log")"; exit 1; }
-python3 - "$work/out" <<'PY'
+python3 - "$work/out" "$law" <<'PY'
 import json, math, os, sys
 s = json.load(open(os.path.join(sys.argv[1], "summary.json")))
 E, nu, rho, delta, h, L, t = 3.09e9, 0.35, 1180.0, 0.14e-3, 16e-3, 32e-3, 1e-3
@@ -34,7 +37,9 @@ cR = cS * math.sqrt(0.5 * (lo + hi))
 W = 2 * E * delta ** 2 / h
 kt, tc, dut = 5.83e14, 75e6, 7.54e-6
 dct = math.e * tc / kt
-Gf = tc * dct * (math.e - 2) + 0.5 * tc * (dut - dct)
+Gf = tc * dct * (math.e - 2) + 0.5 * tc * (dut - dct)   # Eq 5-11
+if sys.argv[2] == "bilinear":
+    Gf = 0.5 * tc * dut                                    # the triangle
 c = s["crack"]
 bad = 0
 def check(name, ok, text):

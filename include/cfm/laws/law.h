@@ -69,6 +69,10 @@ namespace cfm::laws
     double cohesion         = 0; ///< c_c [Pa]
     double friction_angle   = 0; ///< phi_c [rad]
     double ultimate_opening = 0; ///< delta_ut [m]
+    /// G_f as the Interface subsection gave it [J/m^2], 0 when it gave the
+    /// ultimate opening. The CFM laws read delta_ut (Eq 5-11 made it from G_f); a
+    /// law whose softening is another curve (bilinear) reads G_f itself.
+    double fracture_energy = 0;
   };
 
   /// What the law's own entries read as, for its create(): the text of each
