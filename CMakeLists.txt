@@ -44,6 +44,7 @@ add_library(cfm_core STATIC
   source/dynamics/explicit_solver.cc
   source/dynamics/contact.cc
   source/io/checks.cc
+  source/io/probes.cc
   source/io/output.cc
   source/io/picture.cc
   source/io/plot.cc
@@ -82,6 +83,7 @@ add_library(cfm_monitors OBJECT
   source/monitors/boundary_forces.cc
   source/monitors/tool_forces.cc
   source/monitors/failure_modes.cc
+  source/monitors/fragments.cc
   source/monitors/brazilian.cc
   source/monitors/compression.cc
   source/monitors/joint_shear.cc

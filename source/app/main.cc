@@ -18,6 +18,7 @@
 #include <cfm/io/picture.h>
 #include <cfm/io/scene.h>
 #include <cfm/mesh/mesh.h>
+#include <cfm/model/fields.h>
 #include <cfm/model/model.h>
 #include <cfm/mesh/particles.h>
 #include <cfm/monitors/monitor.h>
@@ -213,6 +214,7 @@ namespace
     mesh::Mesh                                mesh;
     std::unique_ptr<model::Model>             model;
     std::unique_ptr<dynamics::ExplicitSolver> solver;
+    std::unique_ptr<io::ProbeRecorder>        probes;
     std::vector<std::string>                  tool_names; // (scene.solver is moved into the solver)
     double                                    end_time = 0, local_damping = 0;
     bool                                      staged = false;
@@ -327,6 +329,8 @@ namespace
             throw io::InputError("'" + prm_file +
                                  "', subsection 'Simulation', entry 'Time step [s]': " + e.what());
           }
+        if (!scene.probes.empty())
+          probes = std::make_unique<io::ProbeRecorder>(*model, scene.probes, root);
         for (const auto &request : scene.monitors)
           {
             const monitors::Setup setup{*model, tool_names, scene.model.thickness, request.values,
@@ -467,7 +471,9 @@ namespace
     std::vector<double> row;
     row.reserve(series_columns.size());
     if (root && scene.output.write_fields)
-      fields = std::make_unique<io::FieldWriter>(dir, *model);
+      fields = std::make_unique<io::FieldWriter>(dir, *model, scene.output.fields);
+    if (probes)
+      probes->start(*solver, dir);
 
     const bool   terminal = progress_redraws() && !quiet;
     const auto   start    = Clock::now();
@@ -481,6 +487,9 @@ namespace
       if (local_damping == 0 && stop_hint.empty() && !law->energy_caveat().empty())
         stop_hint = law->energy_caveat() + " ";
     dynamics::Measurements last;
+    bool        watch_fragments = !scene.quasi_static && !solver->contact_statistics() &&
+                           model->n_interface_points > 0;
+    std::size_t broken_seen = std::size_t(-1), bodies_at_start = 0;
 
     // Interrupts and expressions that turned NaN, agreed across ranks so that all
     // stop at the same step: every step on one rank, else every ~1e6 cell-steps
@@ -538,6 +547,8 @@ namespace
         // After an interrupt, one more step measures the state where the run stops.
         const bool   measure = t >= next_series - 0.5 * dt || final_step || last_step;
         solver->step(measure);
+        if (probes)
+          probes->after_step(*solver);
         if ((n % check_every == 0 || measure) && agree(solver->time()))
           {
             bad_expression = true; // before the measurement blames the solution
@@ -580,6 +591,32 @@ namespace
               std::cerr << "\ncfm: warning: " << monitor.message() << '\n';
             if (scene.quasi_static)
               quasi_static_guard.update(last);
+            // A dynamic run without contact: once a piece breaks free, nothing keeps
+            // it out of the others (only a broken edge's own faces push on each
+            // other, through its law). Said when the first fragment forms.
+            if (watch_fragments && last.broken != broken_seen)
+              {
+                broken_seen = last.broken;
+                const std::size_t bodies =
+                  model::bodies(*model, solver->broken_points()).count; // collective
+                if (bodies_at_start == 0)
+                  bodies_at_start = bodies;
+                else if (bodies > bodies_at_start)
+                  {
+                    watch_fragments = false;
+                    char text[400];
+                    std::snprintf(text, sizeof text,
+                                  "at t = %.4g s the bodies broke into %zu pieces (%zu at the "
+                                  "start) in a dynamic run without contact: fragments that "
+                                  "separate pass through each other and through the outline. "
+                                  "Set 'Contact = true' in subsection 'Simulation' if they may "
+                                  "meet again",
+                                  last.time, bodies, bodies_at_start);
+                    warnings.push_back(text);
+                    if (root)
+                      std::cerr << (terminal ? "\n" : "") << "cfm: warning: " << text << '\n';
+                  }
+              }
           }
         if (scene.output.write_fields &&
             (t >= next_field - 0.5 * dt || final_step || last_step || !finished_by.empty()))
@@ -687,6 +724,8 @@ namespace
       .add_raw("mesh", mesh_json.str());
     for (const auto &[key, json] : measured)
       summary.add_raw(key, json);
+    if (probes)
+      summary.add_raw("probes", probes->summary_json());
     if (initial)
       summary.add_raw("initial_state",
                       io::JsonObject()

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -304,6 +305,11 @@ namespace cfm::dynamics
               }
             continue;
           }
+        if (bc.kind == BoundaryKind::absorbing)
+          {
+            add_dashpots(boundary);
+            continue;
+          }
         if (bc.kind == BoundaryKind::free)
           continue;
         for (const unsigned node : boundary.nodes)
@@ -350,6 +356,9 @@ namespace cfm::dynamics
     std::vector<unsigned char> loaded(2 * m.n_nodes, 0);
     for (const unsigned dof : traction_dofs)
       loaded[dof] = 1;
+    for (std::size_t n = 0; n < absorbing_slot.size(); ++n)
+      if (absorbing_slot[n] >= 0)
+        loaded[2 * n] = loaded[2 * n + 1] = 1; // advanced by advance_node
     for (std::size_t c = 0; c < m.n_cells; ++c)
       {
         if (!m.cell_private_nodes[c])
@@ -721,6 +730,121 @@ namespace cfm::dynamics
       }
   }
 
+  void ExplicitSolver::add_dashpots(const model::Model::Boundary &boundary)
+  {
+    // Lysmer & Kuhlemeyer's viscous boundary: on each outer edge the traction
+    // -rho (c_P v_n n + c_S v_t t), which a plane wave arriving at normal incidence
+    // meets with its own impedance and so leaves without reflection. c_P and c_S
+    // are the model's 2-D speeds, sqrt(C11/rho) and sqrt(C33/rho), of the cell on
+    // the edge (plane stress or strain as the model; rho with the mass scaling).
+    // Lumped as the tractions are: half the edge's length to each of its nodes,
+    // in the edge's reference frame (a boundary far from the event moves little).
+    if (absorbing_slot.empty())
+      absorbing_slot.assign(m.n_nodes, -1);
+    std::map<std::pair<unsigned, unsigned>, unsigned> cell_of; // this boundary's edges
+    const auto key = [](const unsigned a, const unsigned b) {
+      return std::make_pair(std::min(a, b), std::max(a, b));
+    };
+    for (std::size_t e = 0; e < boundary.edge_nodes.size() / 2; ++e)
+      cell_of[key(boundary.edge_nodes[2 * e], boundary.edge_nodes[2 * e + 1])] = unsigned(-1);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      for (int j = 0; j < 3; ++j)
+        {
+          const auto it =
+            cell_of.find(key(m.cell_nodes[3 * c + j], m.cell_nodes[3 * c + (j + 1) % 3]));
+          if (it != cell_of.end())
+            it->second = unsigned(c);
+        }
+    for (std::size_t e = 0; e < boundary.edge_nodes.size() / 2; ++e)
+      {
+        const unsigned a = boundary.edge_nodes[2 * e], b = boundary.edge_nodes[2 * e + 1];
+        const unsigned c = cell_of.at(key(a, b));
+        if (c == unsigned(-1))
+          throw std::logic_error("boundary edge without a cell");
+        const double rho = m.regions[m.cell_region[c]].material.density * m.mass_scaling;
+        const double normal_impedance = std::sqrt(rho * m.cell_elasticity[3 * c]);
+        const double shear_impedance  = std::sqrt(rho * m.cell_elasticity[3 * c + 2]);
+        const double *p0 = &m.reference_position[2 * a], *p1 = &m.reference_position[2 * b];
+        const double  L  = std::hypot(p1[0] - p0[0], p1[1] - p0[1]);
+        const double  tx = (p1[0] - p0[0]) / L, ty = (p1[1] - p0[1]) / L; // n = (ty, -tx)
+        const double  w  = 0.5 * L * m.thickness;
+        for (const unsigned n : {a, b})
+          {
+            if (absorbing_slot[n] < 0)
+              absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0});
+            auto &C = dashpot[absorbing_slot[n]];
+            C[0] += w * (normal_impedance * ty * ty + shear_impedance * tx * tx);
+            C[1] += w * (-normal_impedance * ty * tx + shear_impedance * tx * ty);
+            C[2] += w * (normal_impedance * tx * tx + shear_impedance * ty * ty);
+          }
+      }
+  }
+
+  void ExplicitSolver::advance_absorbing_node(const std::size_t n, double f[2], const double dt_v,
+                                              const bool first, const double alpha,
+                                              const bool measure, double &power,
+                                              double &damping_power, double &absorbed_power,
+                                              double &kinetic, double &unbalanced,
+                                              double &n_unbalanced)
+  {
+    // advance_node's update with the node's dashpot C taken implicitly at the
+    // mid-step velocity v^n = (v_old + v_new)/2 (the central difference's), so
+    // that any impedance is stable: (M + dt/2 C) v_new = (M - dt/2 C) v_old + dt f.
+    // A prescribed dof keeps its motion; the other then sees only its own C_dd.
+    const double mass = m.mass[n];
+    const auto  &C    = dashpot[absorbing_slot[n]];
+    double       load[2] = {0, 0}, damp[2] = {0, 0}, v_old[2], rhs[2];
+    bool         free_dof[2];
+    for (int d = 0; d < 2; ++d)
+      {
+        const std::size_t dof = 2 * n + d;
+        if (!traction_edges.empty())
+          load[d] += external[dof];
+        if (has_body_force)
+          load[d] += mass * settings.body_force[d];
+        f[d] += load[d];
+        if (contact)
+          f[d] += contact_force[dof];
+        free_dof[d] = !constrained[dof];
+        v_old[d]    = v[dof];
+        if (!free_dof[d])
+          {
+            force[dof] = f[d]; // the unbalanced force, for the support reaction
+            continue;
+          }
+        if (measure)
+          unbalanced += f[d] * f[d], n_unbalanced += 1;
+        if (alpha > 0 && v_old[d] != 0)
+          damp[d] = -alpha * std::abs(f[d]) * (v_old[d] > 0 ? 1.0 : -1.0); // Eq 4-23
+      }
+    const double h   = 0.5 * dt_v;
+    const double cxy = free_dof[0] && free_dof[1] ? C[1] : 0.0;
+    rhs[0] = mass * v_old[0] - h * (C[0] * v_old[0] + cxy * v_old[1]) + dt_v * (f[0] + damp[0]);
+    rhs[1] = mass * v_old[1] - h * (cxy * v_old[0] + C[2] * v_old[1]) + dt_v * (f[1] + damp[1]);
+    const double a = mass + h * C[0], b = h * cxy, c = mass + h * C[2];
+    const double v_new[2] = {free_dof[0] ? (c * rhs[0] - b * rhs[1]) / (a * c - b * b) : 0.0,
+                             free_dof[1] ? (a * rhs[1] - b * rhs[0]) / (a * c - b * b) : 0.0};
+    double v_mid[2];
+    for (int d = 0; d < 2; ++d)
+      v_mid[d] = first ? v_old[d] : 0.5 * (v_old[d] + v_new[d]);
+    for (int d = 0; d < 2; ++d)
+      {
+        if (!free_dof[d])
+          continue;
+        const std::size_t dof = 2 * n + d;
+        power += load[d] * v_mid[d];
+        damping_power += damp[d] * v_mid[d];
+        const double dashpot_force = free_dof[1 - d] ?
+                                       -(C[d == 0 ? 0 : 1] * v_mid[0] + C[d == 0 ? 1 : 2] * v_mid[1]) :
+                                       -C[d == 0 ? 0 : 2] * v_mid[d];
+        absorbed_power += dashpot_force * v_mid[d];
+        if (measure)
+          kinetic += 0.5 * mass * v_mid[d] * v_mid[d];
+        v[dof] = v_new[d];
+        u[dof] += dt * v_new[d];
+      }
+  }
+
   double ExplicitSolver::outward_sign(const unsigned n0, const unsigned n1) const
   {
     // The cell that holds both nodes of the outer edge; its centroid lies inside.
@@ -962,7 +1086,7 @@ namespace cfm::dynamics
         contact_energy = contact->add_forces(u, contact_force, dt);
       }
     const double    alpha = settings.local_damping;
-    double          power = 0, damping_power = 0, kinetic = 0;
+    double          power = 0, damping_power = 0, absorbed_power = 0, kinetic = 0;
     const unsigned *off   = m.node_point_offset.data();
     const int      *ps    = m.node_point_signed.data();
     const double   *pf    = point_force.data();
@@ -977,6 +1101,9 @@ namespace cfm::dynamics
         }
       const double mass = m.mass[n], inv_mass = m.inverse_mass[n];
       double       f[2] = {fx, fy};
+      if (!absorbing_slot.empty() && absorbing_slot[n] >= 0)
+        return advance_absorbing_node(n, f, dt_v, first, alpha, measure, power, damping_power,
+                                      absorbed_power, kinetic, unbalanced, n_unbalanced);
       for (int d = 0; d < 2; ++d)
         {
           const std::size_t dof  = 2 * n + d;
@@ -1198,16 +1325,20 @@ namespace cfm::dynamics
       {
         external_work += 0.5 * dt * (power_previous + power);
         damping_work += 0.5 * dt * (damping_power_previous + damping_power);
+        absorbed_work += 0.5 * dt * (absorbed_power_previous + absorbed_power);
       }
-    power_previous         = power;
-    damping_power_previous = damping_power;
+    power_previous          = power;
+    damping_power_previous  = damping_power;
+    absorbed_power_previous = absorbed_power;
 
     if constexpr (measure)
       {
         // Sums over this rank's cells, points and nodes, then over ranks in one call.
         const std::size_t nb = m.boundaries.size();
         // + broken in tension, in shear; + the unbalanced-force sums
-        std::vector<double> sums(8 + 5 * nb + 2 + 4, 0.0);
+        std::vector<double> sums(8 + 5 * nb + 2 + 4 + 1, 0.0);
+        const std::size_t   absorbed_sum = sums.size() - 1;
+        sums[absorbed_sum] = -absorbed_work;
         const std::size_t   by_mode = 8 + 5 * nb, forces = by_mode + 2;
         sums[forces] = unbalanced, sums[forces + 1] = n_unbalanced;
         sums[forces + 2] = cell_force, sums[forces + 3] = n_cell_force;
@@ -1270,6 +1401,7 @@ namespace cfm::dynamics
         r.contact_elastic      = contact_energy; // one rank
         r.external_work        = sums[3];
         r.damping_dissipated   = sums[4];
+        r.absorbed             = sums[absorbed_sum];
         r.interface_dissipated = sums[5] +
                                  (contact ? contact->friction_work() + released_energy : 0.0);
         r.damaged              = std::size_t(sums[6] + 0.5);
@@ -1283,7 +1415,7 @@ namespace cfm::dynamics
                                      field_sum[i];
         const double input  = r.initial_energy + r.external_work;
         const double stored = r.kinetic + r.bulk_elastic + r.interface_elastic + r.contact_elastic;
-        const double lost   = r.interface_dissipated + r.damping_dissipated;
+        const double lost   = r.interface_dissipated + r.damping_dissipated + r.absorbed;
         // Relative to the largest energy the run has held so far, not to this
         // instant's: when bodies rise after an impact the input (gravity's work)
         // shrinks; relative to the instant, a constant absolute error then reads
@@ -1378,6 +1510,24 @@ namespace cfm::dynamics
     gather_bytes(state.broken.data(), 1, partition.point_begin, partition);
   }
 
+  std::vector<unsigned char> ExplicitSolver::broken_points() const
+  {
+    std::vector<unsigned char> out(m.n_interface_points, 0);
+    if (!partition.parallel())
+      {
+        for (std::size_t p = 0; p < m.n_interface_points; ++p)
+          out[p] = state.broken[p] != 0;
+        return out;
+      }
+    std::vector<double> flags(m.n_interface_points, 0.0);
+    for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
+      flags[p] = state.broken[p] != 0;
+    sum_over_ranks(flags.data(), flags.size(), partition);
+    for (std::size_t p = 0; p < flags.size(); ++p)
+      out[p] = flags[p] > 0.5;
+    return out;
+  }
+
   void ExplicitSolver::cell_fields(std::vector<double> &strain, std::vector<double> &stress) const
   {
     if (!corotational)
@@ -1385,30 +1535,42 @@ namespace cfm::dynamics
         model::cell_strain_stress(m, u, strain, stress);
         return;
       }
-    // Co-rotational: the strain and stress of the element's frame rotated back to
-    // the global axes (R E R^T, R S R^T): zero in a rigid rotation.
     strain.resize(3 * m.n_cells);
     stress.resize(3 * m.n_cells);
     for (std::size_t c = 0; c < m.n_cells; ++c)
+      cell_state(c, &strain[3 * c], &stress[3 * c]);
+  }
+
+  void ExplicitSolver::cell_state(const std::size_t c, double strain[3], double stress[3]) const
+  {
+    // Co-rotational: the strain and stress of the element's frame rotated back to
+    // the global axes (R E R^T, R S R^T): zero in a rigid rotation.
+    const unsigned *n = &m.cell_nodes[3 * c];
+    const double   *g = &m.cell_gradients[6 * c];
+    const double   *C = &m.cell_elasticity[3 * c];
+    model::CstState k;
+    if (!corotational)
       {
-        const unsigned *n = &m.cell_nodes[3 * c];
-        const double   *g = &m.cell_gradients[6 * c];
-        const double   *C = &m.cell_elasticity[3 * c];
-        model::CstState k;
-        model::cst<true>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n[0]], u[2 * n[0] + 1],
-                         u[2 * n[1]], u[2 * n[1] + 1], u[2 * n[2]], u[2 * n[2] + 1], C[0], C[1],
-                         C[2], 1.0, k);
-        auto rotate = [&](const double xx, const double yy, const double xy, double *out) {
-          const double co = k.cos_r, si = k.sin_r;
-          out[0] = co * co * xx - 2 * co * si * xy + si * si * yy;
-          out[1] = si * si * xx + 2 * co * si * xy + co * co * yy;
-          out[2] = co * si * (xx - yy) + (co * co - si * si) * xy;
-        };
-        double e[3];
-        rotate(k.exx, k.eyy, 0.5 * k.gxy, e);
-        strain[3 * c] = e[0], strain[3 * c + 1] = e[1], strain[3 * c + 2] = 2 * e[2];
-        rotate(k.sxx, k.syy, k.sxy, &stress[3 * c]);
+        model::cst<false>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n[0]], u[2 * n[0] + 1],
+                          u[2 * n[1]], u[2 * n[1] + 1], u[2 * n[2]], u[2 * n[2] + 1], C[0], C[1],
+                          C[2], 1.0, k);
+        strain[0] = k.exx, strain[1] = k.eyy, strain[2] = k.gxy;
+        stress[0] = k.sxx, stress[1] = k.syy, stress[2] = k.sxy;
+        return;
       }
+    model::cst<true>(g[0], g[1], g[2], g[3], g[4], g[5], u[2 * n[0]], u[2 * n[0] + 1],
+                     u[2 * n[1]], u[2 * n[1] + 1], u[2 * n[2]], u[2 * n[2] + 1], C[0], C[1],
+                     C[2], 1.0, k);
+    auto rotate = [&](const double xx, const double yy, const double xy, double *out) {
+      const double co = k.cos_r, si = k.sin_r;
+      out[0] = co * co * xx - 2 * co * si * xy + si * si * yy;
+      out[1] = si * si * xx + 2 * co * si * xy + co * co * yy;
+      out[2] = co * si * (xx - yy) + (co * co - si * si) * xy;
+    };
+    double e[3];
+    rotate(k.exx, k.eyy, 0.5 * k.gxy, e);
+    strain[0] = e[0], strain[1] = e[1], strain[2] = 2 * e[2];
+    rotate(k.sxx, k.syy, k.sxy, stress);
   }
 
   void ExplicitSolver::interface_fields(std::vector<double> &jump,

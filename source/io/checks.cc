@@ -317,12 +317,12 @@ namespace cfm::io
         std::min(std::floor(in.end_time / scene.output.field_interval) + 2, n_steps + 1) :
         0;
     const double rows = std::min(std::floor(in.end_time / scene.output.series_interval) + 2, n_steps + 1);
-    const double bytes  = frames * FieldWriter::frame_bytes(model) +
+    const double bytes  = frames * FieldWriter::frame_bytes(model, scene.output.fields) +
                          rows * TimeSeriesWriter::row_bytes(in.n_series_columns);
     if (bytes > 10e9)
       warnings.push_back(file + "subsection 'Output': the run would write about " + bytes_text(bytes) +
                          " (" + number(frames, 3) + " field frames of " +
-                         bytes_text(FieldWriter::frame_bytes(model)) + ", " + number(rows, 3) +
+                         bytes_text(FieldWriter::frame_bytes(model, scene.output.fields)) + ", " + number(rows, 3) +
                          " time-series rows), more than 10 GB: raise 'Field output interval [s]' "
                          "or 'Time series interval [s]', or set 'Write fields = false'");
     return warnings;

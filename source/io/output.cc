@@ -104,8 +104,8 @@ namespace cfm::io
     }
   } // namespace
 
-  FieldWriter::FieldWriter(std::string dir, const model::Model &model)
-    : directory(std::move(dir)), m(model)
+  FieldWriter::FieldWriter(std::string dir, const model::Model &model, FieldSelection chosen)
+    : directory(std::move(dir)), m(model), selection(chosen)
   {
     std::filesystem::create_directories(directory + "/fields");
   }
@@ -114,11 +114,12 @@ namespace cfm::io
 
   void FieldWriter::write(const dynamics::ExplicitSolver &solver, const double time)
   {
-    const std::size_t frame = bulk_frames.size();
+    const std::size_t frame = frames++;
     char              suffix[32];
     std::snprintf(suffix, sizeof suffix, "%05zu.vtu", frame);
 
     // Bulk: points = nodes.
+    if (selection.bulk)
     {
       std::vector<float> points(3 * m.n_nodes), disp(3 * m.n_nodes), vel(3 * m.n_nodes);
       const auto        &u = solver.displacement();
@@ -153,9 +154,23 @@ namespace cfm::io
 
     // Interfaces: one VTU point per interface point at the middle of its node pair;
     // points 2k and 2k+1 belong to the same edge (model.cc) and form a line.
-    if (m.n_interface_points > 0)
+    if (selection.interfaces && m.n_interface_points > 0)
       {
-        const std::size_t   np = m.n_interface_points;
+        // The points written: all, or those of the edges with a damaged or broken
+        // point (both points of such an edge, so that it draws as a line).
+        std::vector<std::size_t> kept;
+        for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
+          {
+            bool keep = !selection.damaged_only;
+            for (std::size_t p = 2 * e; p < 2 * e + 2 && !keep; ++p)
+              {
+                const auto h = solver.history(p);
+                keep         = h.broken || m.laws[m.point_law[p]]->damage(h) > 0;
+              }
+            if (keep)
+              kept.insert(kept.end(), {2 * e, 2 * e + 1});
+          }
+        const std::size_t   np = kept.size();
         std::vector<double> jump, traction;
         solver.interface_fields(jump, traction);
         const auto        &u = solver.displacement();
@@ -174,25 +189,26 @@ namespace cfm::io
                 field_names.push_back(f.name);
             }
         std::vector<std::vector<float>> fields(field_names.size(), std::vector<float>(np, 0.0f));
-        for (std::size_t p = 0; p < np; ++p)
+        for (std::size_t i = 0; i < np; ++i)
           {
+            const std::size_t p = kept[i];
             const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
             for (int d = 0; d < 2; ++d)
               {
-                points[3 * p + d] = float(m.reference_position[2 * a + d]);
-                disp[3 * p + d]   = float(0.5 * (u[2 * a + d] + u[2 * b + d]));
+                points[3 * i + d] = float(m.reference_position[2 * a + d]);
+                disp[3 * i + d]   = float(0.5 * (u[2 * a + d] + u[2 * b + d]));
               }
             const auto h = solver.history(p);
             const auto &law = *m.laws[m.point_law[p]];
-            opening[p]    = float(jump[2 * p]);
-            slip[p]       = float(jump[2 * p + 1]);
-            tn[p]         = float(traction[2 * p]);
-            ts[p]         = float(traction[2 * p + 1]);
-            damage[p]     = float(law.damage(h));
-            broken[p]     = float(h.broken);
-            dissipated[p] = float(h.dissipated);
+            opening[i]    = float(jump[2 * p]);
+            slip[i]       = float(jump[2 * p + 1]);
+            tn[i]         = float(traction[2 * p]);
+            ts[i]         = float(traction[2 * p + 1]);
+            damage[i]     = float(law.damage(h));
+            broken[i]     = float(h.broken);
+            dissipated[i] = float(h.dissipated);
             for (std::size_t k = 0; k < field_slot[m.point_law[p]].size(); ++k)
-              fields[field_slot[m.point_law[p]][k]][p] = float(h.field[k]);
+              fields[field_slot[m.point_law[p]][k]][i] = float(h.field[k]);
           }
         std::vector<std::int32_t> conn(np);
         for (std::size_t p = 0; p < np; ++p)
@@ -245,7 +261,7 @@ namespace cfm::io
     close_collections();
   }
 
-  double FieldWriter::frame_bytes(const model::Model &model)
+  double FieldWriter::frame_bytes(const model::Model &model, const FieldSelection selection)
   {
     // Float32 arrays as written above: bulk points, displacement, velocity (3 each)
     // per node; stress, strain (3), region per cell and 3 + 1 + 1 connectivity,
@@ -254,12 +270,14 @@ namespace cfm::io
     const double bulk      = 36.0 * model.n_nodes + 4.0 * (3 + 3 + 1 + 3 + 1) * model.n_cells +
                         1.0 * model.n_cells;
     const double interface = 48.0 * model.n_interface_points + 6.5 * model.n_interface_points;
-    return bulk + interface + 2500; // + XML headers
+    return (selection.bulk ? bulk : 0.0) + (selection.interfaces ? interface : 0.0) +
+           2500; // + XML headers
   }
 
   void FieldWriter::close_collections()
   {
-    write_pvd(directory + "/bulk.pvd", bulk_frames);
+    if (!bulk_frames.empty())
+      write_pvd(directory + "/bulk.pvd", bulk_frames);
     if (!interface_frames.empty())
       write_pvd(directory + "/interfaces.pvd", interface_frames);
     if (!tool_frames.empty())

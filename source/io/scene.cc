@@ -86,6 +86,15 @@ namespace cfm::io
       std::string curve;
     };
 
+    struct ProbeEntries
+    {
+      std::string name;
+      std::string points;
+      std::string curve;
+      double      interval   = 0;
+      std::string quantities = "displacement, velocity, stress";
+    };
+
     struct Entries
     {
       std::string title          = "";
@@ -125,10 +134,12 @@ namespace cfm::io
       double      series_interval = 0;
       double      field_interval  = 0;
       bool        write_fields    = true;
+      std::string fields          = "bulk, interfaces";
       std::vector<RegionEntries>    regions;
       std::vector<InterfaceEntries> interfaces;
       std::vector<BoundaryEntries>  boundaries;
       std::vector<ToolEntries>      tools;
+      std::vector<ProbeEntries>     probes;
     };
 
     void declare(ParameterHandler &prm, Entries &e)
@@ -312,6 +323,13 @@ namespace cfm::io
                         "Interval of VTU frames; 0: End time/20.",
                         Patterns::Double(0, max_double));
       prm.add_parameter("Write fields", e.write_fields, "Write VTU/PVD fields.");
+      prm.add_parameter("Fields", e.fields,
+                        "What a field frame holds: bulk (cells: displacement, velocity, "
+                        "stress, strain; bulk.pvd), interfaces (every interface point; "
+                        "interfaces.pvd) or damaged interfaces (only the edges with a "
+                        "damaged or broken point: a crack study's frames every 0.5 us hold "
+                        "the crack, not the intact edges).",
+                        Patterns::MultipleSelection("bulk|interfaces|damaged interfaces"));
       prm.add_parameter("Monitors", e.monitors,
                         "The measurements written to time_series.csv and summary.json, "
                         "comma-separated, in column order: any of " + monitors::monitor_names() +
@@ -424,8 +442,13 @@ namespace cfm::io
                             "and turns) | rigid (the nodes move as one rigid body that does "
                             "not rotate, bonded to the body: x, y its velocity v(t) [m/s] "
                             "where given, free under 'Force x/y [N]' where not: a shear box, "
-                            "a servo-loaded platen).",
-                            Patterns::Selection("free|fixed|displacement|velocity|traction|pressure|rigid"));
+                            "a servo-loaded platen) | absorbing (non-reflecting: viscous "
+                            "dashpots rho c_P normal and rho c_S tangential to the edge, "
+                            "Lysmer-Kuhlemeyer, the speeds of the region on the edge; a plane "
+                            "wave at normal incidence leaves without reflection, obliquely a "
+                            "few per cent return; their work is the energy balance's "
+                            "'absorbed').",
+                            Patterns::Selection("free|fixed|displacement|velocity|traction|pressure|rigid|absorbing"));
           prm.add_parameter("Force x [N]", b.force[0],
                             "For Type = rigid with x empty: the force F_x(t) on the body "
                             "(muParser, t [s]); empty: none.");
@@ -444,6 +467,53 @@ namespace cfm::io
                             Patterns::Double(-1, max_double));
           prm.leave_subsection();
         }
+    }
+
+    void declare_probes(ParameterHandler &prm, Entries &e)
+    {
+      for (auto &p : e.probes)
+        {
+          prm.enter_subsection("Probe " + p.name);
+          prm.add_parameter("Points", p.points,
+                            "Where to sample: 'x1, y1; x2, y2; ...' in the mesh's length unit "
+                            "(each inside the mesh). Or give a Curve.");
+          prm.add_parameter("Curve", p.curve,
+                            "A physical curve of the mesh: sample at each of its vertices, in "
+                            "order along it (instead of Points).");
+          prm.add_parameter("Interval [s]", p.interval,
+                            "Time between samples; each sample is at its exact time, "
+                            "interpolated between the two steps around it. 0: the time "
+                            "series' interval.",
+                            Patterns::Double(0, max_double));
+          prm.add_parameter("Quantities", p.quantities,
+                            "What to write to probe_<name>.csv: displacement [m] and velocity "
+                            "[m/s] (P1 interpolation in the cell holding the point), stress "
+                            "[Pa] (the cell's; co-rotational runs: in the global axes).",
+                            Patterns::MultipleSelection("displacement|velocity|stress"));
+          prm.leave_subsection();
+        }
+    }
+
+    /// "x1, y1; x2, y2; ..." as points [mesh units]; throws what `bad` makes of
+    /// the first item that is not "x, y".
+    template <class Fail>
+    std::vector<std::array<double, 2>> parse_points(const std::string &text, const Fail &bad)
+    {
+      std::vector<std::array<double, 2>> out;
+      std::stringstream                  items(text);
+      std::string                        point;
+      while (std::getline(items, point, ';'))
+        {
+          if (std::regex_match(point, std::regex(R"(\s*)")))
+            continue;
+          double             x, y;
+          char               comma, rest;
+          std::istringstream p(point);
+          if (!(p >> x >> comma >> y) || comma != ',' || (p >> rest))
+            throw bad("'" + point + "' is not 'x, y' (points are 'x1, y1; x2, y2; ...')");
+          out.push_back({x, y});
+        }
+      return out;
     }
 
     void declare_tools(ParameterHandler &prm, Entries &e)
@@ -603,6 +673,8 @@ namespace cfm::io
             e.boundaries.emplace_back().name = name;
           else if (kind == "Tool")
             e.tools.emplace_back().name = name;
+          else if (kind == "Probe")
+            e.probes.emplace_back().name = name;
         }
     }
 
@@ -784,7 +856,7 @@ namespace cfm::io
           std::string known = known_in(path, PrmStatement::subsection);
           if (path.empty())
             known = "'Simulation', 'Mesh', 'Output', 'Region <physical surface>', 'Interface "
-                    "<region>-<region>', 'Boundary <physical curve>', 'Tool <name>'";
+                    "<region>-<region>', 'Boundary <physical curve>', 'Tool <name>', 'Probe <name>'";
           const std::string name = statement ? statement->name : m[1].str();
           const auto nearest = closest(name, names_in(path, PrmStatement::subsection));
           return where + ": there is no subsection '" + name + "' here" +
@@ -1053,6 +1125,7 @@ namespace cfm::io
     ParameterHandler prm;
     declare(prm, e);
     declare_tools(prm, e);
+    declare_probes(prm, e);
     declare_monitors(prm);
     parse_parameters(prm, content, prm_file, statements,
                      " (run './cfm run --help-parameters' for every entry and its allowed values)");
@@ -1356,6 +1429,7 @@ namespace cfm::io
                       b.type == "velocity"     ? dynamics::BoundaryKind::velocity :
                       b.type == "pressure"     ? dynamics::BoundaryKind::pressure :
                       b.type == "rigid"        ? dynamics::BoundaryKind::rigid :
+                      b.type == "absorbing"    ? dynamics::BoundaryKind::absorbing :
                                                  dynamics::BoundaryKind::traction;
         if (bc.kind == dynamics::BoundaryKind::pressure)
           {
@@ -1389,9 +1463,11 @@ namespace cfm::io
         for (int d = 0; d < 2; ++d)
           if (!comp[d]->empty())
             {
-              if (bc.kind == dynamics::BoundaryKind::free || bc.kind == dynamics::BoundaryKind::fixed)
+              if (bc.kind == dynamics::BoundaryKind::free || bc.kind == dynamics::BoundaryKind::fixed ||
+                  bc.kind == dynamics::BoundaryKind::absorbing)
                 throw fail(where + ", entry '" + (d ? "y" : "x") + "'",
-                           "a " + b.type + " boundary takes no components; leave x and y empty");
+                           (b.type == "absorbing" ? "an " : "a ") + b.type +
+                             " boundary takes no components; leave x and y empty");
               try
                 {
                   bc.component[d].emplace(*comp[d], "'" + prm_file + "', " + where +
@@ -1462,20 +1538,10 @@ namespace cfm::io
         tool.curve = t.curve;
         if (!t.curve.empty() && !t.vertices.empty())
           throw fail(where, "give the outline by 'Vertices' or by 'Curve', not both");
-        std::stringstream points(t.vertices);
-        std::string       point;
-        while (std::getline(points, point, ';'))
-          {
-            if (std::regex_match(point, std::regex(R"(\s*)")))
-              continue;
-            double      x, y;
-            char        comma, rest;
-            std::istringstream p(point);
-            if (!(p >> x >> comma >> y) || comma != ',' || (p >> rest))
-              throw fail(where + ", entry 'Vertices'",
-                         "'" + point + "' is not 'x, y' (vertices are 'x1, y1; x2, y2; ...')");
-            tool.vertices.push_back({x * scene.length_unit, y * scene.length_unit});
-          }
+        for (const auto &[x, y] : parse_points(t.vertices, [&](const std::string &what) {
+               return fail(where + ", entry 'Vertices'", what);
+             }))
+          tool.vertices.push_back({x * scene.length_unit, y * scene.length_unit});
         if (tool.vertices.size() < 2 && t.curve.empty())
           throw fail(where + ", entry 'Vertices'", "a tool needs at least 2 vertices (or a Curve)");
         tool.closed = tool.vertices.size() > 2;
@@ -1513,6 +1579,37 @@ namespace cfm::io
         s.tools.push_back(std::move(tool));
       }
 
+    // Probes.
+    for (const auto &p : e.probes)
+      {
+        const std::string where = "subsection 'Probe " + p.name + "'";
+        ProbeSpec         probe;
+        probe.name  = p.name;
+        probe.where = "'" + prm_file + "', " + where;
+        probe.curve = p.curve;
+        for (const auto &[x, y] : parse_points(p.points, [&](const std::string &what) {
+               return fail(where + ", entry 'Points'", what);
+             }))
+          probe.points.push_back({x * scene.length_unit, y * scene.length_unit});
+        if (probe.points.empty() == probe.curve.empty())
+          throw fail(where, "give where to sample by 'Points' or by 'Curve' (one of them)");
+        if (!std::regex_match(p.name, std::regex(R"([A-Za-z0-9_.+-]+)")))
+          throw fail(where, "a probe's name is its file's (probe_<name>.csv): letters, digits, "
+                            "'_', '-', '.', '+' only");
+        probe.interval     = p.interval > 0 ? p.interval :
+                             e.series_interval > 0 ? e.series_interval : e.end_time / 200;
+        const auto wanted  = split_list(p.quantities);
+        auto       has     = [&](const char *q) {
+          return std::find(wanted.begin(), wanted.end(), q) != wanted.end();
+        };
+        probe.displacement = has("displacement");
+        probe.velocity     = has("velocity");
+        probe.stress       = has("stress");
+        if (!probe.displacement && !probe.velocity && !probe.stress)
+          throw fail(where + ", entry 'Quantities'", "name at least one of displacement, velocity, stress");
+        scene.probes.push_back(std::move(probe));
+      }
+
     // Output.
     auto &o = scene.output;
     o.directory = !output_override.empty() ? output_override :
@@ -1522,6 +1619,22 @@ namespace cfm::io
     o.series_interval = e.series_interval > 0 ? e.series_interval : e.end_time / 200;
     o.field_interval  = e.field_interval > 0 ? e.field_interval : e.end_time / 20;
     o.write_fields    = e.write_fields;
+    {
+      const auto chosen = split_list(e.fields);
+      auto       has    = [&](const char *f) {
+        return std::find(chosen.begin(), chosen.end(), f) != chosen.end();
+      };
+      o.fields.bulk         = has("bulk");
+      o.fields.damaged_only = has("damaged interfaces");
+      o.fields.interfaces   = has("interfaces") || o.fields.damaged_only;
+      if (has("interfaces") && o.fields.damaged_only)
+        throw fail("subsection 'Output', entry 'Fields'",
+                   "'interfaces' writes every interface point, 'damaged interfaces' only the "
+                   "damaged ones: name one of them");
+      if (!o.fields.bulk && !o.fields.interfaces && e.write_fields)
+        throw fail("subsection 'Output', entry 'Fields'",
+                   "names nothing to write; set 'Write fields = false' for no frames");
+    }
 
     // Monitors: registered names, each once, with their parameters.
     for (const auto &name : split_list(e.monitors))
@@ -1612,14 +1725,16 @@ namespace cfm::io
     e.interfaces.emplace_back().name = "<region>-<region>";
     e.boundaries.emplace_back().name = "<physical curve>";
     e.tools.emplace_back().name      = "<name>";
+    e.probes.emplace_back().name     = "<name>";
     ParameterHandler prm;
     declare(prm, e);
     declare_tools(prm, e);
+    declare_probes(prm, e);
     declare_monitors(prm);
     std::ostringstream out;
     out << "# cfm parameter file: every entry, its default and its documentation.\n"
            "# Region, Interface and Boundary subsections repeat, one per physical group;\n"
-           "# Tool subsections, one per rigid tool.\n";
+           "# Tool subsections, one per rigid tool; Probe subsections, one per probe.\n";
     prm.print_parameters(out, ParameterHandler::PRM);
     return out.str();
   }

@@ -42,3 +42,42 @@ namespace cfm::model
       }
   }
 } // namespace cfm::model
+
+namespace cfm::model
+{
+  Bodies bodies(const Model &m, const std::vector<unsigned char> &broken)
+  {
+    // Union-find over nodes: a cell joins its three nodes, an intact point its
+    // two faces' nodes.
+    std::vector<unsigned> parent(m.n_nodes);
+    for (unsigned n = 0; n < m.n_nodes; ++n)
+      parent[n] = n;
+    const auto find = [&](unsigned n) {
+      while (parent[n] != n)
+        n = parent[n] = parent[parent[n]];
+      return n;
+    };
+    const auto join = [&](const unsigned a, const unsigned b) {
+      const unsigned ra = find(a), rb = find(b);
+      if (ra != rb)
+        parent[std::max(ra, rb)] = std::min(ra, rb);
+    };
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      join(m.cell_nodes[3 * c], m.cell_nodes[3 * c + 1]),
+        join(m.cell_nodes[3 * c], m.cell_nodes[3 * c + 2]);
+    for (std::size_t p = 0; p < m.n_interface_points; ++p)
+      if (!broken[p])
+        join(m.point_nodes[2 * p], m.point_nodes[2 * p + 1]);
+    Bodies                out;
+    std::vector<unsigned> index(m.n_nodes, unsigned(-1));
+    out.of_cell.resize(m.n_cells);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        unsigned &k = index[find(m.cell_nodes[3 * c])];
+        if (k == unsigned(-1))
+          k = unsigned(out.count++);
+        out.of_cell[c] = k;
+      }
+    return out;
+  }
+} // namespace cfm::model

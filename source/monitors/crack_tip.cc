@@ -16,7 +16,10 @@
 #include <cfm/io/plot.h>
 #include <cfm/monitors/monitor.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -75,6 +78,9 @@ namespace cfm::monitors
           for (int d = 0; d < 2; ++d)
             position[2 * p + d] = 0.5 * (model.reference_position[2 * model.point_nodes[2 * p] + d] +
                                          model.reference_position[2 * model.point_nodes[2 * p + 1] + d]);
+        for (const auto &b : model.boundaries) // the outline, for crack_times.png
+          for (const unsigned node : b.nodes)
+            outline.push_back({model.reference_position[2 * node], model.reference_position[2 * node + 1]});
       }
 
       std::vector<std::string> columns() const override
@@ -204,9 +210,43 @@ namespace cfm::monitors
         std::snprintf(title, sizeof title, "Crack tip: steady speed %.0f +- %.0f m/s", steady.speed,
                       steady.scatter);
         io::write_plot(directory + "/crack_tip.png", title, "time [us]", "", {length, speed});
+
+        // The crack path: the failed points coloured by when they failed (five
+        // equal spans of the run's failures), over the outline's vertices.
+        double t0 = 1e300, t1 = -1e300;
+        for (const double f : failure)
+          if (f >= 0)
+            t0 = std::min(t0, f), t1 = std::max(t1, f);
+        if (!(t1 >= t0))
+          return;
+        std::vector<io::Curve> path;
+        io::Curve              edge{{}, {}, "outline", {170, 170, 170}, false, true};
+        for (const auto &[x, y] : outline)
+          edge.x.push_back(x * 1e3), edge.y.push_back(y * 1e3);
+        path.push_back(std::move(edge));
+        const std::array<std::uint8_t, 3> colours[5] = {
+          {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}; // viridis
+        const double span = std::max(t1 - t0, 1e-300);
+        for (int k = 0; k < 5; ++k)
+          {
+            char label[80];
+            std::snprintf(label, sizeof label, "failed %.3g-%.3g us", (t0 + k * span / 5) * 1e6,
+                          (t0 + (k + 1) * span / 5) * 1e6);
+            path.push_back({{}, {}, label, colours[k], false, true});
+          }
+        for (std::size_t p = 0; p < failure.size(); ++p)
+          if (failure[p] >= 0)
+            {
+              auto &c = path[1 + std::min(4, int(5 * (failure[p] - t0) / span))];
+              c.x.push_back(position[2 * p] * 1e3), c.y.push_back(position[2 * p + 1] * 1e3);
+            }
+        io::write_plot(directory + "/crack_times.png", "Crack path by failure time", "x [mm]",
+                       "y [mm]", path);
       }
 
     private:
+      std::vector<std::array<double, 2>> outline;
+
       struct Steady
       {
         double speed = unset, scatter = unset, t0 = 0, t1 = 0;

@@ -19,7 +19,7 @@ namespace cfm::monitors
       {
         return {"external_work_J", "bulk_elastic_J", "interface_elastic_J", "kinetic_J",
                 "interface_dissipated_J", "damping_dissipated_J", "energy_error", "damaged",
-                "broken", "contact_elastic_J"};
+                "broken", "contact_elastic_J", "absorbed_J"};
       }
 
       void measure(const State &s, std::vector<double> &row) override
@@ -29,7 +29,7 @@ namespace cfm::monitors
         row.insert(row.end(), {m.external_work + m.initial_energy, m.bulk_elastic,
                                m.interface_elastic, m.kinetic, m.interface_dissipated,
                                m.damping_dissipated, m.energy_error, double(m.damaged),
-                               double(m.broken), m.contact_elastic});
+                               double(m.broken), m.contact_elastic, m.absorbed});
       }
 
       void summarize(SummaryEntries &out) const override
@@ -42,7 +42,8 @@ namespace cfm::monitors
           .add("kinetic_J", m.kinetic)
           .add("contact_elastic_J", m.contact_elastic)
           .add("interface_dissipated_J", m.interface_dissipated)
-          .add("damping_dissipated_J", m.damping_dissipated);
+          .add("damping_dissipated_J", m.damping_dissipated)
+          .add("absorbed_J", m.absorbed);
         io::JsonObject interfaces;
         interfaces.add("total", (long long)n_points)
           .add("damaged", (long long)m.damaged)

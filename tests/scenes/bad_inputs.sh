@@ -113,6 +113,12 @@ check tool_velocity_on_fixed "only Motion = velocity" "${on}\$a subsection Tool 
 # The mixed-mode potential has its own open shear and closure, and needs c_c > 0.
 check potential_with_open_shear "Mixed mode = potential.*Open shear stiffness" 's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 50\n  set Mixed mode = potential\n  set Open shear stiffness = k_s/'
 check potential_without_cohesion "Cohesion.*Mixed mode = potential" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 0\n  set Mixed mode = potential/'
+check absorbing_with_component "Boundary right', entry 'x'.*absorbing boundary takes no components" 's/  set Type = velocity/  set Type = absorbing/'
+check fields_both_interfaces "Fields.*name one of them" '$a subsection Output\n  set Fields = bulk, interfaces, damaged interfaces\nend'
+check probe_nowhere "Probe gauge.*'Points' or by 'Curve'" '$a subsection Probe gauge\n  set Interval [s] = 1e-7\nend'
+check probe_bad_point "Probe gauge', entry 'Points'.*is not 'x, y'" '$a subsection Probe gauge\n  set Points = 0.5 0.5\nend'
+check probe_outside "Probe gauge', entry 'Points'.*outside the mesh" '$a subsection Probe gauge\n  set Points = 5, 5\nend'
+check probe_unknown_curve "Probe gauge', entry 'Curve'.*no physical curve 'nowhere'" '$a subsection Probe gauge\n  set Curve = nowhere\nend'
 check bilinear_without_cohesion "Cohesion.*Law = bilinear" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 0\n  set Law = bilinear/'
 check bilinear_brittle "Fracture energy.*t_c\^2/\(2 k_t\)" 's/  set Fracture energy \[J\/m^2\]   = 50/  set Fracture energy [J\/m^2] = 1e-6\n  set Law = bilinear/'
 check bilinear_entry_on_RI "Shear fracture energy.*belongs to 'Law = bilinear'" 's/  set Cohesion \[MPa\]            = 5/  set Cohesion [MPa] = 5\n  set Shear fracture energy [J\/m^2] = 10/'

@@ -91,7 +91,7 @@ namespace
 TEST(Monitors, RegistryListsEveryMonitorAndTheDefaults)
 {
   EXPECT_EQ(monitors::monitor_names(),
-            "boundary forces, brazilian, compression, crack tip, energy, failure modes, joint "
+            "boundary forces, brazilian, compression, crack tip, energy, failure modes, fragments, joint "
             "shear, law fields, probe, quasi-static, tool forces");
   EXPECT_EQ(monitors::default_monitor_list(), "energy, boundary forces, law fields, tool forces");
 }
@@ -118,7 +118,7 @@ TEST(Monitors, SceneListsThemInOrderWithTheirParameters)
     list.push_back(monitors::find_monitor(r.name)->create(
       {model, tools, scene.model.thickness, r.values, file}));
   EXPECT_EQ(list[0]->columns(), std::vector<std::string>{"probe_N"});
-  EXPECT_EQ(list[1]->columns().size(), 10u);
+  EXPECT_EQ(list[1]->columns().size(), 11u); // absorbed_J the last
   dynamics::ExplicitSolver solver(model, std::move(scene.solver));
   std::size_t right = 0;
   while (model.boundaries[right].name != "right")
@@ -132,7 +132,7 @@ TEST(Monitors, SceneListsThemInOrderWithTheirParameters)
       std::vector<double> row;
       for (auto &mon : list)
         mon->measure({model, solver, m}, row);
-      ASSERT_EQ(row.size(), 11u);
+      ASSERT_EQ(row.size(), 12u);
       EXPECT_EQ(row[0], 2 * m.boundary_force[right][0]);
       EXPECT_EQ(row[1], m.external_work + m.initial_energy);
       EXPECT_EQ(row[7], m.energy_error);
@@ -150,8 +150,8 @@ TEST(Monitors, BadNamesAndValuesNameTheFileAndEntry)
   auto e = error_of(write_scene("unknown", "  set Monitors = energy, strain gauge\n"));
   EXPECT_NE(e.find("unknown.prm"), std::string::npos) << e;
   EXPECT_NE(e.find("entry 'Monitors': 'strain gauge' is not a monitor; allowed: boundary "
-                   "forces, brazilian, compression, crack tip, energy, failure modes, joint "
-                   "shear, law fields, probe, quasi-static, tool forces"),
+                   "forces, brazilian, compression, crack tip, energy, failure modes, "
+                   "fragments, joint shear, law fields, probe, quasi-static, tool forces"),
             std::string::npos)
     << e;
   e = error_of(write_scene("twice", "  set Monitors = energy, energy\n"));

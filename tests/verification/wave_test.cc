@@ -4,6 +4,7 @@
 // driven with a smooth velocity ramp; before the wave reaches the far end
 // u(x, t) = U(t - x/c), U(tau) = integral of the prescribed velocity.
 #include "../support/run_helpers.h"
+#include "../support/strip_wave.h"
 #include "../support/test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -14,18 +15,7 @@ using namespace cfm;
 
 namespace
 {
-  constexpr double E = 25.8e9, rho = 2650, L = 1.0, H = 0.05, v0 = 0.1;
-  const double     c  = std::sqrt(E / rho);
-  const double     tr = 0.1 * L / c; // ramp time: the front is 0.1 m long
-
-  double U(const double tau) // displacement of the driven end
-  {
-    if (tau <= 0)
-      return 0;
-    if (tau < tr)
-      return v0 * (0.5 * tau - tr / (2 * M_PI) * std::sin(M_PI * tau / tr));
-    return v0 * (tau - 0.5 * tr);
-  }
+  using namespace test::strip_wave;
 
   struct WaveResult
   {

@@ -37,7 +37,8 @@ namespace cfm::dynamics
     Verdict update(const Measurements &s)
     {
       const double terms[] = {s.kinetic, s.bulk_elastic, s.interface_elastic, s.contact_elastic,
-                              s.interface_dissipated, s.damping_dissipated, s.external_work};
+                              s.interface_dissipated, s.damping_dissipated, s.absorbed,
+                              s.external_work};
       bool finite = std::isfinite(s.energy_error);
       for (const double t : terms)
         finite = finite && std::isfinite(t);
@@ -96,7 +97,8 @@ namespace cfm::dynamics
                    {"interface elastic energy", s.interface_elastic, r.interface_elastic},
                    {"contact elastic energy", s.contact_elastic, r.contact_elastic},
                    {"interface dissipation", s.interface_dissipated, r.interface_dissipated},
-                   {"damping dissipation", s.damping_dissipated, r.damping_dissipated}};
+                   {"damping dissipation", s.damping_dissipated, r.damping_dissipated},
+                   {"energy absorbed by the boundaries", s.absorbed, r.absorbed}};
       const Term *grown = &terms[0]; // a non-finite term is the one to name
       for (const auto &t : terms)
         if (!std::isfinite(grown->now))

@@ -26,8 +26,10 @@ namespace cfm::dynamics
     velocity,     ///< v = h(x, y, t) per given component [m/s]
     traction,     ///< t = f(x, y, t) per component [Pa], on the outer edges, fixed directions
     pressure,     ///< p(x, y, t) [Pa] normal to the current edges, pushing in (a follower load)
-    rigid         ///< the nodes move as one rigid body without rotation: per direction at a
+    rigid,        ///< the nodes move as one rigid body without rotation: per direction at a
                   ///< prescribed velocity v(t), or free under a force F(t) (servo / dead load)
+    absorbing     ///< non-reflecting: viscous dashpots rho c_P (normal), rho c_S (tangential)
+                  ///< on the outer edges (Lysmer & Kuhlemeyer 1969), their work booked
   };
 
   struct BoundaryCondition
@@ -140,6 +142,7 @@ namespace cfm::dynamics
     double      kinetic = 0;               ///< [J]
     double      interface_dissipated = 0;  ///< damage + friction [J]
     double      damping_dissipated = 0;    ///< [J]
+    double      absorbed = 0;              ///< taken out by absorbing boundaries [J]
     double      energy_error = 0;          ///< |in - stored - dissipated| / the largest of |in|, stored + dissipated so far
     std::size_t damaged = 0, broken = 0;   ///< interface points
     /// Broken points by the mode they failed in: tension (D reached 1) or shear
@@ -239,12 +242,18 @@ namespace cfm::dynamics
     const std::vector<double> &displacement() const { return u; }
     const std::vector<double> &velocity() const { return v; }
     laws::PointHistory history(std::size_t point) const { return state.get(point); }
+    /// Per interface point, 1 if broken: every rank's points (collective on
+    /// several ranks, one reduction).
+    std::vector<unsigned char> broken_points() const;
     /// This rank's interface points (their history is current without
     /// gather_state), and the partition for reductions over ranks.
     Range owned_points() const { return partition.points; }
     const Partition &ranks() const { return partition; }
     /// Cell strain (xx, yy, gamma_xy) and stress (xx, yy, xy) of the current u.
     void cell_fields(std::vector<double> &strain, std::vector<double> &stress) const;
+    /// One cell's strain and stress, as cell_fields (its nodes' u must be current:
+    /// a cell of this rank, or after gather_state).
+    void cell_state(std::size_t c, double strain[3], double stress[3]) const;
     /// The problem at t = 0 as a static solve sees it: nodal loads (tractions and
     /// pressures on the current edges, body force) and every prescribed dof's
     /// value (displacement at t = 0; velocity or fixed: 0). Throws
@@ -259,6 +268,14 @@ namespace cfm::dynamics
     template <bool measure>
     void advance();
     void apply_tractions(double t);
+    /// The dashpots of an absorbing boundary (BoundaryKind::absorbing).
+    void add_dashpots(const model::Model::Boundary &boundary);
+    /// advance_node for a node with a dashpot: loads, then the implicit mid-step
+    /// dashpot force; its power goes to absorbed_power.
+    void advance_absorbing_node(std::size_t n, double f[2], double dt_v, bool first,
+                                double alpha, bool measure, double &power,
+                                double &damping_power, double &absorbed_power,
+                                double &kinetic, double &unbalanced, double &n_unbalanced);
     /// +1 if (dy, -dx) of the outer edge n0 -> n1 points out of the body, else -1.
     double outward_sign(unsigned n0, unsigned n1) const;
     /// The interface points [points): forces and new history, block by block,
@@ -304,6 +321,12 @@ namespace cfm::dynamics
       double                power_previous = 0, work = 0;
     };
     std::vector<ToolState> tool_state;
+    /// Absorbing boundaries: per node on one, its lumped dashpot matrix C (xx, xy,
+    /// yy) [N s/m]; absorbing_slot[n] indexes it (-1: none). Their power -v.C.v
+    /// is integrated as the damping's.
+    std::vector<std::array<double, 3>> dashpot;
+    std::vector<int>                   absorbing_slot;
+    double absorbed_work = 0, absorbed_power_previous = 0;
     double                     released_energy = 0; ///< stored in them when released [J]
     void release_separated_interfaces();
     InterfaceState      state;

@@ -15,22 +15,34 @@ namespace cfm::io
   /// One VTU frame of the bulk (deformed-ready: displacement as point data) and
   /// one of the interfaces (a line per edge through its two interface points);
   /// both collected in .pvd files that ParaView opens as time series.
+  /// What a field frame holds (`subsection Output`, `Fields`).
+  struct FieldSelection
+  {
+    bool bulk       = true; ///< cells: displacement, velocity, stress, strain
+    bool interfaces = true; ///< interface points (lines of two per edge)
+    /// Only the edges with a damaged or broken point (a crack study's frames at
+    /// 0.5 us: the crack, not the 1e6 intact edges).
+    bool damaged_only = false;
+  };
+
   class FieldWriter
   {
   public:
-    FieldWriter(std::string directory, const model::Model &model);
+    FieldWriter(std::string directory, const model::Model &model, FieldSelection selection = {});
     void write(const dynamics::ExplicitSolver &solver, double time);
     ~FieldWriter();
 
-    /// Bytes of one frame (bulk and interface VTU) of `model`, for the size of a
-    /// run's output before it starts.
-    static double frame_bytes(const model::Model &model);
+    /// Bytes of one frame of `model` at most (every interface point, when only
+    /// damaged ones are written), for the size of a run's output before it starts.
+    static double frame_bytes(const model::Model &model, FieldSelection selection = {});
 
   private:
     void close_collections();
     std::string                               directory;
     const model::Model                       &m;
+    FieldSelection                            selection;
     std::vector<std::pair<double, std::string>> bulk_frames, interface_frames, tool_frames;
+    std::size_t                               frames = 0;
   };
 
   /// time_series.csv: step, time_s, then the columns of the run's monitors

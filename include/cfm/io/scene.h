@@ -5,6 +5,8 @@
 
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/prestress.h>
+#include <cfm/io/output.h>
+#include <cfm/io/probes.h>
 #include <cfm/laws/micro_parameters.h>
 #include <cfm/model/model.h>
 
@@ -27,6 +29,7 @@ namespace cfm::io
     double      series_interval = 0;///< [s] time-series sampling; 0 = end time / 200
     double      field_interval  = 0;///< [s] VTU frames; 0 = end time / 20
     bool        write_fields    = true;
+    FieldSelection fields;          ///< what a frame holds (`Fields`)
   };
 
   /// A monitor the scene lists (`subsection Output`, `Monitors`) with its
@@ -53,6 +56,7 @@ namespace cfm::io
     std::string               used_parameters; ///< the full parameter file as used
     std::vector<std::string>  warnings;        ///< legal but doubtful choices, printed
     std::vector<MonitorRequest> monitors;      ///< in the order listed
+    std::vector<ProbeSpec>      probes;        ///< `subsection Probe <name>`
     /// Local damping, mass scaling or staged loading: the kinetic-energy guard
     /// watches the run (a fraction of the external work; 0: no guard).
     bool                      quasi_static = false;

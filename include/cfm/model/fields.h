@@ -16,3 +16,17 @@ namespace cfm::model
   void interface_jumps(const Model &model, const std::vector<double> &u,
                        std::vector<double> &jump);
 } // namespace cfm::model
+
+namespace cfm::model
+{
+  /// The bodies the model falls into when the points flagged in `broken` (one per
+  /// interface point, nonzero: broken) no longer hold: cells joined by their
+  /// shared nodes (elastic regions) or by an edge with an intact point (an edge
+  /// holds while one of its two points does). Per cell its body, 0..count-1.
+  struct Bodies
+  {
+    std::size_t           count = 0;
+    std::vector<unsigned> of_cell;
+  };
+  Bodies bodies(const Model &model, const std::vector<unsigned char> &broken);
+} // namespace cfm::model

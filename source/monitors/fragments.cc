@@ -1,0 +1,158 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Monitor "fragments": the bodies the specimen has broken into (cells joined by
+// shared nodes or by an edge with an intact interface point, model::bodies),
+// their count and the largest one's share of the mass per sample; at the end
+// each fragment's mass, area and equivalent diameter in fragments.csv and the
+// mass-passing curve of the fragment sizes (the gradation of a fragmentation
+// test, thesis Fig 2-10) in fragment_sizes.png. A fragment is a body that holds
+// together, whether or not it has moved away.
+#include <cfm/io/output.h>
+#include <cfm/io/plot.h>
+#include <cfm/model/fields.h>
+#include <cfm/monitors/monitor.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace cfm::monitors
+{
+  namespace
+  {
+    class Fragments : public Monitor
+    {
+    public:
+      explicit Fragments(const Setup &setup)
+        : model(setup.model), thickness(setup.thickness),
+          smallest(std::size_t(setup.number("Smallest fragment [cells]")))
+      {
+        cell_mass.resize(model.n_cells);
+        for (std::size_t c = 0; c < model.n_cells; ++c)
+          cell_mass[c] = model.cell_volume[c] * model.regions[model.cell_region[c]].material.density;
+        for (const double x : cell_mass)
+          total_mass += x;
+      }
+
+      std::vector<std::string> columns() const override
+      {
+        return {"fragments", "largest_fragment_mass_fraction"};
+      }
+
+      void measure(const State &s, std::vector<double> &row) override
+      {
+        // Bodies change only when points break: recount then (the broken flags
+        // of every rank, one reduction, on every rank alike).
+        if (!counted || s.measurements.broken != broken_seen)
+          {
+            broken_seen = s.measurements.broken;
+            counted     = true;
+            count(model::bodies(model, s.solver.broken_points()));
+            if (first_count == 0)
+              first_count = fragments;
+          }
+        row.insert(row.end(), {double(fragments), largest_fraction});
+      }
+
+      void summarize(SummaryEntries &out) const override
+      {
+        io::JsonObject o;
+        o.add("fragments", (long long)fragments)
+          .add("bodies_at_start", (long long)first_count)
+          .add("largest_fragment_mass_fraction", largest_fraction)
+          .add("smallest_fragment_cells", (long long)smallest)
+          .add("counted_fragments", (long long)counted_sizes.size())
+          .add("median_diameter_m", median_diameter());
+        out.emplace_back("fragments", o.str());
+      }
+
+      void plot(const std::string &directory) const override
+      {
+        std::ofstream f(directory + "/fragments.csv");
+        f << "fragment,cells,mass_kg,area_m2,equivalent_diameter_m\n";
+        f.precision(8);
+        for (std::size_t i = 0; i < sizes.size(); ++i)
+          f << i << ',' << sizes[i].cells << ',' << sizes[i].mass << ',' << sizes[i].area << ','
+            << std::sqrt(4 * sizes[i].area / M_PI) << '\n';
+        if (counted_sizes.size() < 2)
+          return;
+        // Mass passing (cumulative mass fraction of the fragments smaller than d).
+        io::Curve passing{{}, {}, "mass passing [%]", {31, 119, 180}, true, true};
+        double    sum = 0, mass = 0;
+        for (const auto &z : counted_sizes)
+          mass += z.mass;
+        for (const auto &z : counted_sizes)
+          {
+            sum += z.mass;
+            passing.x.push_back(std::sqrt(4 * z.area / M_PI) * 1e3);
+            passing.y.push_back(100 * sum / mass);
+          }
+        io::write_plot(directory + "/fragment_sizes.png",
+                       "Fragment sizes: " + std::to_string(counted_sizes.size()) +
+                         " fragments of " + std::to_string(smallest) + "+ cells",
+                       "equivalent diameter [mm]", "mass passing [%]", {passing});
+      }
+
+    private:
+      struct Size
+      {
+        std::size_t cells = 0;
+        double      mass = 0, area = 0;
+      };
+
+      void count(const model::Bodies &b)
+      {
+        sizes.assign(b.count, Size{});
+        for (std::size_t c = 0; c < model.n_cells; ++c)
+          {
+            auto &z = sizes[b.of_cell[c]];
+            ++z.cells;
+            z.mass += cell_mass[c];
+            z.area += model.cell_volume[c] / thickness;
+          }
+        std::sort(sizes.begin(), sizes.end(),
+                  [](const Size &a, const Size &b) { return a.mass < b.mass; });
+        fragments        = b.count;
+        largest_fraction = sizes.empty() ? 0.0 : sizes.back().mass / total_mass;
+        counted_sizes.clear();
+        for (const auto &z : sizes)
+          if (z.cells >= smallest)
+            counted_sizes.push_back(z);
+      }
+
+      double median_diameter() const
+      {
+        // The diameter at 50 % mass passing, of the counted fragments.
+        double mass = 0, sum = 0;
+        for (const auto &z : counted_sizes)
+          mass += z.mass;
+        for (const auto &z : counted_sizes)
+          if ((sum += z.mass) >= 0.5 * mass)
+            return std::sqrt(4 * z.area / M_PI);
+        return 0.0;
+      }
+
+      const model::Model &model;
+      double              thickness;
+      std::size_t         smallest;
+      std::vector<double> cell_mass;
+      double              total_mass = 0;
+      bool                counted    = false;
+      std::size_t         broken_seen = 0, fragments = 0, first_count = 0;
+      double              largest_fraction = 0;
+      std::vector<Size>   sizes, counted_sizes; ///< by mass, ascending
+    };
+  } // namespace
+} // namespace cfm::monitors
+
+CFM_REGISTER_MONITOR(fragments,
+                     {"fragments",
+                      "The bodies the specimen has broken into: count and the largest's mass "
+                      "share per sample; fragments.csv (each one's mass, area, equivalent "
+                      "diameter) and fragment_sizes.png (mass passing against size) at the end.",
+                      false,
+                      {{"Smallest fragment [cells]", "1", "integer",
+                        "Fragments of fewer cells are left out of the size curve and the "
+                        "median (single loose cells are the mesh's, not the rock's)."}},
+                      [](const cfm::monitors::Setup &s) {
+                        return std::make_unique<cfm::monitors::Fragments>(s);
+                      }})
