@@ -35,6 +35,7 @@ add_library(cfm_core STATIC
   source/laws/micro_parameters.cc
   source/laws/registry.cc
   source/mesh/gmsh_reader.cc
+  source/mesh/orientation.cc
   source/model/model.cc
   source/model/fields.cc
   source/dynamics/static_solver.cc

@@ -6,7 +6,8 @@ add_executable(cfm_unit_tests
   laws/rate_dependent_test.cc
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc
-  calibration/design_test.cc)
+  calibration/design_test.cc
+  mesh/orientation_test.cc)
 target_link_libraries(cfm_unit_tests PRIVATE cfm_core cfm_laws GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -67,4 +67,59 @@ namespace cfm::mesh
   };
   constexpr unsigned invalid = static_cast<unsigned>(-1);
   std::vector<Edge> edges(const Mesh &mesh);
+
+  /// How the edge directions of a mesh are distributed (issue 10): cracks between
+  /// cells run along edges, so a mesh whose edges line up on a few directions
+  /// steers its cracks onto them (Gmsh's Frontal-Delaunay: 0/60/120 deg).
+  ///
+  /// theta is the undirected edge angle in [0, 180). The figure is the largest of
+  /// the even harmonics |<exp(i k theta)>|, k = 2, 4, 6, 8: 1 when every edge is
+  /// on a set of directions 180/(k/2) deg apart (k = 2: one direction, a stretched
+  /// mesh; 4: two at 90 deg; 6: three at 60 deg, the equilateral lattice; 8: four
+  /// at 45 deg, a structured right-isosceles grid, whose k = 4 harmonic is only 1/3),
+  /// 0 in the mean over isotropic directions. Edges count alike, unweighted by length:
+  /// each is one crack facet with its two interface points, the share is the one
+  /// the issue quotes, and the noise floor below is then exact.
+  ///
+  /// Noise floor: for N independent directions uniform in [0, 180), exp(i k theta)
+  /// with k even is uniform on the unit circle, so <exp(i k theta)> has mean 0 and
+  /// E|.|^2 = 1/N: |.| is Rayleigh-distributed with mean sqrt(pi / 4N) = 0.89/sqrt(N)
+  /// and P(|.| > t) = exp(-N t^2). Edges of one mesh are not independent (the
+  /// three edges of a near-equilateral triangle are 60 deg apart wherever it
+  /// points), so a Delaunay mesh sits somewhat above 1/sqrt(N); measured, the
+  /// shipped scenes' Algorithm-5 meshes stay below 0.05 (doc/model-notes.md).
+  struct OrientationStatistics
+  {
+    static constexpr unsigned bins = 18;       ///< of 10 deg over [0, 180)
+    static constexpr int      orders[4] = {2, 4, 6, 8};
+    std::size_t              edges = 0;        ///< edges counted
+    std::array<double, bins> histogram{};      ///< share of the edges per bin
+    std::array<double, 4>    harmonic{};       ///< |<exp(i k theta)>| for k in orders
+    double                   anisotropy = 0;   ///< the largest harmonic
+    int                      order      = 0;   ///< its k
+    /// Share of edges within +-10 deg of the three directions of the 6-fold pattern
+    /// (lattice_direction_deg + 0, 60, 120 deg; the phase of the k = 6 harmonic):
+    /// 1/3 for isotropic directions, 92 % on the Frontal-Delaunay mesh of issue 10.
+    double lattice_share         = 0;
+    double lattice_direction_deg = 0; ///< in [0, 60)
+    /// sqrt(E|harmonic|^2) = 1/sqrt(N) for N random directions.
+    double noise() const;
+    /// Above the threshold and above 3 x the noise floor (so that a few hundred
+    /// random directions do not warn: P(> 3/sqrt(N)) = exp(-9) per harmonic).
+    bool anisotropic() const;
+  };
+  /// The warning threshold of the figure, 0.15: above 3 x the noise floor of any
+  /// set of more than 400 random directions, several times what the shipped
+  /// Algorithm-5 meshes give, and well below Frontal-Delaunay meshes (0.4-0.9,
+  /// doc/model-notes.md).
+  constexpr double anisotropy_threshold = 0.15;
+
+  /// The statistics of edge directions (x, y), each any length > 0.
+  OrientationStatistics orientation_statistics(const std::vector<std::array<double, 2>> &directions);
+
+  /// The statistics of the edges inside regions: edges between two triangles of one
+  /// physical surface, of those listed (all if empty), and not on a physical curve.
+  /// Region boundaries and curves follow the geometry, not the mesher (a straight
+  /// joint is meant to be straight), and a boundary edge cannot break.
+  OrientationStatistics orientation_statistics(const Mesh &mesh, const std::vector<int> &surface_tags = {});
 } // namespace cfm::mesh
