@@ -126,6 +126,31 @@ namespace
     out << buf;
   }
 
+  /// One line of the edge-orientation figure (mesh.h): the largest harmonic and
+  /// its order, the share on the 6-fold pattern beside the isotropic 1/3.
+  std::string orientation_line(const cfm::mesh::OrientationStatistics &o)
+  {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "anisotropy %.3f (k = %d; harmonics k = 2/4/6/8: %.3f/%.3f/%.3f/%.3f; random "
+                  "directions ~%.3f), %.0f %% within +-10 deg of %.0f/%.0f/%.0f deg (isotropic: "
+                  "33 %%), %zu edges",
+                  o.anisotropy, o.order, o.harmonic[0], o.harmonic[1], o.harmonic[2],
+                  o.harmonic[3], o.noise(), 100 * o.lattice_share, o.lattice_direction_deg,
+                  o.lattice_direction_deg + 60, o.lattice_direction_deg + 120, o.edges);
+    return buf;
+  }
+
+  /// What an anisotropic figure means, for the warning.
+  std::string orientation_warning(const cfm::mesh::OrientationStatistics &o)
+  {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the edge directions are anisotropic (figure %.3f > %.2f, k = %d): ",
+                  o.anisotropy, cfm::mesh::anisotropy_threshold, o.order);
+    return buf + std::string("cracks tend to follow the mesh lines; use Mesh.Algorithm = 5 "
+                             "(Delaunay) in the .geo or the particle generator");
+  }
+
   std::string resolve_mesh(const std::string &file, const std::string &cache,
                            const std::vector<std::pair<std::string, double>> &parameters = {})
   {
@@ -405,6 +430,25 @@ namespace
                                std::to_string(dugdale / 3 * 1e3) + " mm");
         }
     }
+    // The edge directions where cracks can run: inside breakable regions whose own
+    // interface can break (a joint or a region boundary is straight by design, and
+    // elastic regions have no interfaces inside).
+    std::string orientation;
+    {
+      std::vector<int> tags;
+      for (const auto &r : scene.model.regions)
+        if (r.type == model::RegionType::breakable)
+          for (const auto &i : scene.model.interface_materials)
+            if (i.region_a == r.name && i.region_b == r.name && i.law->can_break())
+              tags.push_back(mesh.surface_tags.at(r.name));
+      if (!tags.empty())
+        {
+          const auto o = mesh::orientation_statistics(mesh, tags);
+          orientation  = "edge directions inside breakable regions: " + orientation_line(o);
+          if (o.anisotropic())
+            warnings.push_back("'" + prm_file + "', subsection 'Mesh': " + orientation_warning(o));
+        }
+    }
     if (root)
       for (const auto &w : warnings)
         std::cerr << "cfm: warning: " << w << '\n';
@@ -445,6 +489,8 @@ namespace
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
         for (const auto &line : cohesive_zones)
           log << line << '\n';
+        if (!orientation.empty())
+          log << orientation << '\n';
         char buf[256];
         std::snprintf(buf, sizeof buf,
                       "time step %.4g s (%.2g x the stable bound %s s), %.0f %ssteps%s\n",
@@ -800,6 +846,23 @@ namespace
                   std::string(std::size_t(40.0 * n / most), '#').c_str());
   }
 
+  /// The edge-orientation histogram in bins of 10 deg of the undirected angle.
+  void print_orientation_histogram(const cfm::mesh::OrientationStatistics &o)
+  {
+    if (o.edges == 0)
+      return;
+    std::printf("edge directions (undirected, edges inside regions, not on curves): %s\n",
+                orientation_line(o).c_str());
+    double most = 0;
+    for (const double h : o.histogram)
+      most = std::max(most, h);
+    for (unsigned b = 0; b < o.histogram.size(); ++b)
+      std::printf("  %3u-%3u deg %6.2f %% %s\n", 10 * b, 10 * b + 10, 100 * o.histogram[b],
+                  std::string(std::size_t(40.0 * o.histogram[b] / most), '#').c_str());
+    if (o.anisotropic())
+      std::printf("warning: %s\n", orientation_warning(o).c_str());
+  }
+
   int mesh_stats(const std::string &file, const std::string &unit, const double spacing,
                  const unsigned long seed)
   {
@@ -850,6 +913,12 @@ namespace
           }
         else
           print_edge_histogram(mesh, cfm::mesh::statistics(mesh).edge_mean, "mean edge");
+        print_orientation_histogram(cfm::mesh::orientation_statistics(mesh));
+        if (mesh.surface_tags.size() > 1)
+          for (const auto &[name, tag] : mesh.surface_tags)
+            if (const auto o = cfm::mesh::orientation_statistics(mesh, {tag}); o.edges > 0)
+              std::printf("  surface '%s': %s%s\n", name.c_str(), orientation_line(o).c_str(),
+                          o.anisotropic() ? " (anisotropic)" : "");
         return 0;
       }
     catch (const std::exception &e)

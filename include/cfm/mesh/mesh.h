@@ -86,8 +86,9 @@ namespace cfm::mesh
   /// E|.|^2 = 1/N: |.| is Rayleigh-distributed with mean sqrt(pi / 4N) = 0.89/sqrt(N)
   /// and P(|.| > t) = exp(-N t^2). Edges of one mesh are not independent (the
   /// three edges of a near-equilateral triangle are 60 deg apart wherever it
-  /// points), so a Delaunay mesh sits somewhat above 1/sqrt(N); measured, the
-  /// shipped scenes' Algorithm-5 meshes stay below 0.05 (doc/model-notes.md).
+  /// points), so a Delaunay mesh sits above 1/sqrt(N): measured 2-4 x, 0.02-0.05 on
+  /// the shipped scenes' Algorithm-5 meshes, 0.09 on a 375-edge tooth
+  /// (doc/model-notes.md, "Mesh edge directions").
   struct OrientationStatistics
   {
     static constexpr unsigned bins = 18;       ///< of 10 deg over [0, 180)
@@ -108,10 +109,10 @@ namespace cfm::mesh
     /// random directions do not warn: P(> 3/sqrt(N)) = exp(-9) per harmonic).
     bool anisotropic() const;
   };
-  /// The warning threshold of the figure, 0.15: above 3 x the noise floor of any
-  /// set of more than 400 random directions, several times what the shipped
-  /// Algorithm-5 meshes give, and well below Frontal-Delaunay meshes (0.4-0.9,
-  /// doc/model-notes.md).
+  /// The warning threshold of the figure, 0.15: 3 x the noise floor of 400 random
+  /// directions, above every Delaunay region measured (0.02-0.05 on thousands of
+  /// edges, 0.09 on the 375-edge tooth) and below every Frontal-Delaunay one
+  /// (0.18-0.91; the plates 0.75-0.91), doc/model-notes.md.
   constexpr double anisotropy_threshold = 0.15;
 
   /// The statistics of edge directions (x, y), each any length > 0.
