@@ -26,7 +26,8 @@ Curve Loop(1) = {1, 2, 3, 4, 5, 6, 7};
 Curve Loop(2) = {8, 9, 10, -6, -5, -4, -3};
 Plane Surface(1) = {1};
 Plane Surface(2) = {2};
-Mesh.Algorithm = 6;
+Mesh.Algorithm = 5; // Delaunay: isotropic edge directions. Frontal-Delaunay (6) lines
+                    // them up on 0/60/120 deg and cracks follow them (./cfm mesh-stats)
 Mesh.RandomSeed = 1;
 Physical Surface("rock") = {1, 2};
 Physical Curve("bottom") = {1};

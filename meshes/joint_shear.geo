@@ -52,5 +52,6 @@ Physical Surface("upper") = {4};
 Physical Curve("joint") = {6, 7, 8, 9};
 Physical Curve("bottom") = {1};
 Physical Curve("top") = {13};
-Mesh.Algorithm = 6;
+Mesh.Algorithm = 5; // Delaunay: isotropic edge directions. Frontal-Delaunay (6) lines
+                    // them up on 0/60/120 deg and cracks follow them (./cfm mesh-stats)
 Mesh.RandomSeed = 1;

@@ -85,5 +85,6 @@ Physical Surface("upper") = {3};
 Physical Curve("joint") = {joint[]};
 Physical Curve("bottom") = {1};
 Physical Curve("top") = {8};
-Mesh.Algorithm = 6;
+Mesh.Algorithm = 5; // Delaunay: isotropic edge directions. Frontal-Delaunay (6) lines
+                    // them up on 0/60/120 deg and cracks follow them (./cfm mesh-stats)
 Mesh.RandomSeed = 1;

@@ -18,7 +18,8 @@ Line(6) = {5, 6};
 Curve Loop(1) = {1, 2, 3, 4, 5};
 Plane Surface(1) = {1};
 Curve{6} In Surface{1};
-Mesh.Algorithm = 6;     // Frontal-Delaunay: near-equilateral triangles
+Mesh.Algorithm = 5; // Delaunay: isotropic edge directions. Frontal-Delaunay (6) lines
+                    // them up on 0/60/120 deg and cracks follow them (./cfm mesh-stats)
 Mesh.RandomSeed = 1;
 Physical Surface("rock") = {1};
 Physical Curve("bottom") = {1};

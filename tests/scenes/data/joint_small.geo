@@ -53,5 +53,5 @@ Physical Surface("upper") = {4};
 Physical Curve("joint") = {6, 7, 8, 9};
 Physical Curve("bottom") = {1};
 Physical Curve("top") = {13};
-Mesh.Algorithm = 6;
+Mesh.Algorithm = 5; // as meshes/joint_shear.geo (the tooth: ~90 edges, no direction to speak of)
 Mesh.RandomSeed = 1;
