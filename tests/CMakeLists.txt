@@ -58,7 +58,10 @@ add_test(NAME elastic_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/e
 add_test(NAME pmma_strip_ri COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/pmma_strip_ri.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm)
 add_test(NAME law_tool COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/law_tool.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR})
 add_test(NAME sliding_joint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri law_tool PROPERTIES LABELS verification)
+# A straight Mode-I crack on an isotropic (Delaunay) mesh runs along its slit; the
+# same scene on a Frontal-Delaunay mesh is run beside it and its numbers printed.
+add_test(NAME mode1_direction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mode1_direction.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mode1/plate.prm 6)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri law_tool mode1_direction PROPERTIES LABELS verification)
 # The calibration end to end on CI-sized specimens; it runs two laboratory runs at
 # a time, so ctest counts it as two processors.
 add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibrate_small.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration)
