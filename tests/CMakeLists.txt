@@ -68,10 +68,12 @@ add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/ca
 set_tests_properties(calibrate_small PROPERTIES LABELS reference PROCESSORS 2 TIMEOUT 1500)
 # Held after fracture (issue 8): loads held 10x past the end of crack growth, the
 # energy must hold. The default scene and a fragmenting 400-cell plate (done by
-# ~200 us), also on 2 ranks and with contact. The default scene's crack ends
-# between 80 and 100 us depending on rounding alone (a 1e-10 change of k_t: 230-238
-# of ~240 points broken at 80 us with the kernel before the law registry, 182-230
-# with it, 230-234 at 100 us): t_r = 800 us / 5, still 8x past the arrest.
+# ~200 us), also on 2 ranks and with contact. On its Frontal-Delaunay mesh (before
+# issue 10) the default scene's crack ended between 80 and 100 us depending on
+# rounding alone (a 1e-10 change of k_t: 230-238 of ~240 points broken at 80 us with
+# the kernel before the law registry, 182-230 with it, 230-234 at 100 us); on the
+# Delaunay mesh 258 of 266 are broken at 40 us, the last at 70 us: t_r = 800 us / 5
+# lies past both arrests, the end of the run 8x past the old one, 11x the new one.
 set(held ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held_after_fracture.sh)
 add_test(NAME held_default_scene COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 800e-6 1 "" 0.2)
 add_test(NAME held_plate400 COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3)

@@ -6,8 +6,9 @@
 #  - the energy-balance error stays below 1 % at every sample, from the first;
 #  - the broken count grows by less than 5 % after t_r (an undamped plate rings
 #    for ever, and its waves may still tip a few points of a ligament: the default
-#    scene goes from 237 to 244 between 80 and 800 us, the energy error staying
-#    below 0.25 %);
+#    scene on its Delaunay mesh goes from 266 to 269 between 160 and 800 us, the
+#    energy error staying below 0.24 % (237 to 244 from 80 us on the
+#    Frontal-Delaunay mesh before issue 10);
 #  - the mechanical energy (kinetic + bulk + interface + contact elastic) never
 #    rises more than 1 % of the external work above its value at t_r (nothing
 #    feeds it once the loads are held);

@@ -13,9 +13,9 @@
 #    5 deg of 15 deg, and their centroid within 1 mm (2.5 edges) of the slit's line.
 #    Independent zigzag alone would move the axis by ~ (h/2) / sqrt(sum r^2) ~ 0.2
 #    deg (h = 0.4 mm, ~70 points at r = 3..10 mm), but a crack path wanders as a
-#    whole: 7 Delaunay meshes of this plate and of an edge-notched one (h = 0.36 to
+#    whole: 10 Delaunay meshes of this plate and of an edge-notched one (h = 0.36 to
 #    0.44 mm) gave errors up to 3 deg. On Frontal-Delaunay meshes of this plate the
-#    crack is drawn to the nearest lattice line, 7-9 deg off (doc/model-notes.md):
+#    crack is drawn to the nearest lattice line, 6-9 deg off (doc/model-notes.md):
 #    5 deg lies between;
 #  - the energy balance holds within 1 %.
 # With a third argument 6 the same scene also runs on a Frontal-Delaunay mesh
