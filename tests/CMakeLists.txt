@@ -7,7 +7,8 @@ add_executable(cfm_unit_tests
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc
   laws/bilinear_test.cc
-  calibration/design_test.cc)
+  calibration/design_test.cc
+  mesh/orientation_test.cc)
 target_link_libraries(cfm_unit_tests PRIVATE cfm_core cfm_laws GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -59,17 +60,22 @@ add_test(NAME pmma_strip_ri COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/pmma
 add_test(NAME pmma_strip_bilinear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/pmma_strip_ri.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm bilinear)
 add_test(NAME law_tool COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/law_tool.sh $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR})
 add_test(NAME sliding_joint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm)
-set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri pmma_strip_bilinear law_tool PROPERTIES LABELS verification)
+# A straight Mode-I crack on an isotropic (Delaunay) mesh runs along its slit; the
+# same scene on a Frontal-Delaunay mesh is run beside it and its numbers printed.
+add_test(NAME mode1_direction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mode1_direction.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mode1/plate.prm 6)
+set_tests_properties(bad_inputs default_scene double_tooth tool_curve input_checks interrupt params brazilian elastic_brazilian elastic_uniaxial sliding_joint joint_shear pmma_strip_ri pmma_strip_bilinear law_tool mode1_direction PROPERTIES LABELS verification)
 # The calibration end to end on CI-sized specimens; it runs two laboratory runs at
 # a time, so ctest counts it as two processors.
 add_test(NAME calibrate_small COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibrate_small.sh $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration)
 set_tests_properties(calibrate_small PROPERTIES LABELS reference PROCESSORS 2 TIMEOUT 1500)
 # Held after fracture (issue 8): loads held 10x past the end of crack growth, the
 # energy must hold. The default scene and a fragmenting 400-cell plate (done by
-# ~200 us), also on 2 ranks and with contact. The default scene's crack ends
-# between 80 and 100 us depending on rounding alone (a 1e-10 change of k_t: 230-238
-# of ~240 points broken at 80 us with the kernel before the law registry, 182-230
-# with it, 230-234 at 100 us): t_r = 800 us / 5, still 8x past the arrest.
+# ~200 us), also on 2 ranks and with contact. On its Frontal-Delaunay mesh (before
+# issue 10) the default scene's crack ended between 80 and 100 us depending on
+# rounding alone (a 1e-10 change of k_t: 230-238 of ~240 points broken at 80 us with
+# the kernel before the law registry, 182-230 with it, 230-234 at 100 us); on the
+# Delaunay mesh 258 of 266 are broken at 40 us, the last at 70 us: t_r = 800 us / 5
+# lies past both arrests, the end of the run 8x past the old one, 11x the new one.
 set(held ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held_after_fracture.sh)
 add_test(NAME held_default_scene COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 800e-6 1 "" 0.2)
 add_test(NAME held_plate400 COMMAND bash ${held} $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2e-3)
