@@ -444,11 +444,21 @@ namespace cfm::calibration
               md << " " << number(c) << " |";
             md << " " << number(s.r_squared(), 3) << " | " << number(s.residual_standard_deviation(), 3) << " |\n";
           }
-        const auto solution = solve_targets(surfaces, targets);
+        const auto solution = solve_targets_from_design_points(surfaces, targets);
         if (!solution.ok())
           throw StageFailure("step 3: " + solution.message);
         const auto x = to_physical(coded, solution.coded);
-        md << "\nNewton from the design centre: " << solution.iterations << " iterations, coded x = (";
+        if (solution.start.empty())
+          md << "\nNewton from the design centre: ";
+        else
+          {
+            // The centre's Newton met a local minimum of |F|; say where it started.
+            md << "\nNewton from the design point (";
+            for (unsigned i = 0; i < k; ++i)
+              md << (i ? ", " : "") << number(solution.start[i]);
+            md << ") (from the centre it found no root): ";
+          }
+        md << solution.iterations << " iterations, coded x = (";
         for (unsigned i = 0; i < k; ++i)
           md << (i ? ", " : "") << number(solution.coded[i]);
         md << ").\n\n| factor | calibrated |\n| --- | --- |\n";

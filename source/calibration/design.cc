@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -586,6 +587,55 @@ namespace cfm::calibration
       }
     result.status = SolveStatus::converged;
     return result;
+  }
+
+  TargetSolution solve_targets_from_design_points(const std::vector<QuadraticSurface> &surfaces,
+                                                  const std::vector<double>           &targets)
+  {
+    require(!surfaces.empty(), "solve_targets: no surfaces");
+    const unsigned k     = surfaces.front().factors();
+    const double   limit = star_distance(k);
+    TargetSolution centre = solve_targets(surfaces, targets, {}, limit);
+    if (centre.ok() || centre.status == SolveStatus::target_unreachable)
+      return centre;
+    std::vector<std::vector<double>> starts;
+    for (unsigned mask = 0; mask < (1u << k); ++mask)
+      {
+        std::vector<double> x(k);
+        for (unsigned i = 0; i < k; ++i)
+          x[i] = (mask >> i) & 1 ? 1.0 : -1.0;
+        starts.push_back(x);
+      }
+    for (unsigned i = 0; i < k; ++i)
+      for (const double side : {-1.0, 1.0})
+        {
+          std::vector<double> x(k, 0.0);
+          x[i] = side * limit;
+          starts.push_back(x);
+        }
+    const auto norm = [](const std::vector<double> &x) {
+      double s = 0;
+      for (const double v : x)
+        s += v * v;
+      return std::sqrt(s);
+    };
+    std::optional<TargetSolution> inside, outside;
+    for (const auto &x0 : starts)
+      {
+        TargetSolution r = solve_targets(surfaces, targets, x0, limit);
+        r.start          = x0;
+        if (r.ok() && (!inside || norm(r.coded) < norm(inside->coded) - 1e-9))
+          inside = r;
+        else if (r.status == SolveStatus::outside_design_space && !outside)
+          outside = r;
+      }
+    if (inside)
+      return *inside;
+    if (outside)
+      return *outside;
+    centre.message += " (Newton from the " + std::to_string(starts.size()) +
+                      " corner and axial points of the design found no root either)";
+    return centre;
   }
 
   TargetSolution solve_targets(const std::vector<QuadraticSurface> &surfaces,

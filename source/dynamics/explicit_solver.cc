@@ -778,70 +778,66 @@ namespace cfm::dynamics
             C[2] += w * (normal_impedance * tx * tx + shear_impedance * ty * ty);
           }
       }
+    dashpot_v_old.assign(2 * dashpot.size(), 0.0);
+    if (settings.local_damping > 0)
+      throw std::invalid_argument("absorbing boundary '" + boundary.name +
+                                  "': absorbing boundaries are for waves, local damping for "
+                                  "quasi-static runs; use one of them");
   }
 
-  void ExplicitSolver::advance_absorbing_node(const std::size_t n, double f[2], const double dt_v,
-                                              const bool first, const double alpha,
-                                              const bool measure, double &power,
-                                              double &damping_power, double &absorbed_power,
-                                              double &kinetic, double &unbalanced,
-                                              double &n_unbalanced)
+  void ExplicitSolver::apply_dashpots(const bool first, const double dt_v, const bool measure,
+                                      double &power, double &absorbed_power, double &kinetic)
   {
-    // advance_node's update with the node's dashpot C taken implicitly at the
-    // mid-step velocity v^n = (v_old + v_new)/2 (the central difference's), so
-    // that any impedance is stable: (M + dt/2 C) v_new = (M - dt/2 C) v_old + dt f.
-    // A prescribed dof keeps its motion; the other then sees only its own C_dd.
-    const double mass = m.mass[n];
-    const auto  &C    = dashpot[absorbing_slot[n]];
-    double       load[2] = {0, 0}, damp[2] = {0, 0}, v_old[2], rhs[2];
-    bool         free_dof[2];
-    for (int d = 0; d < 2; ++d)
+    // The dashpots, taken implicitly at the mid-step velocity v^n = (v_old +
+    // v_new)/2 (the central difference's), so that any impedance is stable:
+    // (M + dt/2 C) v_new = (M - dt/2 C) v_old + dt f. advance_node has made the
+    // update without them, M v_std = M v_old + dt f, so v_new = (M + dt/2 C)^-1
+    // (M v_std - dt/2 C v_old), and u, the loads' power and the kinetic energy are
+    // corrected by the difference. (A pass of its own, not a branch in
+    // advance_node: that update stays the same code, and so the same numbers, in
+    // every scene without absorbing boundaries.) A prescribed dof keeps its
+    // motion; the other then sees only its own C_dd.
+    const double h = 0.5 * dt_v;
+    for (std::size_t n = 0; n < absorbing_slot.size(); ++n)
       {
-        const std::size_t dof = 2 * n + d;
-        if (!traction_edges.empty())
-          load[d] += external[dof];
-        if (has_body_force)
-          load[d] += mass * settings.body_force[d];
-        f[d] += load[d];
-        if (contact)
-          f[d] += contact_force[dof];
-        free_dof[d] = !constrained[dof];
-        v_old[d]    = v[dof];
-        if (!free_dof[d])
-          {
-            force[dof] = f[d]; // the unbalanced force, for the support reaction
-            continue;
-          }
-        if (measure)
-          unbalanced += f[d] * f[d], n_unbalanced += 1;
-        if (alpha > 0 && v_old[d] != 0)
-          damp[d] = -alpha * std::abs(f[d]) * (v_old[d] > 0 ? 1.0 : -1.0); // Eq 4-23
-      }
-    const double h   = 0.5 * dt_v;
-    const double cxy = free_dof[0] && free_dof[1] ? C[1] : 0.0;
-    rhs[0] = mass * v_old[0] - h * (C[0] * v_old[0] + cxy * v_old[1]) + dt_v * (f[0] + damp[0]);
-    rhs[1] = mass * v_old[1] - h * (cxy * v_old[0] + C[2] * v_old[1]) + dt_v * (f[1] + damp[1]);
-    const double a = mass + h * C[0], b = h * cxy, c = mass + h * C[2];
-    const double v_new[2] = {free_dof[0] ? (c * rhs[0] - b * rhs[1]) / (a * c - b * b) : 0.0,
-                             free_dof[1] ? (a * rhs[1] - b * rhs[0]) / (a * c - b * b) : 0.0};
-    double v_mid[2];
-    for (int d = 0; d < 2; ++d)
-      v_mid[d] = first ? v_old[d] : 0.5 * (v_old[d] + v_new[d]);
-    for (int d = 0; d < 2; ++d)
-      {
-        if (!free_dof[d])
+        const int slot = absorbing_slot[n];
+        if (slot < 0 || !partition.nodes.contains(n))
           continue;
-        const std::size_t dof = 2 * n + d;
-        power += load[d] * v_mid[d];
-        damping_power += damp[d] * v_mid[d];
-        const double dashpot_force = free_dof[1 - d] ?
-                                       -(C[d == 0 ? 0 : 1] * v_mid[0] + C[d == 0 ? 1 : 2] * v_mid[1]) :
-                                       -C[d == 0 ? 0 : 2] * v_mid[d];
-        absorbed_power += dashpot_force * v_mid[d];
-        if (measure)
-          kinetic += 0.5 * mass * v_mid[d] * v_mid[d];
-        v[dof] = v_new[d];
-        u[dof] += dt * v_new[d];
+        const auto  &C    = dashpot[slot];
+        const double mass = m.mass[n];
+        const double *v_old = &dashpot_v_old[2 * slot];
+        const bool   free_dof[2] = {!constrained[2 * n], !constrained[2 * n + 1]};
+        const double cxy         = free_dof[0] && free_dof[1] ? C[1] : 0.0;
+        const double v_std[2]    = {v[2 * n], v[2 * n + 1]};
+        const double rhs[2]      = {mass * v_std[0] - h * (C[0] * v_old[0] + cxy * v_old[1]),
+                                    mass * v_std[1] - h * (cxy * v_old[0] + C[2] * v_old[1])};
+        const double a = mass + h * C[0], b = h * cxy, c = mass + h * C[2];
+        const double v_new[2] = {(c * rhs[0] - b * rhs[1]) / (a * c - b * b),
+                                 (a * rhs[1] - b * rhs[0]) / (a * c - b * b)};
+        double       mid[2], mid_std[2];
+        for (int d = 0; d < 2; ++d)
+          {
+            mid[d]     = first ? v_old[d] : 0.5 * (v_old[d] + v_new[d]);
+            mid_std[d] = first ? v_old[d] : 0.5 * (v_old[d] + v_std[d]);
+          }
+        for (int d = 0; d < 2; ++d)
+          {
+            if (!free_dof[d])
+              continue;
+            const std::size_t dof  = 2 * n + d;
+            double            load = has_body_force ? mass * settings.body_force[d] : 0.0;
+            if (!traction_edges.empty())
+              load += external[dof];
+            power += load * (mid[d] - mid_std[d]);
+            const double dashpot_force = free_dof[1 - d] ?
+                                           -(C[d == 0 ? 0 : 1] * mid[0] + C[d == 0 ? 1 : 2] * mid[1]) :
+                                           -C[d == 0 ? 0 : 2] * mid[d];
+            absorbed_power += dashpot_force * mid[d];
+            if (measure)
+              kinetic += 0.5 * mass * (mid[d] * mid[d] - mid_std[d] * mid_std[d]);
+            u[dof] += dt * (v_new[d] - v_std[d]);
+            v[dof] = v_new[d];
+          }
       }
   }
 
@@ -1075,6 +1071,10 @@ namespace cfm::dynamics
     // half step so that v holds v(t + dt/2) from an initial v(0).
     const bool   first     = step_count == 0;
     const double dt_v      = first ? 0.5 * dt : dt;
+    for (std::size_t n = 0; n < absorbing_slot.size(); ++n) // apply_dashpots reads them
+      if (absorbing_slot[n] >= 0)
+        for (int d = 0; d < 2; ++d)
+          dashpot_v_old[2 * absorbing_slot[n] + d] = v[2 * n + d];
     const bool   tractions = !traction_edges.empty();
     if (tractions)
       apply_tractions(tau);
@@ -1101,9 +1101,6 @@ namespace cfm::dynamics
         }
       const double mass = m.mass[n], inv_mass = m.inverse_mass[n];
       double       f[2] = {fx, fy};
-      if (!absorbing_slot.empty() && absorbing_slot[n] >= 0)
-        return advance_absorbing_node(n, f, dt_v, first, alpha, measure, power, damping_power,
-                                      absorbed_power, kinetic, unbalanced, n_unbalanced);
       for (int d = 0; d < 2; ++d)
         {
           const std::size_t dof  = 2 * n + d;
@@ -1271,6 +1268,9 @@ namespace cfm::dynamics
         u[c.dof] += dt * v_new;
       }
 
+    if (!dashpot.empty())
+      apply_dashpots(first, dt_v, measure, power, absorbed_power, kinetic);
+
     if (!rigid_bodies.empty())
       advance_rigid_bodies(tau, rate, first, dt_v, power, damping_power, kinetic, unbalanced, n_unbalanced);
 
@@ -1344,13 +1344,26 @@ namespace cfm::dynamics
         sums[forces + 2] = cell_force, sums[forces + 3] = n_cell_force;
         sums[0] = kinetic, sums[1] = bulk_energy, sums[2] = interface_energy;
         sums[3] = external_work, sums[4] = -damping_work;
+        // Counts, and each point's first damage and failure at this sampling
+        // (pre-cracked points: 0, as they are at the first measured step).
+        if (damage_time.empty())
+          damage_time.assign(m.n_interface_points, -1.0),
+            failure_time.assign(m.n_interface_points, -1.0);
         for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
           {
             sums[5] += m.point_area[p] * state.dissipated[p];
             if (const unsigned char mode = state.broken[p])
-              sums[7] += 1, sums[by_mode + (mode == laws::failed_in_tension ? 0 : 1)] += 1;
+              {
+                sums[7] += 1, sums[by_mode + (mode == laws::failed_in_tension ? 0 : 1)] += 1;
+                if (failure_time[p] < 0)
+                  failure_time[p] = t, damage_time[p] = damage_time[p] < 0 ? t : damage_time[p];
+              }
             else if (m.laws[m.point_law[p]]->damage(state.get(p)) > 0)
-              sums[6] += 1;
+              {
+                sums[6] += 1;
+                if (damage_time[p] < 0)
+                  damage_time[p] = t;
+              }
           }
         for (std::size_t b = 0; b < nb; ++b)
           {
@@ -1508,6 +1521,11 @@ namespace cfm::dynamics
       gather_bytes(state.field(k), sizeof(double), partition.point_begin, partition);
     gather_segments(state.dissipated, 1, partition.point_begin, partition);
     gather_bytes(state.broken.data(), 1, partition.point_begin, partition);
+    if (!damage_time.empty())
+      {
+        gather_segments(damage_time, 1, partition.point_begin, partition);
+        gather_segments(failure_time, 1, partition.point_begin, partition);
+      }
   }
 
   std::vector<unsigned char> ExplicitSolver::broken_points() const

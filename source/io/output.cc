@@ -175,7 +175,9 @@ namespace cfm::io
         solver.interface_fields(jump, traction);
         const auto        &u = solver.displacement();
         std::vector<float> points(3 * np), disp(3 * np), opening(np), slip(np), tn(np), ts(np),
-          damage(np), broken(np), dissipated(np);
+          damage(np), broken(np), dissipated(np), damaged_at(np, -1.0f), failed_at(np, -1.0f);
+        const auto &damage_times = solver.first_damage_times();
+        const auto &failure_times = solver.failure_times();
         // The history fields the laws of the run declare, by name (a point whose
         // law has no such field shows 0).
         std::vector<std::string>                     field_names;
@@ -207,6 +209,8 @@ namespace cfm::io
             damage[i]     = float(law.damage(h));
             broken[i]     = float(h.broken);
             dissipated[i] = float(h.dissipated);
+            if (!damage_times.empty())
+              damaged_at[i] = float(damage_times[p]), failed_at[i] = float(failure_times[p]);
             for (std::size_t k = 0; k < field_slot[m.point_law[p]].size(); ++k)
               fields[field_slot[m.point_law[p]][k]][i] = float(h.field[k]);
           }
@@ -223,6 +227,11 @@ namespace cfm::io
         // 0 intact, 1 failed in tension, 2 failed in compression-shear.
         f.add_point_array("broken", 1, std::move(broken));
         f.add_point_array("dissipated_energy", 1, std::move(dissipated));
+        // When the point was first damaged and when it failed [s] (the time
+        // series' sampling; -1 not yet, 0 pre-cracked): a crack's history in one
+        // frame, coloured by failure time.
+        f.add_point_array("first_damage_time", 1, std::move(damaged_at));
+        f.add_point_array("failure_time", 1, std::move(failed_at));
         // "history_" + the law's name: a field may share its name with an output
         // above (the thesis law's shear_traction is its friction memory).
         for (std::size_t k = 0; k < field_names.size(); ++k)
@@ -265,11 +274,11 @@ namespace cfm::io
   {
     // Float32 arrays as written above: bulk points, displacement, velocity (3 each)
     // per node; stress, strain (3), region per cell and 3 + 1 + 1 connectivity,
-    // offset and type words; interfaces: point, displacement and 6 scalars per
+    // offset and type words; interfaces: point, displacement and 8 scalars per
     // point, a line per 2 points.
     const double bulk      = 36.0 * model.n_nodes + 4.0 * (3 + 3 + 1 + 3 + 1) * model.n_cells +
                         1.0 * model.n_cells;
-    const double interface = 48.0 * model.n_interface_points + 6.5 * model.n_interface_points;
+    const double interface = 56.0 * model.n_interface_points + 6.5 * model.n_interface_points;
     return (selection.bulk ? bulk : 0.0) + (selection.interfaces ? interface : 0.0) +
            2500; // + XML headers
   }

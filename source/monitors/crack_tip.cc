@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace cfm::monitors
@@ -81,11 +82,32 @@ namespace cfm::monitors
         for (const auto &b : model.boundaries) // the outline, for crack_times.png
           for (const unsigned node : b.nodes)
             outline.push_back({model.reference_position[2 * node], model.reference_position[2 * node + 1]});
+        // For the fronts: each interface edge's two mesh vertices, and which
+        // vertices lie on the outline (an edge of one cell only).
+        std::map<std::pair<unsigned, unsigned>, int> cells_on;
+        for (std::size_t c = 0; c < model.n_cells; ++c)
+          for (int j = 0; j < 3; ++j)
+            {
+              const unsigned a = model.node_vertex[model.cell_nodes[3 * c + j]];
+              const unsigned b = model.node_vertex[model.cell_nodes[3 * c + (j + 1) % 3]];
+              ++cells_on[{std::min(a, b), std::max(a, b)}];
+            }
+        unsigned n_vertices = 0;
+        for (const unsigned v : model.node_vertex)
+          n_vertices = std::max(n_vertices, v + 1);
+        on_outline.assign(n_vertices, 0);
+        for (const auto &[edge, count] : cells_on)
+          if (count == 1)
+            on_outline[edge.first] = on_outline[edge.second] = 1;
+        edge_vertex.resize(n);
+        for (std::size_t p = 0; p < n; ++p)
+          edge_vertex[p] = model.node_vertex[model.point_nodes[2 * p]];
       }
 
       std::vector<std::string> columns() const override
       {
-        return {"crack_tip_x_m", "crack_tip_y_m", "crack_length_m", "crack_speed_m_s"};
+        return {"crack_tip_x_m", "crack_tip_y_m", "crack_length_m", "crack_speed_m_s",
+                "crack_fronts"};
       }
 
       void measure(const State &s, std::vector<double> &row) override
@@ -147,8 +169,12 @@ namespace cfm::monitors
         const std::size_t k = times.size();
         const double speed = k >= 5 ? slope(times, lengths, times[k - 5], times[k - 1]) : 0.0;
         speeds.push_back(speed);
+        const std::size_t n_fronts = fronts(s);
+        most_fronts = std::max(most_fronts, n_fronts);
+        if (times.size() == 1)
+          fronts_at_start = n_fronts;
         dissipated = s.measurements.interface_dissipated;
-        row.insert(row.end(), {tip_x.back(), tip_y.back(), length, speed});
+        row.insert(row.end(), {tip_x.back(), tip_y.back(), length, speed, double(n_fronts)});
       }
 
       void summarize(SummaryEntries &out) const override
@@ -173,6 +199,9 @@ namespace cfm::monitors
           .add("points_failed", (long long)failed)
           .add("failed_in_tension", (long long)in_tension)
           .add("failed_in_shear", (long long)in_shear)
+          .add("crack_fronts_at_start", (long long)fronts_at_start)
+          .add("crack_fronts_max", (long long)most_fronts)
+          .add_raw("branched", most_fronts > std::max<std::size_t>(fronts_at_start, 1) ? "true" : "false")
           .add("first_failure_s", first == first ? first : -1.0)
           .add("last_failure_s", last == last ? last : -1.0)
           .add("steady_speed_m_s", steady.speed == steady.speed ? steady.speed : -1.0)
@@ -246,6 +275,30 @@ namespace cfm::monitors
 
     private:
       std::vector<std::array<double, 2>> outline;
+      std::vector<unsigned char>         on_outline;  ///< per mesh vertex
+      std::vector<unsigned>              edge_vertex; ///< per point: the mesh vertex it sits on
+      std::size_t                        most_fronts = 0, fronts_at_start = 0;
+
+      /// Crack fronts: interior mesh vertices where exactly one failed edge ends
+      /// (an edge fails when both its points have; pre-cracked ones count). One
+      /// running crack has one, a branched one more (collective over ranks).
+      std::size_t fronts(const State &s) const
+      {
+        const auto          points = s.solver.owned_points();
+        std::vector<double> failed_points(failure.size() / 2, 0.0); // per edge
+        for (std::size_t p = points.begin; p < points.end; ++p)
+          if (failure[p] == failure[p]) // failed (or pre-cracked: -1)
+            failed_points[p / 2] += 1;
+        dynamics::sum_over_ranks(failed_points.data(), failed_points.size(), s.solver.ranks());
+        std::vector<unsigned> ends(on_outline.size(), 0);
+        for (std::size_t e = 0; e < failed_points.size(); ++e)
+          if (failed_points[e] > 1.5)
+            ++ends[edge_vertex[2 * e]], ++ends[edge_vertex[2 * e + 1]];
+        std::size_t count = 0;
+        for (std::size_t v = 0; v < ends.size(); ++v)
+          count += ends[v] == 1 && !on_outline[v];
+        return count;
+      }
 
       struct Steady
       {

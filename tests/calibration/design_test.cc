@@ -575,6 +575,35 @@ TEST(Calibration, NewtonReportsNoJointRoot)
   EXPECT_TRUE(contains(solution.message, "not be reachable together")) << solution.message;
 }
 
+TEST(Calibration, DesignPointStartsFindTheRootTheCentreMisses)
+{
+  // y1 = x1^2, y2 = x2^2: singular at the centre; the roots (+-1, +-1) are all
+  // sqrt 2 from it, and a corner start reaches one. The result says where it
+  // started.
+  const std::vector<QuadraticSurface> singular = {QuadraticSurface(2, {0, 0, 0, 0, 1, 0}, "y1"),
+                                                  QuadraticSurface(2, {0, 0, 0, 0, 0, 1}, "y2")};
+  const auto found = solve_targets_from_design_points(singular, {1.0, 1.0});
+  ASSERT_TRUE(found.ok()) << found.message;
+  EXPECT_EQ(found.start.size(), 2u);
+  EXPECT_NEAR(std::abs(found.coded[0]), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(found.coded[1]), 1.0, 1e-9);
+  // y1 = x1, y2 = (x2 - 1)^2 - 0.25 = x2^2 - 2 x2 + 0.75 with targets (0, 0): the
+  // roots are x2 = 0.5 and 1.5; Newton from the centre reaches 0.5 and stays there.
+  const std::vector<QuadraticSurface> two_roots = {
+    QuadraticSurface(2, {0, 1, 0, 0, 0, 0}, "y1"), QuadraticSurface(2, {0.75, 0, -2, 0, 0, 1}, "y2")};
+  const auto nearest = solve_targets_from_design_points(two_roots, {0.0, 0.0});
+  ASSERT_TRUE(nearest.ok()) << nearest.message;
+  EXPECT_TRUE(nearest.start.empty()); // the centre's own root
+  EXPECT_NEAR(nearest.coded[1], 0.5, 1e-9);
+  // No joint root anywhere: the centre's message, with the starts tried.
+  const std::vector<QuadraticSurface> none = {QuadraticSurface(2, {0, 1, 0, 0, 0, 0}, "y1"),
+                                              QuadraticSurface(2, {0, 0, 0.2, 0, 1, 1}, "y2")};
+  const auto failed = solve_targets_from_design_points(none, {1.2, 0.5});
+  EXPECT_EQ(failed.status, SolveStatus::not_converged);
+  EXPECT_TRUE(contains(failed.message, "line search stalled")) << failed.message;
+  EXPECT_TRUE(contains(failed.message, "8 corner and axial points")) << failed.message;
+}
+
 TEST(Calibration, SolveArgumentErrors)
 {
   const std::vector<QuadraticSurface> surfaces = {QuadraticSurface(2, eq_6_18, "C"),

@@ -156,6 +156,7 @@ namespace cfm::calibration
     std::vector<double> coded;     ///< the root (or the last iterate), coded units
     std::vector<double> residuals; ///< surface value - target at `coded`
     unsigned            iterations = 0;
+    std::vector<double> start;   ///< where Newton started (empty: the design centre)
     std::string         message; ///< empty when converged; otherwise what is wrong
     bool                ok() const { return status == SolveStatus::converged; }
   };
@@ -177,6 +178,16 @@ namespace cfm::calibration
                                const std::vector<double>           &targets,
                                const std::vector<double>           &start,
                                double                               limit);
+  /// Newton from the design centre, and where it finds no root there (a stalled
+  /// line search at a local minimum of |F|, a singular Jacobian), from each
+  /// factorial corner (+-1)^k and axial point (+-alpha e_i) of the central
+  /// composite design: of the roots inside the design space the one nearest the
+  /// centre (where the surfaces rest on most runs); else a root outside it; else
+  /// the centre's failure, its message naming the starts tried. Quadratic
+  /// surfaces fitted on noisy runs have such local minima, and whether Newton
+  /// from the centre meets one can turn on the last digit of a run.
+  TargetSolution solve_targets_from_design_points(const std::vector<QuadraticSurface> &surfaces,
+                                                  const std::vector<double>           &targets);
   /// The same from the design centre with limit = star_distance(k).
   TargetSolution solve_targets(const std::vector<QuadraticSurface> &surfaces,
                                const std::vector<double>           &targets);

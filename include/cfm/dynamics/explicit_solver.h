@@ -242,6 +242,12 @@ namespace cfm::dynamics
     const std::vector<double> &displacement() const { return u; }
     const std::vector<double> &velocity() const { return v; }
     laws::PointHistory history(std::size_t point) const { return state.get(point); }
+    /// Per interface point, when it was first seen damaged and broken [s] (at the
+    /// measured steps, the time series' sampling; -1: not yet; 0: pre-cracked).
+    /// This rank's points, every rank's after gather_state. Empty before the
+    /// first measured step.
+    const std::vector<double> &first_damage_times() const { return damage_time; }
+    const std::vector<double> &failure_times() const { return failure_time; }
     /// Per interface point, 1 if broken: every rank's points (collective on
     /// several ranks, one reduction).
     std::vector<unsigned char> broken_points() const;
@@ -270,12 +276,10 @@ namespace cfm::dynamics
     void apply_tractions(double t);
     /// The dashpots of an absorbing boundary (BoundaryKind::absorbing).
     void add_dashpots(const model::Model::Boundary &boundary);
-    /// advance_node for a node with a dashpot: loads, then the implicit mid-step
-    /// dashpot force; its power goes to absorbed_power.
-    void advance_absorbing_node(std::size_t n, double f[2], double dt_v, bool first,
-                                double alpha, bool measure, double &power,
-                                double &damping_power, double &absorbed_power,
-                                double &kinetic, double &unbalanced, double &n_unbalanced);
+    /// After the nodes have advanced: the dashpots' implicit correction of the
+    /// absorbing nodes (their power to absorbed_power).
+    void apply_dashpots(bool first, double dt_v, bool measure, double &power,
+                        double &absorbed_power, double &kinetic);
     /// +1 if (dy, -dx) of the outer edge n0 -> n1 points out of the body, else -1.
     double outward_sign(unsigned n0, unsigned n1) const;
     /// The interface points [points): forces and new history, block by block,
@@ -326,8 +330,10 @@ namespace cfm::dynamics
     /// is integrated as the damping's.
     std::vector<std::array<double, 3>> dashpot;
     std::vector<int>                   absorbing_slot;
+    std::vector<double>                dashpot_v_old; ///< 2 per dashpot: v at the step's start
     double absorbed_work = 0, absorbed_power_previous = 0;
     double                     released_energy = 0; ///< stored in them when released [J]
+    std::vector<double>        damage_time, failure_time; ///< per point [s], -1: not yet
     void release_separated_interfaces();
     InterfaceState      state;
     std::vector<LawFieldSummary> law_summary_list;
