@@ -771,7 +771,8 @@ namespace cfm::dynamics
         for (const unsigned n : {a, b})
           {
             if (absorbing_slot[n] < 0)
-              absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0});
+              absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0}),
+              dashpot_node.push_back(n);
             auto &C = dashpot[absorbing_slot[n]];
             C[0] += w * (normal_impedance * ty * ty + shear_impedance * tx * tx);
             C[1] += w * (-normal_impedance * ty * tx + shear_impedance * tx * ty);
@@ -798,10 +799,10 @@ namespace cfm::dynamics
     // every scene without absorbing boundaries.) A prescribed dof keeps its
     // motion; the other then sees only its own C_dd.
     const double h = 0.5 * dt_v;
-    for (std::size_t n = 0; n < absorbing_slot.size(); ++n)
+    for (std::size_t slot = 0; slot < dashpot_node.size(); ++slot)
       {
-        const int slot = absorbing_slot[n];
-        if (slot < 0 || !partition.nodes.contains(n))
+        const unsigned n = dashpot_node[slot];
+        if (!partition.nodes.contains(n))
           continue;
         const auto  &C    = dashpot[slot];
         const double mass = m.mass[n];
@@ -1071,10 +1072,9 @@ namespace cfm::dynamics
     // half step so that v holds v(t + dt/2) from an initial v(0).
     const bool   first     = step_count == 0;
     const double dt_v      = first ? 0.5 * dt : dt;
-    for (std::size_t n = 0; n < absorbing_slot.size(); ++n) // apply_dashpots reads them
-      if (absorbing_slot[n] >= 0)
-        for (int d = 0; d < 2; ++d)
-          dashpot_v_old[2 * absorbing_slot[n] + d] = v[2 * n + d];
+    for (std::size_t k = 0; k < dashpot_node.size(); ++k) // apply_dashpots reads them
+      for (int d = 0; d < 2; ++d)
+        dashpot_v_old[2 * k + d] = v[2 * dashpot_node[k] + d];
     const bool   tractions = !traction_edges.empty();
     if (tractions)
       apply_tractions(tau);

@@ -330,6 +330,7 @@ namespace cfm::dynamics
     /// is integrated as the damping's.
     std::vector<std::array<double, 3>> dashpot;
     std::vector<int>                   absorbing_slot;
+    std::vector<unsigned>              dashpot_node;  ///< the node of each dashpot
     std::vector<double>                dashpot_v_old; ///< 2 per dashpot: v at the step's start
     double absorbed_work = 0, absorbed_power_previous = 0;
     double                     released_energy = 0; ///< stored in them when released [J]
