@@ -336,6 +336,8 @@ namespace
                           initial->steps ? (" (" + std::to_string(initial->steps) + " steps)").c_str() : "",
                           initial->bulk_energy + initial->interface_energy, initial->bulk_energy,
                           initial->interface_energy, initial->residual, initial->residual_kinetic);
+            if (!initial->note.empty() && !quiet)
+              std::printf("initial state: %s\n", initial->note.c_str());
             if (!initial->converged)
               warnings.push_back("the damped relaxation of the initial state stopped after " +
                                  std::to_string(initial->steps) +
@@ -783,6 +785,7 @@ namespace
                         .add("residual", initial->residual)
                         .add("kinetic_energy_dropped_J", initial->residual_kinetic)
                         .add("relaxation_steps", (long long)initial->steps)
+                        .add("note", initial->note)
                         .add_raw("converged", initial->converged ? "true" : "false")
                         .str());
     if (!stop_message.empty())

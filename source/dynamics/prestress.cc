@@ -66,6 +66,7 @@ namespace cfm::dynamics
     const StaticSolution solution = solve_linear_static(held, load, prescribed);
     out.displacement = solution.displacement;
     out.residual     = solution.residual;
+    out.note         = solution.note;
     out.seconds      = seconds_since(start);
     measure_energies(held, settings, out.displacement, out);
     return out;

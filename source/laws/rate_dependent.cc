@@ -4,7 +4,8 @@
 //
 // The opening speed of a point is its effective opening's change over the step,
 // rate = (delta_eff^{n+1} - delta_eff^n)/dt (a closing or resting point: no rate
-// effect). The laws modify the thesis's tension law (Eq 5-3, 5-5):
+// effect), or, with `Opening rate relaxation time` tau > 0, that rate through a
+// first-order lag (filtered_rate). The laws modify the thesis's tension law (Eq 5-3, 5-5):
 //  - RD-P (Eq 8-13): t_c fixed; while the point softens along its envelope the
 //    ultimate opening is delta'_ut = delta_ut M(rate; r_delta, eta) (Eq 8-11).
 //  - RD-F (Eq 8-15, 8-16): while hardening, t'_c = t_c M(rate; r_t, xi) (Eq 8-12)
@@ -118,7 +119,9 @@ namespace cfm::laws
                 const double counted = prev >= 0.0 ? open * inv_dt : 0.0;
                 pt.set(rd_previous_opening, dn >= 0.0 ? deff : -1.0);
                 pt.set(rd_damage, 0.0);
-                pt.set(rd_opening_rate, (deff - prev) * counted);
+                pt.set(rd_opening_rate, filtered_rate(pt.get(rd_opening_rate),
+                                                      (deff - prev) * counted, pt.dt,
+                                                      L.rate_time));
                 return;
               }
           }
@@ -158,7 +161,9 @@ namespace cfm::laws
         const double open = dn > 0.0 ? dn : 0.0;
         const double deff = std::sqrt(open * open + b.shear_weight * ds * ds);
         const double prev = h0.field[rd_previous_opening];
-        const double rate = prev >= 0.0 && pt.dt > 0.0 ? (deff - prev) / pt.dt : 0.0;
+        const double rate = filtered_rate(h0.field[rd_opening_rate],
+                                          prev >= 0.0 && pt.dt > 0.0 ? (deff - prev) / pt.dt : 0.0,
+                                          pt.dt, L.rate_time);
         const double d_old = prev >= 0.0 ? prev : deff; // where the step's booking starts
         const double hm0   = h0.field[rd_max_opening];
         double       hm = hm0, D = h0.field[rd_damage];
@@ -351,6 +356,9 @@ namespace cfm::laws
       p.opening_exponent     = in.number("Opening rate exponent eta");
       p.alpha                = in.number("Limiting speed ratio alpha");
       p.cap                  = in.number("Rate multiplier cap");
+      p.rate_time            = in.number("Opening rate relaxation time [s]");
+      if (!(p.rate_time >= 0))
+        in.fail("Opening rate relaxation time [s]", "must be >= 0 (0: the step's own rate)");
       if (!(p.opening_reference > 0))
         in.fail("Opening rate reference r_delta [m/s]", "must be > 0");
       if (!(p.opening_exponent > 0))
@@ -391,7 +399,13 @@ namespace cfm::laws
         {"Rate multiplier cap", "100", "double > 0",
          "The largest value either multiplier may take (near and past the pole the formula "
          "has no meaning); capped steps are counted per point (rate_cap_hits, in "
-         "summary.json)."}};
+         "summary.json)."},
+        {"Opening rate relaxation time [s]", "0", "double >= 0",
+         "0: the laws respond to each step's own rate (delta_eff^{n+1} - delta_eff^n)/dt, Eq "
+         "8-3 as the thesis writes it. tau > 0: to that rate seen through a first-order lag, "
+         "tau r' + r = step rate (a response time of the rate effect; a constant rate is "
+         "kept, a transient shorter than tau is smoothed). doc/model-notes.md \"Which "
+         "opening rate\"."}};
     }
   } // namespace
 } // namespace cfm::laws

@@ -154,6 +154,17 @@ namespace cfm::scenes
             continue;
           }
         r.rows.push_back({id + "v_cr [m/s]", c.thesis_speed, v, -1, detail});
+        if (c.branching)
+          {
+            // The thesis: branching at this load only (Fig 8-18); crack fronts are
+            // the interior ends of the failed-edge network (monitor 'crack tip').
+            r.rows.push_back({id + "crack fronts, most at once (thesis: branches)", 2,
+                              res.number("crack.crack_fronts_max"), -1,
+                              fmt("%.0f at the start; %.0f points failed (%.0f in shear)",
+                                  res.number("crack.crack_fronts_at_start"),
+                                  res.number("crack.points_failed"),
+                                  res.number("crack.failed_in_shear"))});
+          }
         if (c.law == "RD-F" && !c.branching)
           r.rows.push_back({id + "v_cr [m/s] against the experiment fit", 675 * (1 - 1000 / W), v, -1,
                             "Eq 8-1 with G_f = W"});

@@ -303,3 +303,43 @@ TEST(RateDependent, TangentNeverExceedsTheStableStepStiffness)
       EXPECT_LE(worst, law->max_stiffness() * (1 + 1e-9)) << "speed " << v;
     }
 }
+
+TEST(RateDependent, RateRelaxationTimeLagsTheStepRate)
+{
+  // `Opening rate relaxation time` tau: the law responds to the step's rate seen
+  // through tau r' + r = step rate, integrated backward. Opening at constant v from
+  // rest, the first step measures no rate (rate 0) and every later one v, so after
+  // k steps the rate the law keeps is r_k = v (1 - q^(k-1)), q = tau/(tau + dt),
+  // to round-off (1e-12 relative). tau = 0 keeps the step's own rate exactly (the
+  // spec's literal Eq 8-3: the default, checked bit for bit against the law
+  // without the entry).
+  const double v = 0.8, dt = 1e-9, tau = 25 * dt, q = tau / (tau + dt);
+  for (const char *name : {"RD-P", "RD-F"})
+    {
+      auto params = rates(9, 1.5);
+      if (std::string(name) == "RD-P")
+        params = opening_only(9, 1.5);
+      auto lagged = params;
+      lagged["Opening rate relaxation time [s]"] = "2.5e-8";
+      auto         law = make_law(name, pmma(), lagged);
+      auto         literal = make_law(name, pmma(), params);
+      auto         zero    = params;
+      zero["Opening rate relaxation time [s]"] = "0";
+      auto         literal0 = make_law(name, pmma(), zero);
+      PointHistory h = law->initial(false), g = literal->initial(false), g0 = literal0->initial(false);
+      for (int k = 1; k <= 60; ++k) // 48 nm: hardening still (delta_ct = 0.35 um)
+        {
+          const double d = v * dt * k;
+          law->evaluate(d, 0.0, dt, h);
+          const auto t  = literal->evaluate(d, 0.0, dt, g);
+          const auto t0 = literal0->evaluate(d, 0.0, dt, g0);
+          const double expected = v * (1 - std::pow(q, k - 1));
+          EXPECT_NEAR(h.field[rd_opening_rate], expected, 1e-12 * v) << name << " step " << k;
+          EXPECT_EQ(t.normal, t0.normal) << name;
+          EXPECT_EQ(g.field[rd_opening_rate], g0.field[rd_opening_rate]) << name;
+          EXPECT_NEAR(g.field[rd_opening_rate], k == 1 ? 0.0 : v, 1e-9 * v) << name;
+        }
+    }
+  EXPECT_THROW(make_law("RD-F", pmma(), {{"Opening rate relaxation time [s]", "-1"}}),
+               std::exception);
+}

@@ -102,3 +102,57 @@ TEST(PatchTest, DeviationFromUniformFallsAsTheInterfacesStiffen)
   EXPECT_LT(results.back().stress_deviation, 1e-3);
   EXPECT_LT(results.back().modulus_deviation, 1e-3);
 }
+
+TEST(PatchTest, FreeRigidMotionIsPinnedWhenTheLoadsBalance)
+{
+  // The patch pulled in x with only its left edge held in x: nothing stops a y
+  // translation, so K is singular (R6's strip is held the same way in x). The
+  // loads do no work on that motion, so the solution exists up to it: the solver
+  // pins one dof (and says so) and the stresses are those of the patch with a pin
+  // of the test's own choosing (another node's y) to round-off (1e-9 of sigma: two
+  // direct solves of the same well-conditioned problem). A y traction on the right pushes the free body
+  // along the free motion: no equilibrium, a clear error.
+  const std::string geo   = std::string(CFM_TEST_DATA) + "/patch_square.geo";
+  const std::string cache = (std::filesystem::temp_directory_path() / "cfm-test-meshes").string();
+  const auto mesh = mesh::read_gmsh(mesh::mesh_geo_file(geo, cache), 1.0);
+  constexpr double E = 20e9, nu = 0.25, sigma = 1e6;
+  model::ModelSpec spec;
+  spec.regions = {test::region("body", model::RegionType::breakable, E, nu, 2500)};
+  const double k_t = 1e3 * E / mesh::statistics(mesh).edge_mean;
+  spec.interface_materials = {{"body", "body", test::springs(k_t, k_t / (2 * (1 + nu)))}};
+  const auto model = model::build_model(mesh, spec);
+
+  std::vector<double> load(2 * model.n_nodes, 0.0);
+  dynamics::add_boundary_traction(model, "right", sigma, 0, load);
+  std::vector<std::pair<unsigned, double>> left_only, held;
+  for (const unsigned n : model.boundary("left").nodes)
+    left_only.emplace_back(2 * n, 0.0);
+  held = left_only; // and one y dof of its own choosing: a reaction-free pin, too
+  held.emplace_back(2 * model.boundary("left").nodes.front() + 1, 0.0);
+
+  const auto pinned = dynamics::solve_linear_static(model, load, left_only);
+  const auto full   = dynamics::solve_linear_static(model, load, held);
+  test::report("free y translation: %s", pinned.note.c_str());
+  EXPECT_NE(pinned.note.find("y translation"), std::string::npos) << pinned.note;
+  EXPECT_TRUE(full.note.empty()) << full.note;
+  EXPECT_LT(pinned.residual, 1e-8);
+  std::vector<double> strain, s_pinned, s_full;
+  model::cell_strain_stress(model, pinned.displacement, strain, s_pinned);
+  model::cell_strain_stress(model, full.displacement, strain, s_full);
+  double difference = 0;
+  for (std::size_t k = 0; k < s_full.size(); ++k)
+    difference = std::max(difference, std::abs(s_pinned[k] - s_full[k]) / sigma);
+  test::report("  largest cell stress difference from the patch pinned elsewhere: %.2e sigma", difference);
+  EXPECT_LT(difference, 1e-9);
+
+  dynamics::add_boundary_traction(model, "right", 0, 0.1 * sigma, load);
+  try
+    {
+      dynamics::solve_linear_static(model, load, left_only);
+      ADD_FAILURE() << "a body pushed along a free motion must not solve";
+    }
+  catch (const std::runtime_error &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("no static equilibrium"), std::string::npos) << e.what();
+    }
+}

@@ -32,6 +32,7 @@ namespace cfm::dynamics
     double      residual = 0;
     std::size_t steps    = 0; ///< relaxation steps (static: 0)
     bool        converged = true;
+    std::string note; ///< static: rigid motions no constraint stops, pinned (else empty)
   };
 
   /// The model with every interface law replaced by linear springs (k_t, k_s of

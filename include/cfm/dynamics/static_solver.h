@@ -8,6 +8,7 @@
 
 #include <cfm/model/model.h>
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,11 +21,13 @@ namespace cfm::dynamics
     std::size_t         nonzeros  = 0;
     double              residual  = 0; ///< |K u - f| / |f| on the free dofs
     double              seconds   = 0;
+    std::string         note;          ///< rigid motions left free and pinned (else empty)
   };
 
   /// `load` holds 2 nodal forces per node [N]; `constraints` (dof, value [m]).
-  /// Throws std::runtime_error if the reduced stiffness is singular (the
-  /// constraints leave a rigid-body motion free).
+  /// A rigid motion of a body that no constraint stops is pinned at one node when
+  /// the loads do no work on it (note says so); throws std::runtime_error when they
+  /// do, or when the reduced stiffness is singular otherwise (a mechanism).
   StaticSolution solve_linear_static(const model::Model                          &model,
                                      const std::vector<double>                   &load,
                                      const std::vector<std::pair<unsigned, double>> &constraints);

@@ -22,7 +22,20 @@ namespace cfm::laws
     double strength_exponent    = 1;     ///< xi
     double alpha                = 0.75;  ///< v_L / c_R
     double cap                  = 100;   ///< the largest multiplier (the pole guard)
+    double rate_time            = 0;     ///< the rate's relaxation time [s] (0: the step's)
   };
+
+  /// The opening rate a law responds to: the step's own rate (Eq 8-3 taken
+  /// literally, rate_time = 0), or that rate seen through a first-order lag of
+  /// time constant rate_time, tau r' + r = rate of the step, integrated backward
+  /// (unconditionally stable, exact at both ends: tau -> 0 gives the step's rate,
+  /// a constant rate is kept exactly). doc/model-notes.md "Which opening rate".
+  inline double filtered_rate(const double previous, const double step_rate, const double dt,
+                              const double rate_time)
+  {
+    return rate_time > 0.0 ? (rate_time * previous + dt * step_rate) / (rate_time + dt) :
+                             step_rate;
+  }
 
   /// The bracket of Eq 8-11 / 8-12: 1 + (rate/(reference - (1 - alpha) rate))^exponent
   /// for an opening rate > 0, 1 for a closing or resting point (spec §4). At and
@@ -54,7 +67,7 @@ namespace cfm::laws
     rd_previous_slip    = 2,
     rd_previous_opening = 3, ///< delta_eff of the last step (-1: it was closed intact)
     rd_damage           = 4, ///< D, never decreasing (Eq 8-13, 8-15)
-    rd_opening_rate     = 5, ///< the last step's delta_eff rate [m/s]
+    rd_opening_rate     = 5, ///< the rate the law used last step (filtered_rate) [m/s]
     rd_strength         = 6, ///< t'_c while hardening (RD-P: t_c), t_max once softening
     rd_softening_onset  = 7, ///< delta_cri (0: still hardening)
     rd_cap_hits         = 8, ///< steps the multiplier was capped
