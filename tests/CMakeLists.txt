@@ -112,8 +112,20 @@ foreach(scene wave vibration interface_pull)
 endforeach()
 add_test(NAME mpi_default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
+# A dynamic crack (R6's strip, RI, the quick mesh, 30 us) with the crack tip monitor
+# and a probe in each half of the strip (one point each: CMake lists cannot
+# carry the ';' of a point list).
+add_test(NAME mpi_pmma_strip_probes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm
+         --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
+         --set "Output/Write fields = false"
+         --set "Probe left/Points = 10, 8.5" --set "Probe left/Interval [s] = 0.37e-6"
+         --set "Probe left/Quantities = displacement, velocity, stress"
+         --set "Probe right/Points = 26, 7" --set "Probe right/Interval [s] = 0.37e-6"
+         --set "Probe right/Quantities = displacement, velocity, stress")
 add_test(NAME mpi_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2)
-set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene mpi_interrupt PROPERTIES
+set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene mpi_interrupt
+  mpi_pmma_strip_probes PROPERTIES
   LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -197,6 +197,11 @@ namespace cfm::laws
                        "open than closed unless ") +
            (L.orthotropic_tension ? "c_c = sqrt(k_s/k_t) t_c" : "k_s = k_t and c_c = t_c") +
            " (" + here + "): closing at non-zero slip creates or destroys energy "
-           "(doc/model-notes.md); use 'Mixed mode = potential', or damping.";
+           "(doc/model-notes.md); use " +
+           (L.orthotropic_tension ? std::string() :
+                                    "'Open shear stiffness = k_s' (no switch of shear stiffness "
+                                    "between open and closed: on an all-breakable pre-strained "
+                                    "strip it cut the error 100-fold), ") +
+           "'Mixed mode = potential' (Law = RI), or damping.";
   }
 } // namespace cfm::laws

@@ -108,13 +108,24 @@ namespace cfm::scenes
           "Interface upper-lower/Opening rate exponent eta = " + fmt("%g", c.eta),
           "Output/Field output interval [s] = 10e-6"};
         if (c.branching)
+          {
+            // Every edge breakable: the edges across the pull (vertical, sigma_xx ~ 0)
+            // open and close at every wave, and with the thesis's open shear on k_t
+            // (2 k_s here) each such switch at non-zero slip creates energy: 11 % of
+            // the strip's in 10 us with RI, 3 % with RD-F (N = 4, measured). Shear
+            // on k_s open and closed keeps the books (1.6e-5): doc/reproduction/R6.md.
+            // Fragments may break off near the tip: contact on.
+            run.settings.push_back("Simulation/Contact = true");
+            run.settings.push_back("Interface upper-lower/Open shear stiffness = k_s");
+          }
+        if (c.branching)
           for (const char *region : {"upper", "lower"})
             {
               run.settings.push_back(std::string("Region ") + region + "/Type = breakable");
               for (const char *entry :
                    {"Law = RD-F", "Normal stiffness [MPa/mm] = 5.83e5", "Shear stiffness [MPa/mm] = 2.89e5",
                     "Tensile strength [MPa] = 75", "Cohesion [MPa] = 75", "Friction angle [deg] = 0",
-                    "Ultimate opening [um] = 7.54"})
+                    "Ultimate opening [um] = 7.54", "Open shear stiffness = k_s"})
                 run.settings.push_back(std::string("Interface ") + region + "-" + region + "/" + entry);
             }
         runs.push_back(run);
