@@ -34,6 +34,7 @@ add_library(cfm_core STATIC
   source/laws/mixed_mode_potential.cc
   source/laws/micro_parameters.cc
   source/laws/registry.cc
+  source/laws/rate_step_check.cc
   source/mesh/gmsh_reader.cc
   source/mesh/orientation.cc
   source/model/model.cc

@@ -4,6 +4,7 @@ add_executable(cfm_unit_tests
   laws/mixed_mode_potential_test.cc
   laws/law_registry_test.cc
   laws/rate_dependent_test.cc
+  laws/rate_step_check_test.cc
   laws/micro_parameters_test.cc
   laws/vector_exp_test.cc
   laws/bilinear_test.cc

@@ -217,6 +217,10 @@ namespace cfm::app
         std::printf("\n");
         if (!law.energy_caveat().empty())
           std::printf("  note: %s\n", law.energy_caveat().c_str());
+        if (law.rate_time() < 0)
+          std::printf("  note: 'Opening rate relaxation time = auto' is chosen by a run from its "
+                      "time step; this path used each of its own steps' rates (tau = 0): set a "
+                      "time to drive the law a run uses (the run prints it)\n");
         return 0;
       }
     catch (const std::exception &e)

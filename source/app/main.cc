@@ -226,6 +226,81 @@ namespace
     return outline;
   }
 
+  /// What the run measured of a rate law at its step (laws/rate_step_check.h).
+  struct RateCheckRecord
+  {
+    std::string interface, law;
+    bool        automatic = false, passed = false;
+    double      rate_time = 0, dt = 0, worst = 0, seconds = 0;
+    std::string text; ///< the log line
+  };
+
+  /// Every rate-dependent interface law checked at the run's step dt; `auto`
+  /// response times replaced in model.laws by the smallest that passes. A law the
+  /// step cannot integrate is a warning with the numbers measured (it is not refused:
+  /// the user may want Eq 8-3 literally, at a smaller step).
+  std::vector<RateCheckRecord> rate_time_checks(cfm::model::Model &model, const double dt,
+                                                const std::string &prm_file,
+                                                std::vector<std::string> &warnings)
+  {
+    using namespace cfm;
+    std::vector<RateCheckRecord> records;
+    const auto                   nodes = model::rate_check_nodes(model);
+    for (std::size_t l = 0; l < model.laws.size(); ++l)
+      {
+        const auto &law = model.laws[l];
+        if (!law->rate_dependent() || !(nodes[l].mass_per_area > 0))
+          continue;
+        RateCheckRecord r;
+        r.interface = l < model.law_names.size() ? model.law_names[l] : std::to_string(l);
+        r.law       = law->name();
+        r.automatic = law->rate_time() < 0;
+        r.dt        = dt;
+        const std::string where =
+          "'" + prm_file + "', subsection 'Interface " + r.interface + "' (Law = " + r.law + ")";
+        laws::RateStepCheck check;
+        const auto          started = Clock::now();
+        if (r.automatic)
+          {
+            std::vector<laws::RateStepCheck> tried;
+            auto chosen = laws::choose_rate_time(*law, nodes[l], dt, &tried);
+            if (chosen)
+              model.laws[l] = chosen, check = tried.back();
+            else
+              {
+                // None passes: the largest tried, which smooths the chatter most.
+                model.laws[l] = law->with_rate_time(tried.back().rate_time);
+                check         = tried.back();
+              }
+          }
+        else
+          check = laws::check_rate_step(*law, nodes[l], dt);
+        r.seconds   = std::chrono::duration<double>(Clock::now() - started).count();
+        r.rate_time = check.rate_time;
+        r.passed    = check.passed;
+        r.worst     = check.worst().difference;
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "Interface %s (%s): opening rate relaxation time %s%.3g s = %.3g steps; "
+                      "the step %s the law: %s (checked in %.1f s)",
+                      r.interface.c_str(), r.law.c_str(), r.automatic ? "(auto) " : "",
+                      r.rate_time, r.rate_time / dt, r.passed ? "integrates" : "does NOT integrate",
+                      check.describe().c_str(), r.seconds);
+        r.text = buf;
+        if (!r.passed)
+          warnings.push_back(
+            where + ": at this time step (" + std::to_string(dt) + " s) " + check.describe() +
+            ": the rate acts as a dashpot the explicit step cannot integrate, and the run's "
+            "tractions, strengths and crack speeds depend on the step. " +
+            (r.automatic ? "No 'Opening rate relaxation time' up to 1024 steps passes; " :
+                           "Set 'Opening rate relaxation time [s] = auto' (or a larger time), or ") +
+            "lower 'Simulation/Safety factor' until this check passes (doc/model-notes.md "
+            "\"Which opening rate\").");
+        records.push_back(std::move(r));
+      }
+    return records;
+  }
+
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
           const bool strict, const std::vector<std::string> &set_arguments)
   {
@@ -244,6 +319,8 @@ namespace
     double                                    end_time = 0, local_damping = 0;
     bool                                      staged = false;
     std::vector<std::string>                  warnings;
+    std::vector<std::string>                  warnings_early; // the rate checks'
+    std::vector<RateCheckRecord>              rate_checks;
     std::vector<io::WatchedExpression>        expressions;
     std::optional<dynamics::InitialState>     initial; // a pre-stressed start
     std::vector<std::unique_ptr<monitors::Monitor>> run_monitors;
@@ -348,6 +425,16 @@ namespace
         expressions = io::watched_expressions(scene.solver); // valid after the move
         try
           {
+            // Rate laws are checked at the run's step, and `auto` response times
+            // chosen, before the solver compiles the laws (rate_time_checks).
+            const bool rate_laws =
+              std::any_of(model->laws.begin(), model->laws.end(),
+                          [](const auto &l) { return l->rate_dependent(); });
+            if (rate_laws)
+              {
+                const double dt = dynamics::ExplicitSolver(*model, scene.solver).time_step();
+                rate_checks     = rate_time_checks(*model, dt, prm_file, warnings_early);
+              }
             solver = std::make_unique<dynamics::ExplicitSolver>(*model, std::move(scene.solver));
           }
         catch (const dynamics::TimeStepAboveBound &e)
@@ -366,7 +453,8 @@ namespace
             for (auto &c : run_monitors.back()->columns())
               series_columns.push_back(std::move(c));
           }
-        warnings = scene.warnings;
+        warnings.insert(warnings.begin(), scene.warnings.begin(), scene.warnings.end());
+        warnings.insert(warnings.end(), warnings_early.begin(), warnings_early.end());
         for (auto &w : io::plausibility_warnings(
                {scene, *model, end_time, solver->time_step(), series_columns.size()}))
           warnings.push_back(std::move(w));
@@ -495,6 +583,8 @@ namespace
         print_statistics(stats, model->n_interface_points, scene.length_unit, log);
         for (const auto &line : cohesive_zones)
           log << line << '\n';
+        for (const auto &r : rate_checks)
+          log << r.text << '\n';
         if (!orientation.empty())
           log << orientation << '\n';
         char buf[256];
@@ -774,6 +864,24 @@ namespace
       summary.add_raw(key, json);
     if (probes)
       summary.add_raw("probes", probes->summary_json());
+    if (!rate_checks.empty())
+      {
+        std::string list;
+        for (const auto &r : rate_checks)
+          list += std::string(list.empty() ? "" : ", ") +
+                  io::JsonObject()
+                    .add("interface", r.interface)
+                    .add("law", r.law)
+                    .add_raw("automatic", r.automatic ? "true" : "false")
+                    .add("rate_time_s", r.rate_time)
+                    .add("rate_time_steps", r.rate_time / r.dt)
+                    .add_raw("step_integrates_law", r.passed ? "true" : "false")
+                    .add("largest_difference_at_dt_over_16", r.worst)
+                    .add("check_wall_time_s", r.seconds)
+                    .add("check", r.text)
+                    .str();
+        summary.add_raw("rate_step_checks", "[" + list + "]");
+      }
     if (initial)
       summary.add_raw("initial_state",
                       io::JsonObject()

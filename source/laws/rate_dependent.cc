@@ -317,6 +317,8 @@ namespace cfm::laws
       /// static law's bound holds whatever the rate raises.
       static double max_stiffness(const Parameters &L) { return L.base.max_stiffness(); }
       static double fracture_energy(const Parameters &L) { return laws::fracture_energy(L.base); }
+      static double rate_time(const Parameters &L) { return L.rate_time; }
+      static void   set_rate_time(Parameters &L, const double tau) { L.rate_time = tau; }
       static bool   can_break(const Parameters &) { return true; }
       static std::string energy_caveat(const Parameters &L)
       {
@@ -356,9 +358,24 @@ namespace cfm::laws
       p.opening_exponent     = in.number("Opening rate exponent eta");
       p.alpha                = in.number("Limiting speed ratio alpha");
       p.cap                  = in.number("Rate multiplier cap");
-      p.rate_time            = in.number("Opening rate relaxation time [s]");
-      if (!(p.rate_time >= 0))
-        in.fail("Opening rate relaxation time [s]", "must be >= 0 (0: the step's own rate)");
+      if (in.text("Opening rate relaxation time [s]") == "auto")
+        p.rate_time = -1; // the run chooses it (rate_step_check.h)
+      else
+        {
+          try
+            {
+              p.rate_time = in.number("Opening rate relaxation time [s]");
+            }
+          catch (const std::invalid_argument &)
+            {
+              p.rate_time = -1; // NaN below
+              in.fail("Opening rate relaxation time [s]",
+                      "must be 'auto' or a time >= 0 [s] (0: the step's own rate)");
+            }
+          if (!(p.rate_time >= 0))
+            in.fail("Opening rate relaxation time [s]",
+                    "must be 'auto' or a time >= 0 [s] (0: the step's own rate)");
+        }
       if (!(p.opening_reference > 0))
         in.fail("Opening rate reference r_delta [m/s]", "must be > 0");
       if (!(p.opening_exponent > 0))
@@ -400,12 +417,16 @@ namespace cfm::laws
          "The largest value either multiplier may take (near and past the pole the formula "
          "has no meaning); capped steps are counted per point (rate_cap_hits, in "
          "summary.json)."},
-        {"Opening rate relaxation time [s]", "0", "double >= 0",
-         "0: the laws respond to each step's own rate (delta_eff^{n+1} - delta_eff^n)/dt, Eq "
-         "8-3 as the thesis writes it. tau > 0: to that rate seen through a first-order lag, "
-         "tau r' + r = step rate (a response time of the rate effect; a constant rate is "
-         "kept, a transient shorter than tau is smoothed). doc/model-notes.md \"Which "
-         "opening rate\"."}};
+        {"Opening rate relaxation time [s]", "auto", "auto|double >= 0",
+         "tau > 0: the laws respond to the step's rate (delta_eff^{n+1} - delta_eff^n)/dt seen "
+         "through a first-order lag, tau r' + r = step rate (a response time of the rate "
+         "effect; a constant rate is kept, a transient shorter than tau is smoothed). 0: to "
+         "each step's own rate, Eq 8-3 as the thesis writes it; an explicit step integrates "
+         "that only far below the stable bound (the rate acts as a dashpot). auto: the "
+         "smallest tau (in steps of 2) at which the run's step gives the law's converged "
+         "response, measured before the run (printed, and in summary.json). Every run checks "
+         "its tau so and stops with the numbers if the step cannot integrate it. "
+         "doc/model-notes.md \"Which opening rate\"."}};
     }
   } // namespace
 } // namespace cfm::laws

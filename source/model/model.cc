@@ -477,21 +477,31 @@ namespace cfm::model
         }
   }
 
+  namespace
+  {
+    /// Gershgorin row sums sum_q |K_rq| of the bulk stiffness, per dof.
+    std::vector<double> bulk_row_sums(const Model &model)
+    {
+      std::vector<double> row_sum(2 * model.n_nodes, 0.0);
+      double              K[6][6];
+      for (std::size_t c = 0; c < model.n_cells; ++c)
+        {
+          cell_stiffness(model, c, K);
+          for (int r = 0; r < 6; ++r)
+            {
+              double sum = 0;
+              for (int q = 0; q < 6; ++q)
+                sum += std::abs(K[r][q]);
+              row_sum[2 * model.cell_nodes[3 * c + r / 2] + r % 2] += sum;
+            }
+        }
+      return row_sum;
+    }
+  } // namespace
+
   double stable_time_step(const Model &model)
   {
-    std::vector<double> row_sum(2 * model.n_nodes, 0.0);
-    double              K[6][6];
-    for (std::size_t c = 0; c < model.n_cells; ++c)
-      {
-        cell_stiffness(model, c, K);
-        for (int r = 0; r < 6; ++r)
-          {
-            double sum = 0;
-            for (int q = 0; q < 6; ++q)
-              sum += std::abs(K[r][q]);
-            row_sum[2 * model.cell_nodes[3 * c + r / 2] + r % 2] += sum;
-          }
-      }
+    std::vector<double> row_sum = bulk_row_sums(model);
     for (std::size_t p = 0; p < model.n_interface_points; ++p)
       {
         // [K -K; -K K] with K = k_max a I: each row sums to 2 k_max a.
@@ -505,5 +515,28 @@ namespace cfm::model
       for (int d = 0; d < 2; ++d)
         lambda_max = std::max(lambda_max, row_sum[2 * n + d] / model.mass[n]);
     return 2.0 / std::sqrt(lambda_max);
+  }
+
+  std::vector<laws::RateCheckNode> rate_check_nodes(const Model &model)
+  {
+    const std::vector<double> row = bulk_row_sums(model);
+    std::vector<double>       area(model.n_nodes, 0.0);
+    std::vector<double>       bulk(model.n_nodes); // the stiffer direction's row
+    for (std::size_t n = 0; n < model.n_nodes; ++n)
+      bulk[n] = std::max(row[2 * n], row[2 * n + 1]);
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      for (int side = 0; side < 2; ++side)
+        area[model.point_nodes[2 * p + side]] += model.point_area[p];
+    std::vector<laws::RateCheckNode> nodes(model.laws.size(), laws::RateCheckNode{0, 0});
+    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      for (int side = 0; side < 2; ++side)
+        {
+          const auto n  = model.point_nodes[2 * p + side];
+          const double mu = model.mass[n] / area[n];
+          auto &best      = nodes[model.point_law[p]];
+          if (best.mass_per_area == 0 || mu < best.mass_per_area)
+            best = {mu, bulk[n] / area[n]};
+        }
+    return nodes;
   }
 } // namespace cfm::model

@@ -8,7 +8,7 @@
 // Judged from physics (any mesh): a rate-independent Mode-I crack runs below the
 // Rayleigh speed and near it (LEFM's limit; the thesis's RI: 916 m/s against its
 // c_R = 906), and the interface of a rate-dependent crack dissipates about W per
-// unit crack area (Table 8-4's G_f ~ W: all the stored energy goes into fracture).
+// unit crack area and never more (Eq 8-2: what the strip releases).
 // The rate laws' speeds, strengths and final openings are the thesis's own
 // numbers for its mesh (hypotenuse 0.1 mm: N = 14 here): reported beside them,
 // not judged, in the quick run at N = 4 where the rate parameters do not apply
@@ -182,9 +182,19 @@ namespace cfm::scenes
         r.rows.push_back({id + "v_cr below c_R (1 = yes)", 1, v < cR ? 1.0 : 0.0, 1e-12, detail});
         const std::string law_key = "[" + c.law + " upper-lower]";
         const double caps = res.number("law_fields.sum_rate_cap_hits" + law_key);
-        r.rows.push_back({id + "dissipated per crack area / W", c.thesis_G > 0 ? c.thesis_G / W : 1.0,
-                          G / W, quick ? 0.15 : -1,
+        // The strip releases W per unit crack area (Eq 8-2: the grips are held, the
+        // strip behind a steady tip is at rest), so the interface dissipates W less
+        // what the run's transients leave as waves: 8 % of the released energy at
+        // N = 4 (measured, kinetic energy at the end), hence 1 - 0.15. More than W
+        // would be energy the law creates. The thesis's G_f column (1.07 W here) is
+        // the contacts' fracture energy, within 6 % of t_max delta_fin / 2 in every
+        // row of Table 8-4, not a dissipation per crack area: reported beside.
+        r.rows.push_back({id + "dissipated per crack area / W (Eq 8-2: released)", 1.0, G / W,
+                          quick ? 0.15 : -1,
                           fmt("%.0f J/m^2 over %.2f mm of crack; rate cap hit in %.0f steps", G, length * 1e3, caps)});
+        if (c.thesis_G > 0)
+          r.rows.push_back({id + "dissipated per crack area / W against Table 8-4's G_f / W",
+                            c.thesis_G / W, G / W, -1, "the thesis's G_f: the contacts' fracture energy"});
         if (c.thesis_t_max > 0)
           {
             r.rows.push_back({id + "t_max [MPa] (largest strength)", c.thesis_t_max / 1e6,

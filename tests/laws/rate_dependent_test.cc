@@ -311,8 +311,9 @@ TEST(RateDependent, RateRelaxationTimeLagsTheStepRate)
   // rest, the first step measures no rate (rate 0) and every later one v, so after
   // k steps the rate the law keeps is r_k = v (1 - q^(k-1)), q = tau/(tau + dt),
   // to round-off (1e-12 relative). tau = 0 keeps the step's own rate exactly (the
-  // spec's literal Eq 8-3: the default, checked bit for bit against the law
-  // without the entry).
+  // spec's literal Eq 8-3), checked bit for bit against the law without the entry:
+  // the default `auto`, which a run resolves from its step (rate_step_check.h), acts
+  // as 0 until then.
   const double v = 0.8, dt = 1e-9, tau = 25 * dt, q = tau / (tau + dt);
   for (const char *name : {"RD-P", "RD-F"})
     {

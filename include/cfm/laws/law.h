@@ -162,6 +162,12 @@ namespace cfm::laws
     /// Non-empty: why this law, as configured, creates energy in an undamped run
     /// (what an instability message names).
     virtual std::string energy_caveat() const = 0;
+    /// A rate law's response time of its opening rate [s] (`Opening rate relaxation
+    /// time`): 0 the step's own rate, < 0 `auto` (the run chooses it from its step,
+    /// laws/rate_step_check.h); 0 for laws without one.
+    virtual double rate_time() const { return 0; }
+    /// This law with another response time, or null if it has none.
+    virtual std::shared_ptr<const Law> with_rate_time(double) const { return nullptr; }
     /// Damage in [0, 1] (1 once broken); > 0 counts as damaged.
     virtual double damage(const PointHistory &h) const = 0;
     /// The kernel for the materials that use this law's type: laws[material] is

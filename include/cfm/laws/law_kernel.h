@@ -265,6 +265,16 @@ namespace cfm::laws
     : std::true_type
   {};
 
+  /// Whether L has a response time of its opening rate (rate_time, set_rate_time).
+  template <class L, class = void>
+  struct has_rate_time : std::false_type
+  {};
+  template <class L>
+  struct has_rate_time<
+    L, std::void_t<decltype(L::rate_time(std::declval<const typename L::Parameters &>()))>>
+    : std::true_type
+  {};
+
   /// One material's law of type L, as the solver and the tools see it.
   template <class L>
   class LawOf final : public Law
@@ -314,6 +324,24 @@ namespace cfm::laws
     }
     double damage(const PointHistory &h) const override { return L::damage(parameters, h); }
     std::string energy_caveat() const override { return L::energy_caveat(parameters); }
+    double      rate_time() const override
+    {
+      if constexpr (has_rate_time<L>::value)
+        return L::rate_time(parameters);
+      else
+        return 0;
+    }
+    std::shared_ptr<const Law> with_rate_time(const double tau) const override
+    {
+      if constexpr (has_rate_time<L>::value)
+        {
+          Parameters p = parameters;
+          L::set_rate_time(p, tau);
+          return std::make_shared<LawOf<L>>(law_name, p);
+        }
+      else
+        return nullptr;
+    }
     std::unique_ptr<LawKernel> kernel(const std::vector<const Law *> &laws) const override
     {
       std::vector<const Parameters *> by_material;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfm/laws/law.h>
+#include <cfm/laws/rate_step_check.h>
 #include <cfm/mesh/mesh.h>
 
 #include <string>
@@ -129,4 +130,10 @@ namespace cfm::model
   /// bulk stiffness and, per interface point, max(k_t, k_s) on both dofs (which
   /// dominates the tangent of every branch of the law, see CfmLawParameters).
   double stable_time_step(const Model &model);
+
+  /// Per interface material (index into laws): where laws::check_rate_step drives
+  /// its point, the node of the material's points with the smallest mass per unit
+  /// interface area (every point on the node counted) and the bulk's Gershgorin
+  /// stiffness per unit interface area there; {0, 0} for a material with no points.
+  std::vector<laws::RateCheckNode> rate_check_nodes(const Model &model);
 } // namespace cfm::model
