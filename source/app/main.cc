@@ -245,7 +245,31 @@ namespace
   {
     using namespace cfm;
     std::vector<RateCheckRecord> records;
-    const auto                   nodes = model::rate_check_nodes(model);
+    auto                         nodes = model::rate_check_nodes(model);
+    // Materials with the same law (the same tractions along a probe path) share one
+    // check, at the lightest node of them all: an all-breakable scene has three alike.
+    auto fingerprint = [&](const laws::Law &law) {
+      std::vector<double> f = {law.rate_time()};
+      laws::PointHistory  h  = law.initial(false);
+      const double        d0 = law.properties().ultimate_opening / 50;
+      for (int i = 1; i <= 60 && !h.broken; ++i)
+        f.push_back(law.evaluate(d0 * i * (1 + 0.1 * (i % 3)), 0.3 * d0 * i, 1e-8, h).normal);
+      return law.name() + std::string(reinterpret_cast<const char *>(f.data()), f.size() * sizeof(double));
+    };
+    std::map<std::string, std::pair<laws::RateStepCheck, std::shared_ptr<const laws::Law>>> done;
+    std::vector<std::string> keys(model.laws.size());
+    std::map<std::string, laws::RateCheckNode> lightest;
+    for (std::size_t l = 0; l < model.laws.size(); ++l)
+      if (model.laws[l]->rate_dependent() && nodes[l].mass_per_area > 0)
+        {
+          keys[l]  = fingerprint(*model.laws[l]);
+          auto &n  = lightest.emplace(keys[l], nodes[l]).first->second;
+          if (nodes[l].mass_per_area < n.mass_per_area)
+            n = nodes[l];
+        }
+    for (std::size_t l = 0; l < model.laws.size(); ++l)
+      if (!keys[l].empty())
+        nodes[l] = lightest.at(keys[l]);
     for (std::size_t l = 0; l < model.laws.size(); ++l)
       {
         const auto &law = model.laws[l];
@@ -260,7 +284,13 @@ namespace
           "'" + prm_file + "', subsection 'Interface " + r.interface + "' (Law = " + r.law + ")";
         laws::RateStepCheck check;
         const auto          started = Clock::now();
-        if (r.automatic)
+        const std::string  &key     = keys[l];
+        if (const auto same = done.find(key); same != done.end())
+          {
+            check         = same->second.first;
+            model.laws[l] = law->with_rate_time(check.rate_time);
+          }
+        else if (r.automatic)
           {
             std::vector<laws::RateStepCheck> tried;
             auto chosen = laws::choose_rate_time(*law, nodes[l], dt, &tried);
@@ -275,6 +305,7 @@ namespace
           }
         else
           check = laws::check_rate_step(*law, nodes[l], dt);
+        done.emplace(key, std::make_pair(check, model.laws[l]));
         r.seconds   = std::chrono::duration<double>(Clock::now() - started).count();
         r.rate_time = check.rate_time;
         r.passed    = check.passed;
@@ -299,6 +330,59 @@ namespace
         records.push_back(std::move(r));
       }
     return records;
+  }
+
+  /// Where an energy blow-up is, measured from the state at the stop (call after
+  /// gather_state): the fastest node, the share of the kinetic energy within five
+  /// mean edges of it, and the interface points on that node.
+  std::string locate_instability(const cfm::model::Model &m,
+                                 const cfm::dynamics::ExplicitSolver &solver,
+                                 const double mean_edge)
+  {
+    const auto &v = solver.velocity(), &u = solver.displacement();
+    std::size_t fastest = 0;
+    double      total = 0, v2_max = -1;
+    for (std::size_t n = 0; n < m.n_nodes; ++n)
+      {
+        const double v2 = v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1];
+        total += 0.5 * m.mass[n] * v2;
+        if (v2 > v2_max)
+          v2_max = v2, fastest = n;
+      }
+    if (!(total > 0))
+      return {};
+    const double x = m.reference_position[2 * fastest] + u[2 * fastest],
+                 y = m.reference_position[2 * fastest + 1] + u[2 * fastest + 1];
+    double near = 0;
+    for (std::size_t n = 0; n < m.n_nodes; ++n)
+      {
+        const double dx = m.reference_position[2 * n] + u[2 * n] - x,
+                     dy = m.reference_position[2 * n + 1] + u[2 * n + 1] - y;
+        if (dx * dx + dy * dy <= 25 * mean_edge * mean_edge)
+          near += 0.5 * m.mass[n] * (v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1]);
+      }
+    std::size_t points = 0, failed = 0;
+    std::string interfaces;
+    const auto &failure = solver.failure_times();
+    for (unsigned k = m.node_point_offset[fastest]; k < m.node_point_offset[fastest + 1]; ++k)
+      {
+        const auto p = std::size_t(std::abs(m.node_point_signed[k]) - 1);
+        ++points;
+        failed += p < failure.size() && failure[p] >= 0 ? 1 : 0;
+        const std::string name = m.point_law[p] < m.law_names.size() ?
+                                   m.law_names[m.point_law[p]] + " (" + m.laws[m.point_law[p]]->name() + ")" :
+                                   std::string();
+        if (interfaces.find(name) == std::string::npos)
+          interfaces += (interfaces.empty() ? "" : ", ") + name;
+      }
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "Measured at the stop: the fastest node (%.3g m/s) is at (%.6g, %.6g) m, and "
+                  "%.0f %% of the kinetic energy (%.3g J) lies within five mean edges of it; its "
+                  "%zu interface points%s%s: %zu failed. ",
+                  std::sqrt(v2_max), x, y, 100 * near / total, total, points,
+                  interfaces.empty() ? "" : " on ", interfaces.c_str(), failed);
+    return buf;
   }
 
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
@@ -718,10 +802,20 @@ namespace
               }
             if (verdict == dynamics::EnergyMonitor::Verdict::stop)
               {
-                // Half the energy unaccounted for: the answer is meaningless.
+                // Half the energy unaccounted for: the answer is meaningless. Say
+                // where, as measured, and which known causes this scene has.
                 unstable = true;
+                solver->gather_state(); // collective: every rank takes this branch
+                std::string causes = locate_instability(*model, *solver, stats.edge_mean);
+                for (const auto &r : rate_checks)
+                  if (!r.passed)
+                    causes += "Interface " + r.interface + ": the step does not integrate its "
+                              "rate law (the check before the run). ";
+                if (!stop_hint.empty())
+                  causes += "Known for this configuration: " + stop_hint;
+                stop_message = monitor.message() + ". " + causes;
                 if (root)
-                  std::cerr << "\ncfm: error: " << monitor.message() << ". " << stop_hint
+                  std::cerr << "\ncfm: error: " << monitor.message() << ". " << causes
                             << "Stopped; the time series up to here is in " << dir << '\n';
                 break;
               }
