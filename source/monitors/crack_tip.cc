@@ -169,10 +169,11 @@ namespace cfm::monitors
         const std::size_t k = times.size();
         const double speed = k >= 5 ? slope(times, lengths, times[k - 5], times[k - 1]) : 0.0;
         speeds.push_back(speed);
-        const std::size_t n_fronts = fronts(s);
-        most_fronts = std::max(most_fronts, n_fronts);
+        const auto [n_fronts, n_junctions] = fronts(s);
+        most_fronts    = std::max(most_fronts, n_fronts);
+        most_junctions = std::max(most_junctions, n_junctions);
         if (times.size() == 1)
-          fronts_at_start = n_fronts;
+          fronts_at_start = n_fronts, junctions_at_start = n_junctions;
         dissipated = s.measurements.interface_dissipated;
         row.insert(row.end(), {tip_x.back(), tip_y.back(), length, speed, double(n_fronts)});
       }
@@ -201,7 +202,9 @@ namespace cfm::monitors
           .add("failed_in_shear", (long long)in_shear)
           .add("crack_fronts_at_start", (long long)fronts_at_start)
           .add("crack_fronts_max", (long long)most_fronts)
-          .add_raw("branched", most_fronts > std::max<std::size_t>(fronts_at_start, 1) ? "true" : "false")
+          .add("crack_junctions_at_start", (long long)junctions_at_start)
+          .add("crack_junctions_max", (long long)most_junctions)
+          .add_raw("branched", most_junctions > junctions_at_start ? "true" : "false")
           .add("first_failure_s", first == first ? first : -1.0)
           .add("last_failure_s", last == last ? last : -1.0)
           .add("steady_speed_m_s", steady.speed == steady.speed ? steady.speed : -1.0)
@@ -277,27 +280,33 @@ namespace cfm::monitors
       std::vector<std::array<double, 2>> outline;
       std::vector<unsigned char>         on_outline;  ///< per mesh vertex
       std::vector<unsigned>              edge_vertex; ///< per point: the mesh vertex it sits on
-      std::size_t                        most_fronts = 0, fronts_at_start = 0;
+      std::size_t most_fronts = 0, fronts_at_start = 0, most_junctions = 0, junctions_at_start = 0;
+      mutable std::vector<double>   failed_points; ///< per edge (fronts' buffers)
+      mutable std::vector<unsigned> ends;          ///< per mesh vertex
 
       /// Crack fronts: interior mesh vertices where exactly one failed edge ends
-      /// (an edge fails when both its points have; pre-cracked ones count). One
-      /// running crack has one, a branched one more (collective over ranks).
-      std::size_t fronts(const State &s) const
+      /// (an edge fails when both its points have; pre-cracked ones count): one
+      /// running crack has one, a separate crack ahead of it two more. Junctions:
+      /// interior vertices where three or more failed edges meet, i.e. where the
+      /// crack forks (or a fragment breaks off): the branching count, since a crack
+      /// confined to one line has fronts but never a junction. Collective over ranks.
+      std::pair<std::size_t, std::size_t> fronts(const State &s) const
       {
-        const auto          points = s.solver.owned_points();
-        std::vector<double> failed_points(failure.size() / 2, 0.0); // per edge
+        const auto points = s.solver.owned_points();
+        failed_points.assign(failure.size() / 2, 0.0);
         for (std::size_t p = points.begin; p < points.end; ++p)
           if (failure[p] == failure[p]) // failed (or pre-cracked: -1)
             failed_points[p / 2] += 1;
         dynamics::sum_over_ranks(failed_points.data(), failed_points.size(), s.solver.ranks());
-        std::vector<unsigned> ends(on_outline.size(), 0);
+        ends.assign(on_outline.size(), 0);
         for (std::size_t e = 0; e < failed_points.size(); ++e)
           if (failed_points[e] > 1.5)
             ++ends[edge_vertex[2 * e]], ++ends[edge_vertex[2 * e + 1]];
-        std::size_t count = 0;
+        std::size_t count = 0, junctions = 0;
         for (std::size_t v = 0; v < ends.size(); ++v)
-          count += ends[v] == 1 && !on_outline[v];
-        return count;
+          if (!on_outline[v])
+            count += ends[v] == 1, junctions += ends[v] >= 3;
+        return {count, junctions};
       }
 
       struct Steady

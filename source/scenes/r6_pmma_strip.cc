@@ -175,6 +175,9 @@ namespace cfm::scenes
                                   res.number("crack.crack_fronts_at_start"),
                                   res.number("crack.points_failed"),
                                   res.number("crack.failed_in_shear"))});
+            r.rows.push_back({id + "crack junctions (forks), most at once", 1,
+                              res.number("crack.crack_junctions_max"), -1,
+                              "vertices where 3 or more failed edges meet"});
           }
         if (c.law == "RD-F" && !c.branching)
           r.rows.push_back({id + "v_cr [m/s] against the experiment fit", 675 * (1 - 1000 / W), v, -1,

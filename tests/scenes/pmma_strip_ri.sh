@@ -54,5 +54,9 @@ check("fracture_energy", abs(g / Gf - 1) < 0.02, f"{g:.1f} J/m^2 per crack area 
 stored = s["initial_state"]["stored_energy_J"]
 check("static_start", abs(stored / (W * L * t) - 1) < 0.10, f"{stored:.4f} J vs W L t = {W * L * t:.4f} J")
 check("energy", s["energy_balance_error_max"] < 1e-3, f"max {s['energy_balance_error_max']:.1e}")
+# Only the centre line can break: the crack cannot fork (no vertex where three
+# failed edges meet), however many fronts a point failing ahead of the tip makes.
+check("no_branch", c["crack_junctions_max"] == 0 and c["branched"] is False,
+      f"{c['crack_junctions_max']} junctions, {c['crack_fronts_max']} fronts at most")
 sys.exit(bad)
 PY
