@@ -44,6 +44,7 @@ add_library(cfm_core STATIC
   source/dynamics/parallel.cc
   source/dynamics/expression.cc
   source/dynamics/explicit_solver.cc
+  source/dynamics/energy_locator.cc
   source/dynamics/contact.cc
   source/io/checks.cc
   source/io/probes.cc

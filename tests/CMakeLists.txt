@@ -15,7 +15,7 @@ include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Verification against analytical solutions (label verification).
-foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor quasi_static prestress absorbing probes fragments)
+foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor energy_locator quasi_static prestress absorbing probes fragments)
   add_executable(verify_${name} verification/${name}_test.cc)
   target_link_libraries(verify_${name} PRIVATE cfm_core cfm_laws GTest::gtest_main)
   target_compile_definitions(verify_${name} PRIVATE CFM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/verification/data")

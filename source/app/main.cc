@@ -8,6 +8,7 @@
 // "bad_input"); 3 the run went unstable; 130 interrupted (SIGINT/SIGTERM): the
 // current step finished, the output closed, status "interrupted".
 #include <cfm/calibration/calibrate.h>
+#include <cfm/dynamics/energy_locator.h>
 #include <cfm/dynamics/energy_monitor.h>
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/prestress.h>
@@ -330,59 +331,6 @@ namespace
         records.push_back(std::move(r));
       }
     return records;
-  }
-
-  /// Where an energy blow-up is, measured from the state at the stop (call after
-  /// gather_state): the fastest node, the share of the kinetic energy within five
-  /// mean edges of it, and the interface points on that node.
-  std::string locate_instability(const cfm::model::Model &m,
-                                 const cfm::dynamics::ExplicitSolver &solver,
-                                 const double mean_edge)
-  {
-    const auto &v = solver.velocity(), &u = solver.displacement();
-    std::size_t fastest = 0;
-    double      total = 0, v2_max = -1;
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
-      {
-        const double v2 = v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1];
-        total += 0.5 * m.mass[n] * v2;
-        if (v2 > v2_max)
-          v2_max = v2, fastest = n;
-      }
-    if (!(total > 0))
-      return {};
-    const double x = m.reference_position[2 * fastest] + u[2 * fastest],
-                 y = m.reference_position[2 * fastest + 1] + u[2 * fastest + 1];
-    double near = 0;
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
-      {
-        const double dx = m.reference_position[2 * n] + u[2 * n] - x,
-                     dy = m.reference_position[2 * n + 1] + u[2 * n + 1] - y;
-        if (dx * dx + dy * dy <= 25 * mean_edge * mean_edge)
-          near += 0.5 * m.mass[n] * (v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1]);
-      }
-    std::size_t points = 0, failed = 0;
-    std::string interfaces;
-    const auto &failure = solver.failure_times();
-    for (unsigned k = m.node_point_offset[fastest]; k < m.node_point_offset[fastest + 1]; ++k)
-      {
-        const auto p = std::size_t(std::abs(m.node_point_signed[k]) - 1);
-        ++points;
-        failed += p < failure.size() && failure[p] >= 0 ? 1 : 0;
-        const std::string name = m.point_law[p] < m.law_names.size() ?
-                                   m.law_names[m.point_law[p]] + " (" + m.laws[m.point_law[p]]->name() + ")" :
-                                   std::string();
-        if (interfaces.find(name) == std::string::npos)
-          interfaces += (interfaces.empty() ? "" : ", ") + name;
-      }
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "Measured at the stop: the fastest node (%.3g m/s) is at (%.6g, %.6g) m, and "
-                  "%.0f %% of the kinetic energy (%.3g J) lies within five mean edges of it; its "
-                  "%zu interface points%s%s: %zu failed. ",
-                  std::sqrt(v2_max), x, y, 100 * near / total, total, points,
-                  interfaces.empty() ? "" : " on ", interfaces.c_str(), failed);
-    return buf;
   }
 
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
@@ -806,7 +754,9 @@ namespace
                 // where, as measured, and which known causes this scene has.
                 unstable = true;
                 solver->gather_state(); // collective: every rank takes this branch
-                std::string causes = locate_instability(*model, *solver, stats.edge_mean);
+                std::string causes =
+                  "Measured at the stop: " +
+                  dynamics::locate_kinetic_energy(*model, *solver, 5 * stats.edge_mean).describe() + ". ";
                 for (const auto &r : rate_checks)
                   if (!r.passed)
                     causes += "Interface " + r.interface + ": the step does not integrate its "
