@@ -252,7 +252,9 @@ namespace
     auto fingerprint = [&](const laws::Law &law) {
       std::vector<double> f = {law.rate_time()};
       laws::PointHistory  h  = law.initial(false);
-      const double        d0 = law.properties().ultimate_opening / 50;
+      const auto          c  = law.properties();
+      const double        d0 =
+        std::max(c.ultimate_opening, 2 * law.fracture_energy() / c.tensile_strength) / 50;
       for (int i = 1; i <= 60 && !h.broken; ++i)
         f.push_back(law.evaluate(d0 * i * (1 + 0.1 * (i % 3)), 0.3 * d0 * i, 1e-8, h).normal);
       return law.name() + std::string(reinterpret_cast<const char *>(f.data()), f.size() * sizeof(double));
