@@ -259,7 +259,7 @@ namespace
         f.push_back(law.evaluate(d0 * i * (1 + 0.1 * (i % 3)), 0.3 * d0 * i, 1e-8, h).normal);
       return law.name() + std::string(reinterpret_cast<const char *>(f.data()), f.size() * sizeof(double));
     };
-    std::map<std::string, std::pair<laws::RateStepCheck, std::shared_ptr<const laws::Law>>> done;
+    std::map<std::string, laws::RateStepCheck> done; // by fingerprint
     std::vector<std::string> keys(model.laws.size());
     std::map<std::string, laws::RateCheckNode> lightest;
     for (std::size_t l = 0; l < model.laws.size(); ++l)
@@ -290,7 +290,7 @@ namespace
         const std::string  &key     = keys[l];
         if (const auto same = done.find(key); same != done.end())
           {
-            check         = same->second.first;
+            check         = same->second;
             model.laws[l] = law->with_rate_time(check.rate_time);
           }
         else if (r.automatic)
@@ -308,7 +308,7 @@ namespace
           }
         else
           check = laws::check_rate_step(*law, nodes[l], dt);
-        done.emplace(key, std::make_pair(check, model.laws[l]));
+        done.emplace(key, check);
         r.seconds   = std::chrono::duration<double>(Clock::now() - started).count();
         r.rate_time = check.rate_time;
         r.passed    = check.passed;

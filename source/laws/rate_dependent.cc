@@ -36,6 +36,7 @@
 #include <cfm/laws/law_kernel.h>
 #include <cfm/laws/rate_dependent.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace cfm::laws
@@ -368,9 +369,7 @@ namespace cfm::laws
             }
           catch (const std::invalid_argument &)
             {
-              p.rate_time = -1; // NaN below
-              in.fail("Opening rate relaxation time [s]",
-                      "must be 'auto' or a time >= 0 [s] (0: the step's own rate)");
+              p.rate_time = std::nan(""); // not a number: refused below, with the choices
             }
           if (!(p.rate_time >= 0))
             in.fail("Opening rate relaxation time [s]",
@@ -425,7 +424,7 @@ namespace cfm::laws
          "that only far below the stable bound (the rate acts as a dashpot). auto: the "
          "smallest tau (in steps of 2) at which the run's step gives the law's converged "
          "response, measured before the run (printed, and in summary.json). Every run checks "
-         "its tau so and stops with the numbers if the step cannot integrate it. "
+         "its tau so and warns with the numbers if the step cannot integrate it. "
          "doc/model-notes.md \"Which opening rate\"."}};
     }
   } // namespace

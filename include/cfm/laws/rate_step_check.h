@@ -10,7 +10,7 @@
 // stable step and 117.6 MPa once the step is 1/40 of that (tests/laws/rate_step_check_test.cc).
 //
 // The check drives one interface point the way the mesh does at its lightest node
-// (the smallest node mass per unit interface area, model::rate_check_node): two faces
+// (the smallest node mass per unit interface area, model::rate_check_nodes): two faces
 // of mass mu per unit area, each held by the bulk's stiffness per unit area at that
 // node (its Gershgorin row sum over its interface area: the node's share of the
 // stable-step bound) whose far end moves away at V/2, so that the point opens at
