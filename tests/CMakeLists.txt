@@ -124,6 +124,21 @@ add_test(NAME mpi_pmma_strip_probes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sce
          --set "Probe left/Quantities = displacement, velocity, stress"
          --set "Probe right/Points = 26, 7" --set "Probe right/Interval [s] = 0.37e-6"
          --set "Probe right/Quantities = displacement, velocity, stress")
+# A rate law (RD-F on the quick mesh, 30 us: 139 points fail, the pole guard caps
+# 57,000 point-steps) to 1e-10 as every scene. Its opening rate is a difference
+# quotient, so the round-off by which the ranks' sums differ enters it divided by
+# dt: with a lag of one step (what `auto` picks for xi = 1 here) that is 1e-5
+# relative in the interface energy, and R6's xi = 0.2 bracket (unbounded slope at
+# rest) amplifies it further (1.3e-6 with its auto lag). With a lag of 1 us and
+# xi = 1 the two agree to 1e-10: what this test checks, i.e. that every rank
+# runs each point's law on the same state.
+add_test(NAME mpi_pmma_strip_rate_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm
+         --set "Interface upper-lower/Law = RD-F" --set "Interface upper-lower/Strength rate exponent xi = 1"
+         --set "Interface upper-lower/Opening rate relaxation time [s] = 1e-6"
+         --set "Simulation/End time [s] = 30e-6" --set "Output/Write fields = false")
+set_tests_properties(mpi_pmma_strip_rate_law PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_test(NAME mpi_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2)
 set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene mpi_interrupt

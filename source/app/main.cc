@@ -764,7 +764,22 @@ namespace
                     causes += "Interface " + r.interface + ": the step does not integrate its "
                               "rate law (the check before the run). ";
                 if (!stop_hint.empty())
-                  causes += "Known for this configuration: " + stop_hint;
+                  causes += "Known for this configuration: " + stop_hint + " ";
+                // Central differences crossing the laws' stiffness kinks (open and
+                // closed, a broken edge's penalty, contact) create energy at a rate
+                // that grows steeply with the step (doc/model-notes.md): the first
+                // remedy whatever the measurement says.
+                if (solver->safety_factor() > 0.15)
+                  {
+                    char text[400];
+                    std::snprintf(text, sizeof text,
+                                  "The step is %.2g of the stable bound: a smaller "
+                                  "'Simulation/Safety factor' is the first thing to try (R6's "
+                                  "all-breakable strip at N = 4 blew up at 0.4, kept its books "
+                                  "to 3e-4 and 9e-4 for 60 us at 0.3 and 0.2). ",
+                                  solver->safety_factor());
+                    causes += text;
+                  }
                 stop_message = monitor.message() + ". " + causes;
                 if (root)
                   std::cerr << "\ncfm: error: " << monitor.message() << ". " << causes

@@ -968,46 +968,57 @@ namespace cfm::dynamics
     // residual friction (Eq 5-8) act on the pair. The opening is small on purpose:
     // the nodes of a paired face are not contact nodes, and a fragment that has
     // swung away with its faces still paired would pass through whatever it meets.
+    // Checked every step: checked every 10, a freed triangle next to R6's slit tip
+    // kept its faces paired while it flew off and the run blew up (doc/reproduction/
+    // R6.md, the branching run). The scan for newly broken edges reads two bytes per
+    // edge; the paired ones are kept in a list.
     constexpr double release_opening = 0.05;
-    for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
+    const std::size_t n_edges = m.n_interface_points / 2;
+    const unsigned char *broken = state.broken.data();
+    for (std::size_t e = 0; e < n_edges; ++e)
+      if (released[2 * e] == 0 && broken[2 * e] && broken[2 * e + 1])
+        {
+          const unsigned *pn = &m.point_nodes[4 * e];
+          contact_handle[e]  = contact->add_broken_interface_edge(
+            pn[0], pn[2], pn[1], pn[3], m.point_normal[4 * e], m.point_normal[4 * e + 1]);
+          released[2 * e] = released[2 * e + 1] = 1;
+          paired_edges.push_back(e);
+        }
+    std::size_t kept = 0;
+    for (const std::size_t e : paired_edges)
       {
         const std::size_t p0 = 2 * e, p1 = p0 + 1;
-        if (released[p0] == 2 || !state.broken[p0] || !state.broken[p1])
-          continue;
-        const unsigned *pn = &m.point_nodes[2 * p0];
-        if (released[p0] == 0) // just broken: its faces become contact surfaces
-          {
-            contact_handle[e] = contact->add_broken_interface_edge(
-              pn[0], pn[2], pn[1], pn[3], m.point_normal[2 * p0], m.point_normal[2 * p0 + 1]);
-            released[p0] = released[p1] = 1;
-          }
         double nx, ny;
         current_normal(p0, nx, ny);
-        const double L    = edge_length[e];
-        bool         away = false;
-        double       stored = 0;
+        const double L = edge_length[e];
+        double opening[2], slip[2];
+        bool   away = false;
         for (const std::size_t p : {p0, p1})
           {
             const int    a = point_dof[2 * p], b = point_dof[2 * p + 1];
             const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
-            const double opening = jx * nx + jy * ny, slip = -jx * ny + jy * nx;
-            away = away || std::abs(slip) > 0.5 * L || opening > release_opening * L;
-            stored += m.point_area[p] *
-                      m.laws[m.point_law[p]]->stored_energy(opening, slip, state.get(p));
+            opening[p - p0] = jx * nx + jy * ny, slip[p - p0] = -jx * ny + jy * nx;
+            away = away || std::abs(slip[p - p0]) > 0.5 * L || opening[p - p0] > release_opening * L;
           }
         if (!away)
-          continue;
+          {
+            paired_edges[kept++] = e;
+            continue;
+          }
+        // What the law held goes with it: booked as dissipated.
+        for (const std::size_t p : {p0, p1})
+          released_energy += m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(
+                                                 opening[p - p0], slip[p - p0], state.get(p));
         released[p0] = released[p1] = 2;
-        released_energy += stored; // what the law held goes with it: booked as dissipated
         contact->release_interface_edge(contact_handle[e]);
       }
+    paired_edges.resize(kept);
   }
 
   void ExplicitSolver::step(const bool measure)
   {
-    // Broken interfaces join contact, separated ones leave the law (checked every
-    // 10 steps: the faces move a small fraction of an edge in that time).
-    if (!released.empty() && step_count % 10 == 0)
+    // Broken interfaces join contact, separated ones leave the law.
+    if (!released.empty())
       release_separated_interfaces();
     // A relaxation measures its unbalanced-force ratio every ratio_check_interval
     // steps (a measured step evaluates every cell and point in the general code).

@@ -51,7 +51,10 @@ namespace cfm::laws
       using Parameters = RateDependentParameters;
       static constexpr bool rate_dependent = true;
       static constexpr unsigned n_fields      = 9;
-      static constexpr unsigned common_fields = full ? 0 : 6;
+      /// RD-P's common path is the thesis law's plus the rate (fields 0..5); RD-F's
+      /// sets every field and books the hardening overstress (full_common_path).
+      static constexpr unsigned common_fields = full ? 9 : 6;
+      static constexpr bool     common_dissipates = full;
 
       static std::vector<HistoryField> fields()
       {
@@ -101,7 +104,73 @@ namespace cfm::laws
           return h.field[rd_strength] * (1.0 - h.field[rd_damage]) / h.field[rd_max_opening];
         const double c = full ? euler * h.field[rd_strength] / b.normal_stiffness :
                                 b.critical_opening;
-        return b.normal_stiffness * std::exp(-deff / c);
+        return b.normal_stiffness * exp_vectorizable(-deff / c);
+      }
+
+      /// The rate the law responds to this step (filtered_rate): delta_eff's change
+      /// since the last step, none if the point was closed then (prev < 0).
+      static double opening_rate(const Parameters &L, const double deff, const double prev,
+                                 const double rate_old, const double dt)
+      {
+        return filtered_rate(rate_old, prev >= 0.0 && dt > 0.0 ? (deff - prev) / dt : 0.0, dt,
+                             L.rate_time);
+      }
+
+      /// RD-F's hardening traction above the static curve's at x for delta'_ct = cc.
+      static double overstress(const CfmLawParameters &b, const double x, const double cc)
+      {
+        return b.normal_stiffness * x *
+               (exp_vectorizable(-x / cc) - exp_vectorizable(-x / b.critical_opening));
+      }
+
+      /// RD-F's common path: an intact point still hardening that, open, does not
+      /// pass its peak in this step (Eq 8-12, 8-16's hardening part and the
+      /// overstress booked as general() books it) or, closed, stays within Eq 5-6's
+      /// reversible shear hardening. The same expressions as general(), branch-free,
+      /// so that the vector kernel runs them for a block of points (the bracket's
+      /// pow is pow_vectorizable in both); false: the point needs general().
+      template <class P>
+      static bool full_common_path(const Parameters &L, P &pt)
+      {
+        const CfmLawParameters &b  = L.base;
+        const double            dn = pt.delta_n, ds = pt.delta_s, kt = b.normal_stiffness;
+        const bool              tension = dn >= 0.0;
+        // Open: the tension law in delta_eff, its rate and its raised strength.
+        const double deff     = std::sqrt(dn * dn + b.shear_weight * ds * ds);
+        const double prev     = pt.get(rd_previous_opening);
+        const double rate     = opening_rate(L, deff, prev, pt.get(rd_opening_rate), pt.dt);
+        const double multiplier = rate_multiplier(rate, L.strength_reference, L.strength_exponent,
+                                                  L.alpha, L.cap);
+        const double strength = b.tensile_strength * multiplier;
+        const double c        = euler * strength / kt;
+        const double hm0      = pt.get(rd_max_opening);
+        const double d_old    = prev >= 0.0 ? prev : deff;
+        const double c_old    = euler * pt.get(rd_strength) / kt;
+        const double booked =
+          0.5 * (overstress(b, d_old, c_old) + overstress(b, deff, c)) * (deff - d_old);
+        const double s = kt * exp_vectorizable(-deff / c);
+        // Closed: Eq 5-6 up to delta_cs (as evaluate_general for an undamaged point).
+        const double abs_ds    = std::fabs(ds);
+        const double ts_closed = b.shear_stiffness * ds * exp_vectorizable(-abs_ds * b.inv_critical_slip);
+        // One double per bound (law_kernel.h: GCC vectorises a select of those).
+        const double past_peak = (deff > c) & (deff >= hm0) ? 1.0 : -1.0;
+        const double excess    = std::max(tension ? past_peak : abs_ds - b.closed_limit,
+                                          pt.get(rd_softening_onset) > 0.0 ? 1.0 : -1.0);
+        if (!pt.common((pt.broken() == 0) & (excess <= 0.0)))
+          return false;
+        const double ts = tension ? s * b.shear_weight * ds : ts_closed;
+        pt.traction(tension ? s * dn : kt * dn, ts);
+        pt.set(rd_max_opening, tension & (deff > hm0) ? deff : hm0);
+        pt.set(rd_shear_traction, tension ? 0.0 : ts);
+        pt.set(rd_previous_slip, ds);
+        pt.set(rd_previous_opening, tension ? deff : -1.0);
+        pt.set(rd_damage, pt.get(rd_damage));
+        pt.set(rd_opening_rate, tension ? rate : 0.0);
+        pt.set(rd_strength, tension ? strength : pt.get(rd_strength));
+        pt.set(rd_softening_onset, pt.get(rd_softening_onset));
+        pt.set(rd_cap_hits, pt.get(rd_cap_hits) + (tension & (multiplier >= L.cap) ? 1.0 : 0.0));
+        pt.dissipate(tension ? booked : 0.0);
+        return true;
       }
 
       template <class P>
@@ -126,7 +195,7 @@ namespace cfm::laws
                 return;
               }
           }
-        else if (pt.common(false)) // no common path: RD-F's hardening needs pow
+        else if (full_common_path(L, pt))
           return;
         if constexpr (P::full)
           general(L, pt);
@@ -162,9 +231,7 @@ namespace cfm::laws
         const double open = dn > 0.0 ? dn : 0.0;
         const double deff = std::sqrt(open * open + b.shear_weight * ds * ds);
         const double prev = h0.field[rd_previous_opening];
-        const double rate = filtered_rate(h0.field[rd_opening_rate],
-                                          prev >= 0.0 && pt.dt > 0.0 ? (deff - prev) / pt.dt : 0.0,
-                                          pt.dt, L.rate_time);
+        const double rate = opening_rate(L, deff, prev, h0.field[rd_opening_rate], pt.dt);
         const double d_old = prev >= 0.0 ? prev : deff; // where the step's booking starts
         const double hm0   = h0.field[rd_max_opening];
         double       hm = hm0, D = h0.field[rd_damage];
@@ -176,9 +243,10 @@ namespace cfm::laws
             double c = b.critical_opening; // delta'_ct (RD-P: delta_ct)
             if constexpr (full)
               {
-                strength = b.tensile_strength * rate_multiplier(rate, L.strength_reference,
-                                                                L.strength_exponent, L.alpha,
-                                                                L.cap, &capped);
+                const double m = rate_multiplier(rate, L.strength_reference,
+                                                 L.strength_exponent, L.alpha, L.cap);
+                capped   = m >= L.cap;
+                strength = b.tensile_strength * m;
                 c = euler * strength / kt;
               }
             const bool loading = deff >= hm0;
@@ -194,10 +262,7 @@ namespace cfm::laws
                 // waves load and unload every point).
                 const double c_old = euler * h0.field[rd_strength] / kt;
                 const double x1    = onsets ? std::max(d_old, c) : deff;
-                auto overstress    = [&](const double x, const double cc) {
-                  return kt * x * (std::exp(-x / cc) - std::exp(-x / b.critical_opening));
-                };
-                booked += 0.5 * (overstress(d_old, c_old) + overstress(x1, c)) * (x1 - d_old);
+                booked += 0.5 * (overstress(b, d_old, c_old) + overstress(b, x1, c)) * (x1 - d_old);
               }
             hm = std::max(hm0, deff);
             if (onsets)
@@ -219,9 +284,10 @@ namespace cfm::laws
           }
         if (envelope)
           {
-            const double ultimate =
-              b.ultimate_opening * rate_multiplier(rate, L.opening_reference, L.opening_exponent,
-                                                   L.alpha, L.cap, &capped);
+            const double m = rate_multiplier(rate, L.opening_reference, L.opening_exponent,
+                                             L.alpha, L.cap);
+            capped                = capped || m >= L.cap;
+            const double ultimate = b.ultimate_opening * m;
             const double span  = ultimate - onset;
             const double D_new = span > 0.0 ? std::max(D, (deff - onset) / span) : 1.0;
             double       x1 = deff, s1 = 0;
@@ -265,7 +331,7 @@ namespace cfm::laws
         if (soft)
           s = strength * (1.0 - D) / hm;
         else
-          s = kt * std::exp(-deff / (full ? euler * strength / kt : b.critical_opening));
+          s = kt * exp_vectorizable(-deff / (full ? euler * strength / kt : b.critical_opening));
         const double ts = s * b.shear_weight * ds;
         pt.set(rd_shear_traction, dn < 0.0 ? ts : 0.0);
         pt.set(rd_previous_slip, ds);

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace cfm::laws;
@@ -71,39 +72,32 @@ namespace
 
 TEST(RateDependent, MultiplierAgainstHandValues)
 {
-  bool capped = false;
+  // pow_vectorizable: a few ulp of the bracket (vector_exp_test.cc), hence 4 ulp of
+  // the multiplier's size below where an exact decimal is expected.
+  const double ulp = std::numeric_limits<double>::epsilon();
   // Eq 8-11, alpha = 0.75: rate 4, r 10 -> 4/(10 - 1) = 4/9; (4/9)^1.5 = 8/27.
-  EXPECT_NEAR(rate_multiplier(4, 10, 1.5, 0.75, 100, &capped), 1 + 8.0 / 27, 1e-15);
+  EXPECT_NEAR(rate_multiplier(4, 10, 1.5, 0.75, 100), 1 + 8.0 / 27, 4 * ulp);
   // (4/9)^0.5 = 2/3.
-  EXPECT_NEAR(rate_multiplier(4, 10, 0.5, 0.75, 100, &capped), 1 + 2.0 / 3, 1e-15);
+  EXPECT_NEAR(rate_multiplier(4, 10, 0.5, 0.75, 100), 1 + 2.0 / 3, 4 * ulp);
   // rate 2, r 2.5, eta 1: 2/(2.5 - 0.5) = 1 -> 2.
-  EXPECT_NEAR(rate_multiplier(2, 2.5, 1, 0.75, 100, &capped), 2.0, 1e-15);
+  EXPECT_NEAR(rate_multiplier(2, 2.5, 1, 0.75, 100), 2.0, 4 * 2 * ulp);
   // alpha = 1: no pole, 1 + rate/r.
-  EXPECT_NEAR(rate_multiplier(30, 10, 1, 1.0, 100, &capped), 4.0, 1e-15);
-  EXPECT_FALSE(capped);
+  EXPECT_NEAR(rate_multiplier(30, 10, 1, 1.0, 100), 4.0, 4 * 4 * ulp);
   // Closing or at rest: no rate effect (spec §4).
-  EXPECT_EQ(rate_multiplier(-5, 10, 1.5, 0.75, 100, &capped), 1.0);
-  EXPECT_EQ(rate_multiplier(0, 10, 1.5, 0.75, 100, &capped), 1.0);
-  EXPECT_FALSE(capped);
+  EXPECT_EQ(rate_multiplier(-5, 10, 1.5, 0.75, 100), 1.0);
+  EXPECT_EQ(rate_multiplier(0, 10, 1.5, 0.75, 100), 1.0);
 }
 
 TEST(RateDependent, PoleGuardCapsAndCounts)
 {
-  bool capped = false;
   // The pole of r = 9, alpha = 0.75 is at 36 m/s: at and above it, the cap.
-  EXPECT_EQ(rate_multiplier(36, 9, 1.5, 0.75, 50, &capped), 50.0);
-  EXPECT_TRUE(capped);
-  capped = false;
-  EXPECT_EQ(rate_multiplier(80, 9, 1.5, 0.75, 50, &capped), 50.0);
-  EXPECT_TRUE(capped);
+  EXPECT_EQ(rate_multiplier(36, 9, 1.5, 0.75, 50), 50.0);
+  EXPECT_EQ(rate_multiplier(80, 9, 1.5, 0.75, 50), 50.0);
   // Just below it the bracket is huge: capped too. (35.9: 35.9/0.025 = 1436.)
-  capped = false;
-  EXPECT_EQ(rate_multiplier(35.9, 9, 1.5, 0.75, 50, &capped), 50.0);
-  EXPECT_TRUE(capped);
+  EXPECT_EQ(rate_multiplier(35.9, 9, 1.5, 0.75, 50), 50.0);
   // Below the cap: not counted. 18 m/s: 18/4.5 = 4, 4^1.5 = 8.
-  capped = false;
-  EXPECT_NEAR(rate_multiplier(18, 9, 1.5, 0.75, 50, &capped), 9.0, 1e-14);
-  EXPECT_FALSE(capped);
+  EXPECT_NEAR(rate_multiplier(18, 9, 1.5, 0.75, 50), 9.0, 1e-14);
+  EXPECT_LT(rate_multiplier(18, 9, 1.5, 0.75, 50), 50.0);
 
   // The law counts the capped steps per point: opening at 50 m/s (above RD-P's
   // pole at 36 m/s), every softening step is capped and delta_fin = cap delta_ut.
@@ -194,8 +188,7 @@ TEST(RateDependent, DamageStaysMonotoneWhileTheUltimateOpeningMoves)
         else if (h.field[rd_max_opening] > before && d > dct)
           {
             // On the envelope: the formula with this step's delta'_ut.
-            bool         c   = false;
-            const double ult = dut * rate_multiplier(speed, 9, 1.5, 0.75, 100, &c);
+            const double ult = dut * rate_multiplier(speed, 9, 1.5, 0.75, 100);
             largest_formula  = std::max(largest_formula, (d - dct) / (ult - dct));
             ASSERT_NEAR(D, largest_formula, 1e-9) << "at delta " << d;
           }
@@ -238,8 +231,7 @@ TEST(RateDependent, EnergyAtConstantSpeedIsTheAreaUnderItsCurve)
   const double kt = 5.83e14, tc = 75e6, dct = e * tc / kt, dut = 7.54e-6;
   for (const double v : {0.5, 3.0, 12.0})
     {
-      bool         capped = false;
-      const double ult    = dut * rate_multiplier(v, 9, 1.5, 0.75, 100, &capped);
+      const double ult    = dut * rate_multiplier(v, 9, 1.5, 0.75, 100);
       const double dt     = ult / v / 1e5;
       {
         auto         law  = make_law("RD-P", pmma(), opening_only(9, 1.5));
@@ -258,7 +250,7 @@ TEST(RateDependent, EnergyAtConstantSpeedIsTheAreaUnderItsCurve)
         PointHistory h    = law->initial(false);
         double       peak = 0;
         const double area = open_at_speed(*law, h, v, dt, &peak);
-        const double m_t  = rate_multiplier(v, 2, 0.2, 0.75, 100, &capped);
+        const double m_t  = rate_multiplier(v, 2, 0.2, 0.75, 100);
         const double c = dct * m_t, t_peak = tc * m_t;
         const double G = kt * c * c * (1 - 2 / e) + 0.5 * t_peak * (ult - c);
         std::printf("RD-F at %4.1f m/s: t'_c %.1f MPa (peak seen %.1f), G %.2f J/m^2, "

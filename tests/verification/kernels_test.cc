@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 using namespace cfm;
 
@@ -37,14 +39,22 @@ namespace
   /// potential: the laws use `Mixed mode = potential` (its own kernel); with two
   /// materials the third law stays the thesis's, with its own kernel beside the
   /// potential's (runs of points of one law type per block).
+  /// rate_law: "RD-P" or "RD-F" on the one material instead of the thesis's law,
+  /// with a rate relaxation time of ~3 steps (the filtered rate's code runs too),
+  /// RD-F's strength exponent xi; tolerance: see the checks at the end.
   void compare(const bool body_force_and_damping, const bool two_materials = false,
-               const bool potential = false)
+               const bool potential = false, const char *rate_law = nullptr,
+               const char *xi = "1", const double tolerance = 1e-9, const bool striped = false)
   {
     constexpr double E = 10e9, rho = 2500, h = 0.01, thickness = 0.01;
     // Two materials (a stiffer right half, its own laws): the kernels' per-cell
     // elasticity and per-point law lookups instead of the single-material ones.
     const auto mesh = test::rectangle(24, 12, 24 * h, 12 * h, true, [&](double x, double) {
-      return two_materials && x > 12 * h ? std::string("right") : std::string("body");
+      // Striped: the materials alternate every column of cells, so that a block
+      // holds short runs of each (the kernel gathers each point's parameters);
+      // halves: long runs (each run's parameters as constants).
+      const bool right = striped ? int(x / h) % 2 == 1 : x > 12 * h;
+      return two_materials && right ? std::string("right") : std::string("body");
     });
     model::ModelSpec spec;
     spec.thickness           = thickness;
@@ -57,6 +67,20 @@ namespace
                             {"Open shear stiffness", open_shear}});
     };
     spec.interface_materials = {{"body", "body", law(k, k / 4, 5e6, 5e6, 30, 50)}};
+    if (rate_law)
+      {
+        // The test's opening speeds (~1 m/s) against r_t = r_delta = 20 m/s:
+        // strength and ultimate opening raised by 1.3-1.6 (so that points still fail in tension
+        // within the 150 steps), some capped at 5.
+        std::map<std::string, std::string> entries = {
+          {"Opening rate reference r_delta [m/s]", "20"}, {"Opening rate exponent eta", "1.5"},
+          {"Rate multiplier cap", "5"}, {"Opening rate relaxation time [s]", "3e-7"}};
+        if (std::string(rate_law) == "RD-F")
+          entries.insert({{"Strength rate reference r_t [m/s]", "20"},
+                          {"Strength rate exponent xi", xi}});
+        auto p = spec.interface_materials[0].law->properties();
+        spec.interface_materials[0].law = laws::make_law(rate_law, p, entries);
+      }
     if (two_materials)
       {
         spec.regions.push_back(test::region("right", model::RegionType::breakable, 2 * E, 0.25, rho));
@@ -121,18 +145,19 @@ namespace
       {
         const auto a = kernels.history(p), b = general.history(p);
         bool differs = a.broken != b.broken ||
-                       std::abs(a.dissipated - b.dissipated) > 1e-9 * dissipated_scale;
+                       std::abs(a.dissipated - b.dissipated) > tolerance * dissipated_scale;
         for (unsigned k = 0; k < laws::max_history_fields; ++k)
-          differs = differs || std::abs(a.field[k] - b.field[k]) > 1e-9 * scale[k];
+          differs = differs || std::abs(a.field[k] - b.field[k]) > tolerance * scale[k];
         history_differs += differs;
+
       }
     const auto b = count_branches(model, general);
     test::report("kernels vs general code, %d steps%s%s%s: max |du|/max|u| = %.2e, max |dv|/max|v| = "
                  "%.2e, points whose history differs: %u; general run: %u damaged, %u broken in "
                  "tension, %u in shear, %u in friction of %zu",
                  steps, body_force_and_damping ? " (body force, damping 0.05)" : "",
-                 two_materials ? " (two materials, three laws)" : "",
-                 potential ? " (mixed-mode potential)" : "", du / u_max,
+                 two_materials ? (striped ? " (two materials in stripes, three laws)" : " (two materials, three laws)") : "",
+                 potential ? " (mixed-mode potential)" : rate_law ? (std::string(" (") + rate_law + ", xi " + xi + ")").c_str() : "", du / u_max,
                  dv / v_max, history_differs, b.damaged, b.broken_tension, b.broken_shear, b.friction,
                  model.n_interface_points);
     // Every branch visited, or the comparison would prove nothing about it.
@@ -144,8 +169,9 @@ namespace
     // differ only by the compiler's fused multiply-adds and vector reassociation,
     // amplified by the fracture to ~1e-13 here. 1e-9 keeps a margin of ~1e4 and still
     // separates round-off from any wrong branch or missing term (O(1) differences).
-    EXPECT_LT(du / u_max, 1e-9);
-    EXPECT_LT(dv / v_max, 1e-9);
+    // (RD-F with xi < 1: see its test.)
+    EXPECT_LT(du / u_max, tolerance);
+    EXPECT_LT(dv / v_max, tolerance);
     EXPECT_EQ(history_differs, 0u);
   }
 } // namespace
@@ -153,5 +179,21 @@ namespace
 TEST(Kernels, EqualTheGeneralCode) { compare(false); }
 TEST(Kernels, EqualTheGeneralCodeWithBodyForceAndDamping) { compare(true); }
 TEST(Kernels, EqualTheGeneralCodeWithTwoMaterials) { compare(false, true); }
+TEST(Kernels, EqualTheGeneralCodeWithTwoMaterialsInStripes)
+{
+  compare(false, true, false, nullptr, "1", 1e-9, true);
+}
 TEST(Kernels, EqualTheGeneralCodeWithThePotential) { compare(true, false, true); }
 TEST(Kernels, EqualTheGeneralCodeWithThePotentialAndTheThesisLaw) { compare(false, true, true); }
+TEST(Kernels, EqualTheGeneralCodeWithRdP) { compare(false, false, false, "RD-P"); }
+TEST(Kernels, EqualTheGeneralCodeWithRdF) { compare(true, false, false, "RD-F"); }
+// R6's xi = 0.2: the bracket (rate/r_t)^xi has an unbounded slope at rest, so the
+// round-off by which the two runs' fused multiply-adds differ in a resting point's
+// rate (a difference quotient: ulp(delta)/dt ~ 1e-8 m/s here) moves its strength by
+// far more than an ulp: measured 2.6e-9 in v after 150 steps, against 6e-14 with
+// xi = 1 above (the same code). 1e-7 keeps a margin of 40 and still catches a
+// wrong branch or term (O(1)).
+TEST(Kernels, EqualTheGeneralCodeWithRdFAtItsR6Exponent)
+{
+  compare(true, false, false, "RD-F", "0.2", 1e-7);
+}

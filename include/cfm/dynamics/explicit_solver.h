@@ -318,6 +318,7 @@ namespace cfm::dynamics
     /// released (contact alone acts between its faces).
     std::vector<unsigned char> released;
     std::vector<std::size_t>   contact_handle; ///< per edge, from add_broken_interface_edge
+    std::vector<std::size_t>   paired_edges;   ///< broken edges with released == 1
     struct ToolState
     {
       std::array<double, 2> d{0, 0}, v{0, 0}; ///< displacement, velocity at t - dt/2

@@ -13,6 +13,8 @@
 //                                      // on the common path: no bool there)
 //   static constexpr unsigned n_fields; static std::vector<HistoryField> fields();
 //   static constexpr unsigned common_fields; // the common path sets fields [0, this)
+//   static constexpr bool common_dissipates;  // optional (false): the common path
+//                                             // books dissipated energy (point.dissipate)
 //   template <class P> static void respond(const Parameters &, P &point);
 //   static double stored_energy(const Parameters &, double dn, double ds, const PointHistory &);
 //   static double damage(const Parameters &, const PointHistory &);
@@ -36,6 +38,7 @@
 #include <cfm/laws/law.h>
 
 #include <algorithm>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 
@@ -76,6 +79,7 @@ namespace cfm::laws
     std::size_t           p, i;
     double                tn, ts;
     double                ok; ///< 1 where the common path holds (a double: see common_point)
+    double                dissipated = 0; ///< what the common path booked [J/m^2]
 
     // A constructor, not an aggregate with default members: GCC zero-fills such
     // an aggregate with a memset, which stops the loop from vectorising.
@@ -83,7 +87,7 @@ namespace cfm::laws
                 const unsigned char *broken_, double (*next_)[kernel_block], const std::size_t p_,
                 const std::size_t i_)
       : delta_n(dn), delta_s(ds), dt(dt_), f(fields), broken_flag(broken_), next(next_), p(p_),
-        i(i_), tn(0), ts(0), ok(0)
+        i(i_), tn(0), ts(0), ok(0), dissipated(0)
     {}
 
     bool          common(const bool holds) { return ok = holds ? 1.0 : 0.0, true; }
@@ -91,9 +95,18 @@ namespace cfm::laws
     void set(const unsigned k, const double x) { next[k][i] = x; } ///< k < L::common_fields
     unsigned char broken() const { return broken_flag[p]; }
     void          fail(unsigned char) {}
-    void          dissipate(double) {}
+    void          dissipate(const double e) { dissipated += e; }
     void          traction(const double n, const double s_) { tn = n, ts = s_; }
   };
+
+  /// Whether L's common path books dissipated energy (L::common_dissipates).
+  template <class L, class = void>
+  struct common_dissipates : std::false_type
+  {};
+  template <class L>
+  struct common_dissipates<L, std::void_t<decltype(L::common_dissipates)>>
+    : std::bool_constant<L::common_dissipates>
+  {};
 
   template <class L>
   class KernelOf final : public LawKernel
@@ -105,18 +118,27 @@ namespace cfm::laws
 
     explicit KernelOf(const std::vector<const Parameters *> &by_material)
     {
-      std::size_t used = 0;
-      for (const auto *p : by_material)
-        used += p != nullptr;
-      one = used == 1;
+      // One parameter set when every material of this law type has the same
+      // constants (R6's all-breakable strip: three interface materials, one law):
+      // the loop then reads them as constants instead of gathering them per point.
+      // Compared byte for byte: a difference in padding only costs that speed.
+      const Parameters *shared = nullptr;
+      one                      = true;
       for (const auto *p : by_material)
         if (p)
           {
-            if (one)
-              table.assign(1, *p);
-            first = *p;
+            if (!shared)
+              shared = p;
+            else if (std::memcmp(static_cast<const void *>(shared), static_cast<const void *>(p),
+                                 sizeof(Parameters)) != 0)
+              one = false;
           }
-      if (!one)
+      if (shared)
+        first = *shared;
+      one = one && shared;
+      if (one)
+        table.assign(1, first);
+      else
         for (const auto *p : by_material)
           table.push_back(p ? *p : first); // other laws' materials: never read
     }
@@ -130,10 +152,11 @@ namespace cfm::laws
           return;
         }
       unsigned char  other[kernel_block];
-      double         next[L::common_fields > 0 ? L::common_fields : 1][kernel_block];
-      const unsigned n_other =
-        one ? vector_pass<true>(b, other, next) : vector_pass<false>(b, other, next);
-      const std::size_t n = b.end - b.begin;
+      // The common fields' new values, then (a law whose common path dissipates)
+      // the new dissipated energy in the last row.
+      double         next[n_next > 0 ? n_next : 1][kernel_block];
+      const unsigned    n_other = several_materials_pass(b, other, next);
+      const std::size_t n       = b.end - b.begin;
       if (n_other > 0)
         for (std::size_t i = 0; i < n; ++i)
           if (other[i])
@@ -143,13 +166,19 @@ namespace cfm::laws
               scalar(b, b.begin + i, nullptr);
               for (unsigned k = 0; k < L::common_fields; ++k)
                 next[k][i] = b.state.field[k][b.begin + i];
+              if constexpr (dissipates)
+                next[L::common_fields][i] = b.state.dissipated[b.begin + i];
             }
       for (unsigned k = 0; k < L::common_fields; ++k)
         std::copy_n(next[k], n, b.state.field[k] + b.begin);
+      if constexpr (dissipates)
+        std::copy_n(next[L::common_fields], n, b.state.dissipated + b.begin);
     }
 
   private:
-    std::vector<Parameters> table;
+    static constexpr bool     dissipates = common_dissipates<L>::value;
+    static constexpr unsigned n_next     = L::common_fields + (dissipates ? 1 : 0);
+    std::vector<Parameters>   table;
     Parameters              first{};
     bool                    one = true;
 
@@ -163,7 +192,7 @@ namespace cfm::laws
     /// 5-10; face A gets the opposite).
     struct CommonResult
     {
-      double tn, ts, ok;
+      double tn, ts, ok, dissipated;
     };
 
     /// The point function on the common path, for the loop below. A function of
@@ -179,27 +208,59 @@ namespace cfm::laws
     {
       VectorPoint pt(dn, ds, dt, f, brk, next, p, i);
       L::respond(q, pt);
-      return {pt.tn, pt.ts, pt.ok};
+      return {pt.tn, pt.ts, pt.ok, pt.dissipated};
     }
 
+    /// The vector pass over the block: with one parameter set as constants;
+    /// with several, over each run of points of one material as constants where
+    /// the runs are long (materials are regions: their points are mostly
+    /// contiguous), else gathering each point's (GCC vectorises that gather for
+    /// the thesis's law, not for RD-F's larger set).
+    unsigned several_materials_pass(const PointBlock &b, unsigned char *__restrict other,
+                                    double (*__restrict next)[kernel_block]) const
+    {
+      if (one)
+        return vector_pass<true>(b, b.begin, b.end, table.data(), other, next);
+      std::size_t runs = 1;
+      for (std::size_t p = b.begin + 1; p < b.end; ++p)
+        runs += b.point_law[p] != b.point_law[p - 1];
+      if (32 * runs > b.end - b.begin)
+        return vector_pass<false>(b, b.begin, b.end, table.data(), other, next);
+      unsigned n_other = 0;
+      for (std::size_t lo = b.begin; lo < b.end;)
+        {
+          const unsigned law = b.point_law[lo];
+          std::size_t    hi  = lo + 1;
+          while (hi < b.end && b.point_law[hi] == law)
+            ++hi;
+          n_other += vector_pass<true>(b, lo, hi, table.data() + law, other, next);
+          lo = hi;
+        }
+      return n_other;
+    }
+
+    /// Points [lo, hi) of the block; one_law: all of the material *parameters,
+    /// else each of its own (parameters indexed by point_law).
     template <bool one_law>
-    unsigned vector_pass(const PointBlock &b, unsigned char *__restrict other,
+    unsigned vector_pass(const PointBlock &b, const std::size_t lo, const std::size_t hi,
+                         const Parameters *__restrict parameters, unsigned char *__restrict other,
                          double (*__restrict next)[kernel_block]) const
     {
-      const Parameters *__restrict laws = table.data();
+      const Parameters *__restrict laws = parameters;
       const unsigned *__restrict point_law = b.point_law;
       const int *__restrict dof = b.point_dof;
       const double *__restrict nrm = b.normal, *__restrict area = b.area, *__restrict u = b.u;
       double *__restrict pf               = b.point_force;
       const unsigned char *__restrict brk = b.state.broken;
+      [[maybe_unused]] const double *__restrict dissipated = b.state.dissipated;
       const double *f[max_history_fields];
       for (unsigned k = 0; k < max_history_fields; ++k)
         f[k] = b.state.field[k];
-      const std::size_t begin = b.begin, end = b.end, edge0 = begin / 2;
+      const std::size_t begin = b.begin, edge0 = begin / 2;
       const double      dt      = b.dt;
       unsigned          n_other = 0;
 #pragma omp simd reduction(+ : n_other)
-      for (std::size_t p = begin; p < end; ++p)
+      for (std::size_t p = lo; p < hi; ++p)
         {
           const Parameters &q = laws[one_law ? 0 : point_law[p]];
           // int dof indices: the gathers use them as they are (no widening).
@@ -209,6 +270,8 @@ namespace cfm::laws
           const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
           const auto r = common_point(q, jx * nx + jy * ny, -jx * ny + jy * nx, dt, f, brk,
                                       next, p, p - begin);
+          if constexpr (dissipates)
+            next[L::common_fields][p - begin] = dissipated[p] + r.dissipated;
           const double A = area[edge];
           pf[2 * p]      = -A * (r.tn * nx - r.ts * ny);
           pf[2 * p + 1]  = -A * (r.tn * ny + r.ts * nx);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cfm/laws/cfm_law.h>
+#include <cfm/laws/vector_exp.h>
 
 namespace cfm::laws
 {
@@ -40,22 +41,17 @@ namespace cfm::laws
   /// The bracket of Eq 8-11 / 8-12: 1 + (rate/(reference - (1 - alpha) rate))^exponent
   /// for an opening rate > 0, 1 for a closing or resting point (spec §4). At and
   /// above the pole rate = reference/(1 - alpha) the formula has no meaning, and
-  /// near it the multiplier grows without bound: the result is limited to cap, and
-  /// *capped says whether the limit acted (the law counts it per point).
+  /// near it the multiplier grows without bound: the result is limited to cap (> 1),
+  /// so that the result equals cap exactly where the limit acted (the law counts
+  /// those steps per point). Branch-free, with pow_vectorizable, so that the vector
+  /// kernel and the scalar law run the same expression.
   inline double rate_multiplier(const double rate, const double reference,
-                                const double exponent, const double alpha, const double cap,
-                                bool *capped)
+                                const double exponent, const double alpha, const double cap)
   {
-    if (!(rate > 0.0))
-      return 1.0;
     const double denominator = reference - (1.0 - alpha) * rate;
-    const double m = denominator > 0.0 ? 1.0 + std::pow(rate / denominator, exponent) : cap;
-    if (m >= cap)
-      {
-        *capped = true;
-        return cap;
-      }
-    return m;
+    const double raw =
+      denominator > 0.0 ? 1.0 + pow_vectorizable(rate / denominator, exponent) : cap;
+    return rate > 0.0 ? (raw < cap ? raw : cap) : 1.0;
   }
 
   /// Where RD-P and RD-F keep their history (the same layout: RD-P's strength and
