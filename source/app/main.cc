@@ -786,6 +786,35 @@ namespace
                             << "Stopped; the time series up to here is in " << dir << '\n';
                 break;
               }
+            // A cell turned inside out: no force in the model holds it there, and
+            // the energy it then holds is meaningless (R6's all-breakable strip at
+            // N = 14: a freed triangle at the slit tip, then the energy blow-up;
+            // doc/reproduction/R6.md "Branching"). Said where and when, and stopped.
+            if (const auto inverted = solver->first_inverted_cell())
+              {
+                unstable                 = true;
+                const std::size_t c      = inverted->cell;
+                double            cx = 0, cy = 0;
+                for (int j = 0; j < 3; ++j)
+                  cx += model->reference_position[2 * model->cell_nodes[3 * c + j]] / 3,
+                    cy += model->reference_position[2 * model->cell_nodes[3 * c + j] + 1] / 3;
+                char text[700];
+                std::snprintf(text, sizeof text,
+                              "cell %zu (region '%s', reference centroid (%.6g, %.6g) m) is "
+                              "inverted at t = %.4g s (signed area %.3g of its reference): "
+                              "nothing in the model holds a cell turned inside out, and the "
+                              "energy balance after it is meaningless. Its neighbours' closed "
+                              "interface penalties (k_t) or contact pressed a corner through "
+                              "the cell; in R6's strip a smaller 'Simulation/Safety factor' did not prevent "
+                              "it (doc/reproduction/R6.md, \"Branching\")",
+                              c, model->regions[model->cell_region[c]].name.c_str(), cx, cy,
+                              last.time, inverted->area_ratio);
+                stop_message = text;
+                if (root)
+                  std::cerr << "\ncfm: error: " << text << ". Stopped; the time series up to here is in "
+                            << dir << '\n';
+                break;
+              }
             if (verdict == dynamics::EnergyMonitor::Verdict::warn && root)
               std::cerr << "\ncfm: warning: " << monitor.message() << '\n';
             if (scene.quasi_static)

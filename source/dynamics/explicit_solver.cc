@@ -960,6 +960,35 @@ namespace cfm::dynamics
       }
   }
 
+  std::optional<ExplicitSolver::InvertedCell> ExplicitSolver::first_inverted_cell() const
+  {
+    // Each rank its own cells (their nodes' u is current after the step's exchange);
+    // every rank's first one, by rank, in one sum.
+    std::vector<double> found(2 * std::size_t(partition.size), 0.0);
+    for (std::size_t c = partition.cells.begin; c < partition.cells.end; ++c)
+      {
+        const unsigned *cn = &m.cell_nodes[3 * c];
+        double          x[3], y[3], x0[3], y0[3];
+        for (int j = 0; j < 3; ++j)
+          {
+            x0[j] = m.reference_position[2 * cn[j]], y0[j] = m.reference_position[2 * cn[j] + 1];
+            x[j] = x0[j] + u[2 * cn[j]], y[j] = y0[j] + u[2 * cn[j] + 1];
+          }
+        const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        if (area > 0)
+          continue;
+        const double reference = (x0[1] - x0[0]) * (y0[2] - y0[0]) - (x0[2] - x0[0]) * (y0[1] - y0[0]);
+        found[2 * partition.rank]     = double(c) + 1; // 0: none
+        found[2 * partition.rank + 1] = area / reference;
+        break;
+      }
+    sum_over_ranks(found.data(), found.size(), partition);
+    for (int r = 0; r < partition.size; ++r)
+      if (found[2 * r] > 0)
+        return InvertedCell{std::size_t(found[2 * r]) - 1, found[2 * r + 1]};
+    return std::nullopt;
+  }
+
   void ExplicitSolver::release_separated_interfaces()
   {
     // An edge whose two points are broken is handed to general contact once its

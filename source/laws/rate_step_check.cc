@@ -76,7 +76,8 @@ namespace cfm::laws
   }
 
   RateStepCheck check_rate_step(const Law &law, const RateCheckNode &node, const double dt,
-                                const double tolerance, const unsigned refinement)
+                                const double tolerance, const unsigned refinement,
+                                const bool first_failure)
   {
     RateStepCheck check;
     check.rate_time  = law.rate_time();
@@ -103,6 +104,9 @@ namespace cfm::laws
           c.difference = std::max(c.difference, std::abs(s.energy - f.energy) / f.energy);
         check.cases.push_back(c);
         check.passed = check.passed && c.difference <= tolerance;
+        // The drives run fastest first: the slowest costs the most steps.
+        if (first_failure && !check.passed)
+          break;
       }
     return check;
   }
@@ -116,7 +120,7 @@ namespace cfm::laws
         auto         candidate = law.with_rate_time(tau);
         if (!candidate)
           return nullptr;
-        RateStepCheck c = check_rate_step(*candidate, node, dt);
+        RateStepCheck c = check_rate_step(*candidate, node, dt, 0.05, 16, true);
         const bool    ok = c.passed;
         if (tried)
           tried->push_back(std::move(c));

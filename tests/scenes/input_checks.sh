@@ -2,7 +2,8 @@
 # Inputs that must be accepted, warned about, or stopped during the run (issue 8):
 # a byte-order mark, the printed time-step bound typed back, plausibility warnings
 # (printed, in summary.json, errors under --strict), an expression that turns NaN
-# during the run, and mesh-stats counting interface points as a run does.
+# during the run, a cell turned inside out, and mesh-stats counting interface
+# points as a run does.
 # Usage: input_checks.sh SOLVER
 set -u
 solver="$1"
@@ -80,6 +81,17 @@ code=$?
 status="$(value "$work/out-nan-first/summary.json" "['status']")"
 result expression_nan_in_first_step "$([ $code = 2 ] && [ "$status" = bad_input ] && grep -q "became NaN at t = " "$work/nan_first.log" && echo 0 || echo 1)" \
   "exit $code, status $status: $(cat "$work/nan_first.log")"
+
+# A cell turned inside out stops the run there and names the cell: the top of the
+# square thrown down at 2e4 m/s (10x its wave speed) crushes the cells below it
+# within a few steps, which no force in the model resists in time.
+edit good.prm inverted 's/  set End time \[s\] = 1e-5/  set End time [s] = 1e-4\n  set Initial velocity y [m\/s] = -2e4 * (y > 0.9)/'
+"$solver" run "$work/inverted.prm" --output "$work/out-inverted" --quiet > "$work/inverted.log" 2>&1
+code=$?
+status="$(value "$work/out-inverted/summary.json" "['status']")"
+message="$(value "$work/out-inverted/summary.json" "['message']")"
+result inverted_cell_stops_the_run "$([ $code = 3 ] && [ "$status" = unstable ] && echo "$message" | grep -q "^cell [0-9]* (region 'body', reference centroid (.*) m) is inverted at t = " && echo 0 || echo 1)" \
+  "exit $code, status $status: $message"
 
 # mesh-stats counts the interface points a run makes.
 stats="$("$solver" mesh-stats "$work/data/square.msh")"

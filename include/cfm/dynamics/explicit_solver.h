@@ -193,6 +193,16 @@ namespace cfm::dynamics
     double stable_time_step() const { return dt_bound; }
     /// The fraction of the stable bound in use (the automatic choice resolved).
     double safety_factor() const { return safety; }
+
+    /// A cell turned inside out (signed area <= 0 in the current configuration):
+    /// nothing in the model holds it there, and its energy is meaningless.
+    struct InvertedCell
+    {
+      std::size_t cell = 0;
+      double      area_ratio = 1; ///< current signed area / reference area
+    };
+    /// An inverted cell, if any: the lowest rank's first (collective: every rank calls it).
+    std::optional<InvertedCell> first_inverted_cell() const;
     /// The smallest energy the balance error is measured against [J]: 1e-3 of the
     /// energy the scene's loads can put in (estimated at setup from the prescribed
     /// displacements, velocities, tractions, body force, tools and initial

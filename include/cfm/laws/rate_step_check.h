@@ -56,13 +56,16 @@ namespace cfm::laws
     double stiffness_per_area; ///< [Pa/m]
   };
 
-  /// The check of one law at time step dt, against dt/refinement.
+  /// The check of one law at time step dt, against dt/refinement. first_failure:
+  /// stop at the first speed that fails (its cases end there), as `auto` does on
+  /// the rungs it rejects.
   RateStepCheck check_rate_step(const Law &law, const RateCheckNode &node, double dt,
-                                double tolerance = 0.05, unsigned refinement = 16);
+                                double tolerance = 0.05, unsigned refinement = 16,
+                                bool first_failure = false);
 
   /// For `Opening rate relaxation time = auto`: the law with the smallest tau of
   /// 0, dt, 2 dt, 4 dt, ... 1024 dt that passes the check (the checks in order in
-  /// *tried), or null if none does.
+  /// *tried; a rejected one ends at its first failing speed), or null if none does.
   std::shared_ptr<const Law> choose_rate_time(const Law &law, const RateCheckNode &node,
                                               double dt, std::vector<RateStepCheck> *tried);
 } // namespace cfm::laws
