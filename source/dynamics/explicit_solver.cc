@@ -1001,63 +1001,18 @@ namespace cfm::dynamics
     // kept its faces paired while it flew off and the run blew up (doc/reproduction/
     // R6.md, the branching run). The scan for newly broken edges reads two bytes per
     // edge; the paired ones are kept in a list.
-    //
-    // A point that has failed while the other point of its edge holds (a hinge)
-    // stops acting once its faces are 5 % of the edge apart (released = 3): its
-    // frame, the mid-plane of two faces far apart and turning about the hinge, can
-    // flip, and the opening then reads as a closure deeper than the edge under k_t
-    // (R6's all-breakable strip on the thesis's mesh: 90 um open read as 90 um
-    // closed, 1.7 kN on one node within 5 steps, then an inverted cell and the blow-
-    // up). Its edge goes to contact, released at once, when the other point fails.
     constexpr double release_opening = 0.05;
     const std::size_t n_edges = m.n_interface_points / 2;
     const unsigned char *broken = state.broken.data();
-    auto jump = [&](const std::size_t p, const double nx, const double ny, double &opening,
-                    double &slip) {
-      const int    a = point_dof[2 * p], b = point_dof[2 * p + 1];
-      const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
-      opening = jx * nx + jy * ny, slip = -jx * ny + jy * nx;
-    };
-    auto book_release = [&](const std::size_t p, const double opening, const double slip) {
-      // What the law held goes with it: booked as dissipated.
-      released_energy +=
-        m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(opening, slip, state.get(p));
-    };
     for (std::size_t e = 0; e < n_edges; ++e)
-      {
-        const std::size_t p0 = 2 * e, p1 = p0 + 1;
-        const unsigned char r0 = released[p0], r1 = released[p1];
-        if (r0 == 1 || r0 == 2 || (!broken[p0] && !broken[p1]))
-          continue;
-        if (broken[p0] && broken[p1])
-          {
-            const unsigned *pn = &m.point_nodes[4 * e];
-            contact_handle[e]  = contact->add_broken_interface_edge(
-              pn[0], pn[2], pn[1], pn[3], m.point_normal[4 * e], m.point_normal[4 * e + 1]);
-            if (r0 == 3 || r1 == 3)
-              {
-                double nx, ny, opening, slip;
-                current_normal(p0, nx, ny);
-                for (const std::size_t p : {p0, p1})
-                  if (released[p] != 3)
-                    jump(p, nx, ny, opening, slip), book_release(p, opening, slip);
-                released[p0] = released[p1] = 2;
-                contact->release_interface_edge(contact_handle[e]);
-                continue;
-              }
-            released[p0] = released[p1] = 1;
-            paired_edges.push_back(e);
-            continue;
-          }
-        const std::size_t p = broken[p0] ? p0 : p1; // the failed one of a hinge
-        if (released[p] == 3)
-          continue;
-        double nx, ny, opening, slip;
-        current_normal(p0, nx, ny);
-        jump(p, nx, ny, opening, slip);
-        if (opening > release_opening * edge_length[e])
-          book_release(p, opening, slip), released[p] = 3;
-      }
+      if (released[2 * e] == 0 && broken[2 * e] && broken[2 * e + 1])
+        {
+          const unsigned *pn = &m.point_nodes[4 * e];
+          contact_handle[e]  = contact->add_broken_interface_edge(
+            pn[0], pn[2], pn[1], pn[3], m.point_normal[4 * e], m.point_normal[4 * e + 1]);
+          released[2 * e] = released[2 * e + 1] = 1;
+          paired_edges.push_back(e);
+        }
     std::size_t kept = 0;
     for (const std::size_t e : paired_edges)
       {
@@ -1069,7 +1024,9 @@ namespace cfm::dynamics
         bool   away = false;
         for (const std::size_t p : {p0, p1})
           {
-            jump(p, nx, ny, opening[p - p0], slip[p - p0]);
+            const int    a = point_dof[2 * p], b = point_dof[2 * p + 1];
+            const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
+            opening[p - p0] = jx * nx + jy * ny, slip[p - p0] = -jx * ny + jy * nx;
             away = away || std::abs(slip[p - p0]) > 0.5 * L || opening[p - p0] > release_opening * L;
           }
         if (!away)
@@ -1077,8 +1034,10 @@ namespace cfm::dynamics
             paired_edges[kept++] = e;
             continue;
           }
+        // What the law held goes with it: booked as dissipated.
         for (const std::size_t p : {p0, p1})
-          book_release(p, opening[p - p0], slip[p - p0]);
+          released_energy += m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(
+                                                 opening[p - p0], slip[p - p0], state.get(p));
         released[p0] = released[p1] = 2;
         contact->release_interface_edge(contact_handle[e]);
       }

@@ -110,7 +110,7 @@ namespace cfm::laws
     const double        *normal;      ///< unit normal per edge, from edge begin/2
     const double        *area;        ///< tributary area per edge (= per point)
     const double        *u;           ///< displacement
-    const unsigned char *released;    ///< per point (2: its faces are in contact; 3: failed, apart, its edge held by the other point), or null
+    const unsigned char *released;    ///< per point (2: its faces are in contact), or null
     double               dt;
     StateArrays          state;
     double              *point_force; ///< force on face B, 2 per point

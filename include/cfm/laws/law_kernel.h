@@ -287,9 +287,7 @@ namespace cfm::laws
     void scalar(const PointBlock &b, const std::size_t p, double *stored) const
     {
       double *pf = b.point_force;
-      // 2: its faces are in general contact; 3: failed, its faces apart while the
-      // edge's other point holds (ExplicitSolver::release_separated_interfaces).
-      if (b.released && b.released[p] >= 2)
+      if (b.released && b.released[p] == 2) // its faces are in general contact
         {
           pf[2 * p] = pf[2 * p + 1] = 0.0;
           return;
