@@ -79,7 +79,7 @@ namespace cfm::laws
     std::size_t           p, i;
     double                tn, ts;
     double                ok; ///< 1 where the common path holds (a double: see common_point)
-    double                dissipated = 0; ///< what the common path booked [J/m^2]
+    double                dissipated; ///< what the common path booked [J/m^2]
 
     // A constructor, not an aggregate with default members: GCC zero-fills such
     // an aggregate with a memset, which stops the loop from vectorising.
@@ -123,19 +123,16 @@ namespace cfm::laws
       // the loop then reads them as constants instead of gathering them per point.
       // Compared byte for byte: a difference in padding only costs that speed.
       const Parameters *shared = nullptr;
-      one                      = true;
+      bool              equal  = true;
       for (const auto *p : by_material)
-        if (p)
-          {
-            if (!shared)
-              shared = p;
-            else if (std::memcmp(static_cast<const void *>(shared), static_cast<const void *>(p),
-                                 sizeof(Parameters)) != 0)
-              one = false;
-          }
+        if (p && !shared)
+          shared = p;
+        else if (p)
+          equal = equal && std::memcmp(static_cast<const void *>(shared),
+                                       static_cast<const void *>(p), sizeof(Parameters)) == 0;
       if (shared)
         first = *shared;
-      one = one && shared;
+      one = shared && equal;
       if (one)
         table.assign(1, first);
       else
