@@ -554,20 +554,43 @@ namespace cfm::dynamics
                                        double *__restrict normals) const
   {
     // The edge runs from v0 (its point 2e: dofs d[0] on A, d[1] on B) to v1 (point
-    // 2e + 1: d[2], d[3]). Mid-plane tangent T + (S(v1) - S(v0))/2, S = u_A + u_B.
-    const int *__restrict    d   = point_dof.data() + 4 * edge0;
-    const double *__restrict n0  = edge_normal.data() + 2 * edge0;
-    const double *__restrict len = edge_length.data() + edge0;
-    const double *__restrict x   = u.data();
+    // 2e + 1: d[2], d[3]). The mid-plane, tangent T + (S(v1) - S(v0))/2,
+    // S = u_A + u_B, for an intact edge, for a broken pair (whose faces
+    // release_separated_interfaces hands to contact before they part) and for an
+    // edge whose broken point failed in shear (its faces slide in contact). A
+    // hinge, an edge with one point failed in tension and one intact: face A's own
+    // tangent,
+    // T + u_A(v1) - u_A(v0), so that the broken point's closure is that of face B's
+    // point against face A (node to segment). The faces of a hinge can turn far
+    // apart about the intact point, and their mid-plane is the mean of two tangents
+    // that can point opposite ways: it flipped ~100 deg in 5 steps at R6's slit tip
+    // and read a 90 um opening as closure under k_t (doc/reproduction/R6.md). Face
+    // A's tangent turns with cell A only and flips only if that cell inverts, which
+    // stops the run. (doc/design.md "Finite rotations": the variants tried.)
+    const int *__restrict           d      = point_dof.data() + 4 * edge0;
+    const double *__restrict        n0     = edge_normal.data() + 2 * edge0;
+    const double *__restrict        len    = edge_length.data() + edge0;
+    const double *__restrict        x      = u.data();
+    const unsigned char *__restrict broken = state.broken.data() + 2 * edge0;
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i)
       {
-        const int a0 = d[4 * i], b0 = d[4 * i + 1], a1 = d[4 * i + 2], b1 = d[4 * i + 3];
+        const int    a0 = d[4 * i], b0 = d[4 * i + 1], a1 = d[4 * i + 2], b1 = d[4 * i + 3];
+        const bool   hinged = (broken[2 * i] == laws::failed_in_tension && broken[2 * i + 1] == laws::intact) ||
+                            (broken[2 * i + 1] == laws::failed_in_tension && broken[2 * i] == laws::intact);
+        const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
         model::edge_normal<true>(n0[2 * i], n0[2 * i + 1], len[i],
-                                 (x[a1] + x[b1]) - (x[a0] + x[b0]),
-                                 (x[a1 + 1] + x[b1 + 1]) - (x[a0 + 1] + x[b0 + 1]),
+                                 wa * (x[a1] - x[a0]) + wb * (x[b1] - x[b0]),
+                                 wa * (x[a1 + 1] - x[a0 + 1]) + wb * (x[b1 + 1] - x[b0 + 1]),
                                  normals[2 * i], normals[2 * i + 1]);
       }
+  }
+
+  void ExplicitSolver::face_a_normal(const std::size_t e, double &nx, double &ny) const
+  {
+    const int *d = point_dof.data() + 4 * e; // a0, b0, a1, b1
+    model::edge_normal<true>(edge_normal[2 * e], edge_normal[2 * e + 1], edge_length[e],
+                             2 * (u[d[2]] - u[d[0]]), 2 * (u[d[2] + 1] - u[d[0] + 1]), nx, ny);
   }
 
   void ExplicitSolver::current_normal(const std::size_t p, double &nx, double &ny) const
@@ -1001,9 +1024,16 @@ namespace cfm::dynamics
     // kept its faces paired while it flew off and the run blew up (doc/reproduction/
     // R6.md, the branching run). The scan for newly broken edges reads two bytes per
     // edge; the paired ones are kept in a list.
+    //
+    // An edge that has just become a pair with a point failed in tension is judged
+    // in face A's frame, the one it read last step as a hinge (current_normals): a hinge's
+    // faces may have turned far apart about its intact point, and their mid-plane,
+    // the pair's frame from now on, can then read an opening as closure. The
+    // faces of a kept pair stay within 5 % of the edge, where the two frames agree.
     constexpr double release_opening = 0.05;
     const std::size_t n_edges = m.n_interface_points / 2;
     const unsigned char *broken = state.broken.data();
+    const std::size_t    first_new = paired_edges.size();
     for (std::size_t e = 0; e < n_edges; ++e)
       if (released[2 * e] == 0 && broken[2 * e] && broken[2 * e + 1])
         {
@@ -1014,11 +1044,15 @@ namespace cfm::dynamics
           paired_edges.push_back(e);
         }
     std::size_t kept = 0;
-    for (const std::size_t e : paired_edges)
+    for (std::size_t i = 0; i < paired_edges.size(); ++i)
       {
-        const std::size_t p0 = 2 * e, p1 = p0 + 1;
+        const std::size_t e = paired_edges[i], p0 = 2 * e, p1 = p0 + 1;
         double nx, ny;
-        current_normal(p0, nx, ny);
+        if (i >= first_new && corotational &&
+            (broken[p0] == laws::failed_in_tension || broken[p1] == laws::failed_in_tension))
+          face_a_normal(e, nx, ny);
+        else
+          current_normal(p0, nx, ny);
         const double L = edge_length[e];
         double opening[2], slip[2];
         bool   away = false;

@@ -18,17 +18,41 @@ for one in "$work"/one/time_series.csv "$work"/one/probe_*.csv; do
   [ -f "$one" ] || continue
   two="$work/two/$(basename "$one")"
   [ -f "$two" ] || { echo "FAIL: the 2-rank run wrote no $(basename "$one")"; status=1; continue; }
-  # Probes sample the state itself, not its sums: a stress of 1e3 Pa where the
-  # field is 1e7 Pa carries the state's round-off (which differs with the rank
-  # count: the sums over shared nodes run in another order) at 1e-15 of the
-  # field's scale, i.e. 1e-11 of its own value; 1e-8 relative leaves room for
-  # that, and a wrong sample (a point counted twice or not at all) is O(1).
-  relative=1e-10
-  case "$(basename "$one")" in probe_*) relative=1e-8 ;; esac
-  if numdiff -q -s ', \n' -r "$relative" -a 1e-12 "$one" "$two"; then
+  if [[ "$(basename "$one")" == probe_* ]]; then
+    # Probes sample the state itself, not its sums: the state carries round-off
+    # that differs with the rank count (the sums over shared nodes run in another
+    # order), ~1e-14 of the quantity's scale after thousands of steps (measured:
+    # vy up to 122 m/s, 1 and 2 ranks 7.8e-12 m/s apart at most), which a sample
+    # near a zero crossing shows as a large relative error. So each value must
+    # agree to 1e-8 of itself or 1e-11 of its column's largest magnitude; a wrong
+    # sample (a point counted twice or not at all) is O(1) of the scale.
+    if python3 - "$one" "$two" <<'PY'
+import csv, sys
+a = list(csv.reader(open(sys.argv[1]))); b = list(csv.reader(open(sys.argv[2])))
+if len(a) != len(b) or a[0] != b[0]:
+    print("FAIL: %s: %d against %d lines or other columns" % (sys.argv[1], len(a), len(b))); sys.exit(1)
+rows_a = [[float(x) for x in r] for r in a[1:]]; rows_b = [[float(x) for x in r] for r in b[1:]]
+scale = [max(abs(r[j]) for r in rows_a) for j in range(len(a[0]))]
+bad = 0
+for i, (ra, rb) in enumerate(zip(rows_a, rows_b)):
+    for j, (x, y) in enumerate(zip(ra, rb)):
+        if abs(x - y) > max(1e-8 * abs(x), 1e-11 * scale[j]):
+            if bad < 5:
+                print("FAIL: line %d, %s: %.17g against %.17g (column scale %.3g)" % (i + 2, a[0][j], x, y, scale[j]))
+            bad += 1
+sys.exit(1 if bad else 0)
+PY
+    then
+      echo "$(basename "$one"): $(wc -l < "$one") lines equal on 1 and 2 ranks (1e-8 relative or 1e-11 of the column's scale)"
+    else
+      status=1
+    fi
+    continue
+  fi
+  if numdiff -q -s ', \n' -r 1e-10 -a 1e-12 "$one" "$two"; then
     echo "$(basename "$one"): $(wc -l < "$one") lines equal on 1 and 2 ranks"
   else
-    numdiff -s ', \n' -r "$relative" -a 1e-12 "$one" "$two" | head -20
+    numdiff -s ', \n' -r 1e-10 -a 1e-12 "$one" "$two" | head -20
     status=1
   fi
 done

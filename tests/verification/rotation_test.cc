@@ -81,3 +81,93 @@ TEST(FiniteRotation, RigidRotationOf90DegreesAndBackCarriesNoStress)
   EXPECT_GT(small_strain / E, 0.1);
   (void)angle2;
 }
+
+// A hinge: two triangles share one interface edge whose far point is broken (in
+// tension: a pre-cracked point) and whose other point is intact; cell A turns rigidly about the intact point. The
+// broken point acts as contact of face B's point against face A, so its normal
+// jump must be the signed distance of B's point from face A's current line,
+// closure (negative) when A turns into B and opening when it turns away, at any
+// angle. The mid-plane of the two faces (what an intact edge uses) reads
+// -+2 L sin(theta/2) here, the length of the jump, and flips once the faces have
+// turned more than 180 deg apart: at R6's slit tip it read a 90 um opening as
+// closure and k_t inverted a cell (doc/reproduction/R6.md).
+TEST(FiniteRotation, ABrokenPointOfAHingeReadsFaceBAgainstFaceA)
+{
+  const double L    = 1e-3;
+  auto         mesh = test::rectangle(1, 1, L, L, true); // two cells, one shared edge
+  model::ModelSpec spec;
+  spec.thickness           = 0.01;
+  spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
+  spec.interface_materials = {{"body", "body", test::cfm_law(100 * E / h, 40 * E / h, 5e6, 5e6, 30, 50)}};
+  const auto base          = model::build_model(mesh, spec);
+  ASSERT_EQ(base.n_interface_points, 2u);
+  const double kt = 100 * E / h, Le = std::sqrt(2.0) * L; // the shared edge: the diagonal
+  int          closures = 0, openings = 0;
+  for (const unsigned far : {0u, 1u})
+    for (const double degrees : {-150.0, -90.0, -20.0, -1.0, 1.0, 20.0, 90.0, 150.0})
+      {
+        auto m = base;
+        m.initially_broken.assign(2, 0);
+        m.initially_broken[far] = 1;
+        const unsigned hinge    = 1 - far;
+        const unsigned a_far = m.point_nodes[2 * far], b_far = m.point_nodes[2 * far + 1];
+        const unsigned a_hinge = m.point_nodes[2 * hinge];
+        const double  *X       = m.reference_position.data();
+        const double   th = degrees * M_PI / 180, c = std::cos(th), s = std::sin(th);
+        // Cell A (the one holding a_far) turns by theta about its hinge node.
+        std::vector<double> u0(2 * m.n_nodes, 0.0);
+        for (std::size_t cell = 0; cell < m.n_cells; ++cell)
+          {
+            const unsigned *cn = &m.cell_nodes[3 * cell];
+            if (cn[0] != a_far && cn[1] != a_far && cn[2] != a_far)
+              continue;
+            for (int k = 0; k < 3; ++k)
+              {
+                const unsigned n  = cn[k];
+                const double   dx = X[2 * n] - X[2 * a_hinge], dy = X[2 * n + 1] - X[2 * a_hinge + 1];
+                u0[2 * n]         = c * dx - s * dy - dx;
+                u0[2 * n + 1]     = s * dx + c * dy - dy;
+              }
+          }
+        dynamics::SolverSettings settings;
+        settings.kinematics           = dynamics::Kinematics::corotational;
+        settings.end_time             = 1e-6;
+        settings.initial_displacement = u0;
+        // One step, as a run reads its state after steps; a tiny one, so that the
+        // closed penalty (k_t on up to an edge of closure) moves nothing measurable.
+        settings.time_step       = 1e-16;
+        settings.force_time_step = true;
+        dynamics::ExplicitSolver solver(m, std::move(settings));
+        solver.step(false);
+        const auto &u = solver.displacement();
+        auto at = [&](const unsigned n, const int k) { return X[2 * n + k] + u[2 * n + k]; };
+        // The frame expected: face A's, from its two nodes.
+        const unsigned a0 = m.point_nodes[0], a1 = m.point_nodes[2];
+        const double   tx = at(a1, 0) - at(a0, 0), ty = at(a1, 1) - at(a0, 1);
+        const double   nx = ty / std::hypot(tx, ty), ny = -tx / std::hypot(tx, ty);
+        const double jx = at(b_far, 0) - at(a_far, 0), jy = at(b_far, 1) - at(a_far, 1);
+        const double gap = jx * nx + jy * ny, slip = -jx * ny + jy * nx;
+        std::vector<double> jump, traction;
+        solver.interface_fields(jump, traction);
+        // Round-off of positions of size L: 1e-12 L.
+        EXPECT_NEAR(jump[2 * far], gap, 1e-12 * L) << degrees << " deg, far point " << far;
+        EXPECT_NEAR(jump[2 * far + 1], slip, 1e-12 * L) << degrees << " deg";
+        // B's point lies |sin theta| Le off face A's turned line.
+        EXPECT_NEAR(std::abs(gap), Le * std::abs(s), 1e-9 * Le) << degrees << " deg";
+        if (gap < 0)
+          {
+            ++closures;
+            // Closed: the penalty k_t of the thesis's compressive branch (Eq 5-8).
+            EXPECT_NEAR(traction[2 * far], kt * gap, 1e-9 * kt * std::abs(gap));
+          }
+        else
+          {
+            ++openings;
+            EXPECT_EQ(traction[2 * far], 0.0); // a broken point carries no tension
+          }
+        // The intact hinge point has (almost) no jump: A turned about it.
+        EXPECT_NEAR(jump[2 * hinge], 0.0, 1e-9 * L);
+      }
+  EXPECT_EQ(closures, 8); // each angle closes for one sense of turning
+  EXPECT_EQ(openings, 8);
+}

@@ -300,6 +300,8 @@ namespace cfm::dynamics
     void interface_pass(Range points, bool general, double *stored);
     /// Unit normal of point p's edge, A to B, in the current configuration.
     void current_normal(std::size_t p, double &nx, double &ny) const;
+    /// Unit normal of face A of edge e in the current configuration (a hinge's frame).
+    void face_a_normal(std::size_t e, double &nx, double &ny) const;
     /// Current unit normals of edges [edge0, edge0 + count), 2 per edge.
     void current_normals(std::size_t edge0, std::size_t count, double *normals) const;
 
