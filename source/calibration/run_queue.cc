@@ -101,6 +101,18 @@ namespace cfm::calibration
         }
       for (const auto &x : run.settings)
         s += x + "\n";
+      // The solver itself: a rebuilt executable reruns every run (kept runs of an
+      // older build would stand in for the new code's answers, e.g. in a local
+      // ctest's reproduce_* checks).
+      std::error_code error;
+      const auto      self = std::filesystem::read_symlink("/proc/self/exe", error);
+      if (!error)
+        {
+          const auto size = std::filesystem::file_size(self, error);
+          const auto time = std::filesystem::last_write_time(self, error).time_since_epoch().count();
+          s += "solver = " + self.string() + " " + std::to_string(size) + " bytes, written " +
+               std::to_string(time) + "\n";
+        }
       return s;
     }
 
