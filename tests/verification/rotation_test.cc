@@ -171,3 +171,67 @@ TEST(FiniteRotation, ABrokenPointOfAHingeReadsFaceBAgainstFaceA)
   EXPECT_EQ(closures, 8); // each angle closes for one sense of turning
   EXPECT_EQ(openings, 8);
 }
+
+// A pair spinning: a 2 x 1 mm rectangle cut on its diagonal into two triangles
+// joined by an unbreakable elastic interface with k_s = k_t, set spinning at
+// 2e5 rad/s about its centre. The spin stretches the interface (centrifugal pull)
+// and sets it vibrating; nothing acts from outside, so over 10 turns the angular
+// momentum and the energy must hold. With k_s = k_t the traction is parallel to the
+// jump, and the force pair on the two faces has no net torque. (With k_s != k_t it
+// has one, -A (T_s dn - T_n ds), that the missing frame term would cancel: with
+// k_s = 0.4 k_t this pair gains 857 times its angular momentum in 4.25 turns,
+// doc/design.md "Known defect"; reported here, not yet held.)
+TEST(FiniteRotation, ASpinningPairWithEqualStiffnessesKeepsItsMomentAndEnergy)
+{
+  const double L    = 1e-3, w = 2e5, period = 2 * M_PI / w;
+  auto         mesh = test::rectangle(1, 1, 2 * L, L, true);
+  model::ModelSpec spec;
+  spec.thickness = 0.01;
+  spec.regions   = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
+  for (const double ratio : {1.0, 0.4})
+    {
+      spec.interface_materials = {{"body", "body", test::springs(0.1 * E / h, ratio * 0.1 * E / h)}};
+      const auto               m = model::build_model(mesh, spec);
+      dynamics::SolverSettings settings;
+      settings.kinematics    = dynamics::Kinematics::corotational;
+      settings.end_time      = 1;
+      settings.safety_factor = 0.2;
+      settings.initial_velocity[0].emplace("-2e5 * (y - 0.0005)");
+      settings.initial_velocity[1].emplace("2e5 * (x - 0.001)");
+      dynamics::ExplicitSolver solver(m, std::move(settings));
+      const auto &u = solver.displacement(), &v = solver.velocity();
+      auto moment = [&] {
+        double H = 0;
+        for (std::size_t i = 0; i < m.n_nodes; ++i)
+          {
+            const double x = m.reference_position[2 * i] + u[2 * i] - L;
+            const double y = m.reference_position[2 * i + 1] + u[2 * i + 1] - 0.5 * L;
+            H += m.mass[i] * (x * v[2 * i + 1] - y * v[2 * i]);
+          }
+        return H;
+      };
+      solver.step(true);
+      const double H0 = moment();
+      double       worst_moment = 0, worst_energy = 0;
+      for (std::size_t n = 1; solver.time() < 10 * period; ++n)
+        {
+          const bool measure = n % 500 == 0;
+          solver.step(measure);
+          if (measure)
+            {
+              worst_moment = std::max(worst_moment, std::abs(moment() / H0 - 1));
+              worst_energy = std::max(worst_energy, solver.measurements().energy_error);
+            }
+        }
+      test::report("pair spun at 2e5 rad/s for 10 turns, k_s/k_t = %.1f: angular momentum within "
+                   "%.2e, energy error <= %.2e", ratio, worst_moment, worst_energy);
+      if (ratio == 1.0)
+        {
+          // Round-off: 2e-15 measured over 8.5 turns; 1e-12 leaves room, a torque is O(1).
+          EXPECT_LT(worst_moment, 1e-12);
+          // The central difference's error on the interface's vibration at Safety
+          // factor 0.2 (omega dt ~ 0.4): 2e-5 measured.
+          EXPECT_LT(worst_energy, 1e-4);
+        }
+    }
+}
