@@ -559,9 +559,8 @@ namespace cfm::dynamics
     // release_separated_interfaces hands to contact before they part) and for an
     // edge whose broken point failed in shear (its faces slide in contact). A
     // hinge, an edge with one point failed in tension and one intact: face A's own
-    // tangent,
-    // T + u_A(v1) - u_A(v0), so that the broken point's closure is that of face B's
-    // point against face A (node to segment). The faces of a hinge can turn far
+    // tangent, T + u_A(v1) - u_A(v0), so that the broken point's closure is that of
+    // face B's point against face A (node to segment). The faces of a hinge can turn far
     // apart about the intact point, and their mid-plane is the mean of two tangents
     // that can point opposite ways: it flipped ~100 deg in 5 steps at R6's slit tip
     // and read a 90 um opening as closure under k_t (doc/reproduction/R6.md). Face
@@ -576,8 +575,9 @@ namespace cfm::dynamics
     for (std::size_t i = 0; i < count; ++i)
       {
         const int    a0 = d[4 * i], b0 = d[4 * i + 1], a1 = d[4 * i + 2], b1 = d[4 * i + 3];
-        const bool   hinged = (broken[2 * i] == laws::failed_in_tension && broken[2 * i + 1] == laws::intact) ||
-                            (broken[2 * i + 1] == laws::failed_in_tension && broken[2 * i] == laws::intact);
+        const unsigned char p0 = broken[2 * i], p1 = broken[2 * i + 1];
+        const bool hinged = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
+                            (p1 == laws::failed_in_tension && p0 == laws::intact);
         const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
         model::edge_normal<true>(n0[2 * i], n0[2 * i + 1], len[i],
                                  wa * (x[a1] - x[a0]) + wb * (x[b1] - x[b0]),
@@ -1026,10 +1026,10 @@ namespace cfm::dynamics
     // edge; the paired ones are kept in a list.
     //
     // An edge that has just become a pair with a point failed in tension is judged
-    // in face A's frame, the one it read last step as a hinge (current_normals): a hinge's
-    // faces may have turned far apart about its intact point, and their mid-plane,
-    // the pair's frame from now on, can then read an opening as closure. The
-    // faces of a kept pair stay within 5 % of the edge, where the two frames agree.
+    // in face A's frame, the one it read last step as a hinge (current_normals): a
+    // hinge's faces may have turned far apart about its intact point, and their
+    // mid-plane, the pair's frame from now on, can then read an opening as closure.
+    // The faces of a kept pair stay within 5 % of the edge, where the frames agree.
     constexpr double release_opening = 0.05;
     const std::size_t n_edges = m.n_interface_points / 2;
     const unsigned char *broken = state.broken.data();
