@@ -646,11 +646,19 @@ namespace cfm::io
                 }
             }
           else if (starts(s, "include", "INCLUDE"))
-            st.kind = PrmStatement::include;
+            {
+              st.kind  = PrmStatement::include;
+              st.value = trim(s.substr(7));
+            }
           out.push_back(std::move(st));
         }
       return out;
     }
+
+    /// `statements` and, for each `include`, the included file's statements (their
+    /// subsection path prefixed by the include's): what the parsed file holds.
+    std::vector<PrmStatement> with_included(const std::vector<PrmStatement> &statements,
+                                            int depth = 0);
 
     /// Top-level "subsection <Kind> <name>" statements: the Region, Interface,
     /// Boundary and Tool subsections to declare.
@@ -922,6 +930,61 @@ namespace cfm::io
 
   namespace
   {
+    /// `include FILE` lines of `content` with FILE relative to `prm_file`'s
+    /// directory, as a user reads them (deal.II's ParameterHandler opens FILE
+    /// against the working directory). Line numbers stay. A missing file is an
+    /// error naming the file and line.
+    std::string resolve_includes(const std::string &content, const std::string &prm_file)
+    {
+      std::istringstream in(content);
+      std::string        out, raw;
+      std::size_t        line = 0;
+      const auto         base = std::filesystem::path(prm_file).parent_path();
+      while (std::getline(in, raw))
+        {
+          ++line;
+          std::string s = trim(raw);
+          if (const auto hash = s.find('#'); hash != std::string::npos)
+            s = trim(s.substr(0, hash));
+          if ((s.compare(0, 8, "include ") == 0 || s.compare(0, 8, "INCLUDE ") == 0))
+            {
+              std::filesystem::path file = trim(s.substr(8));
+              if (file.is_relative())
+                file = base / file;
+              if (!std::filesystem::is_regular_file(file))
+                throw InputError("'" + prm_file + "', line " + std::to_string(line) + ": include '" +
+                                 trim(s.substr(8)) + "': no such file (looked for '" + file.string() +
+                                 "'; a relative path is taken from the directory of the file that "
+                                 "includes it)");
+              // deal.II opens FILE itself: its own includes would be taken from the
+              // working directory, so they must be absolute.
+              std::ifstream      included(file);
+              std::stringstream  text;
+              text << included.rdbuf();
+              std::istringstream nested(text.str());
+              std::string        l;
+              std::size_t        nested_line = 0;
+              while (std::getline(nested, l))
+                {
+                  ++nested_line;
+                  l = trim(l);
+                  if ((l.compare(0, 8, "include ") == 0 || l.compare(0, 8, "INCLUDE ") == 0) &&
+                      std::filesystem::path(trim(l.substr(8, l.find('#') == std::string::npos
+                                                                   ? std::string::npos
+                                                                   : l.find('#') - 8)))
+                        .is_relative())
+                    throw InputError("'" + file.string() + "', line " + std::to_string(nested_line) +
+                                     ": an included file's own include needs an absolute path ("
+                                     "only the scene's includes are taken relative to its directory)");
+                }
+              out += "include " + file.string() + "\n";
+              continue;
+            }
+          out += raw + "\n";
+        }
+      return out;
+    }
+
     /// The text of a parameter file (a UTF-8 byte-order mark, which some Windows
     /// editors write, removed).
     std::string read_parameter_text(const std::string &prm_file)
@@ -936,7 +999,26 @@ namespace cfm::io
       std::string content = text.str();
       if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
         content.erase(0, 3);
-      return content;
+      return resolve_includes(content, prm_file);
+    }
+
+    std::vector<PrmStatement> with_included(const std::vector<PrmStatement> &statements,
+                                            const int depth)
+    {
+      std::vector<PrmStatement> out = statements;
+      for (const auto &st : statements)
+        if (st.kind == PrmStatement::include)
+          {
+            if (depth >= 16)
+              throw InputError("'" + st.value + "': includes nested more than 16 deep (a file that "
+                               "includes itself?)");
+            for (auto inner : with_included(scan_statements(read_parameter_text(st.value)), depth + 1))
+            {
+              inner.path.insert(inner.path.begin(), st.path.begin(), st.path.end());
+              out.push_back(std::move(inner));
+            }
+          }
+      return out;
     }
 
     /// Parses `content` into the declared handler; a deal.II error becomes an
@@ -1121,7 +1203,7 @@ namespace cfm::io
     const auto        statements = scan_statements(content);
 
     Entries e;
-    collect_named_subsections(statements, e);
+    collect_named_subsections(with_included(statements), e);
     ParameterHandler prm;
     declare(prm, e);
     declare_tools(prm, e);

@@ -2,8 +2,8 @@
 # Inputs that must be accepted, warned about, or stopped during the run (issue 8):
 # a byte-order mark, the printed time-step bound typed back, plausibility warnings
 # (printed, in summary.json, errors under --strict), an expression that turns NaN
-# during the run, a cell turned inside out, and mesh-stats counting interface
-# points as a run does.
+# during the run, a cell turned inside out, mesh-stats counting interface
+# points as a run does, and `include` taken from the scene's directory.
 # Usage: input_checks.sh SOLVER
 set -u
 solver="$1"
@@ -98,6 +98,26 @@ stats="$("$solver" mesh-stats "$work/data/square.msh")"
 counted="$(echo "$stats" | sed -n 's/.* \([0-9]*\) interface points (2 per interior edge.*/\1/p' | head -1)"
 total="$(value "$work/out-plausible/summary.json" "['interfaces']['total']")"
 result mesh_stats_interface_points "$([ -n "$counted" ] && [ "$counted" = "$total" ] && [ "$counted" != 0 ] && echo 0 || echo 1)" "mesh-stats $counted, run $total: $(echo "$stats" | head -1)"
+
+# include: a relative path is taken from the including scene's directory (not the
+# working directory), the included file's Region and Interface subsections are
+# declared and used, and a missing file names the scene, line and path looked for.
+mkdir -p "$work/inc" && cp -r "$work/data" "$work/inc/"
+python3 - "$here/good.prm" "$work/inc" <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+a, b = s.index("subsection Region body"), s.index("subsection Boundary left")
+open(sys.argv[2] + "/materials.prm", "w").write(s[a:b].replace("= 10", "= 12"))
+open(sys.argv[2] + "/scene.prm", "w").write(s[:a] + "include materials.prm  # the rock\n" + s[b:])
+open(sys.argv[2] + "/missing.prm", "w").write(s[:a] + "include nothing.prm\n" + s[b:])
+PY
+(cd / && "$solver" run "$work/inc/scene.prm" --output "$work/out-inc" --quiet > "$work/inc.log" 2>&1)
+code=$?
+E="$(sed -n "/subsection Region body/,/^end/s/.*set Young's modulus \[GPa\] *= *\([0-9.]*\).*/\1/p" "$work/out-inc/used.prm" 2>/dev/null)"
+result include_relative_to_the_scene "$([ $code = 0 ] && [ "$E" = 12 ] && echo 0 || echo 1)" "run from /: exit $code, Region body E = $E GPa (the included file's 12) $(head -c 300 "$work/inc.log")"
+"$solver" run "$work/inc/missing.prm" --output "$work/out-inc2" --quiet > "$work/inc2.log" 2>&1
+code=$?
+result include_missing "$([ $code = 2 ] && grep -q "missing.prm', line 8: include 'nothing.prm': no such file" "$work/inc2.log" && echo 0 || echo 1)" "exit $code: $(head -c 300 "$work/inc2.log")"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
