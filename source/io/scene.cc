@@ -958,25 +958,14 @@ namespace cfm::io
                                  "includes it)");
               // deal.II opens FILE itself: its own includes would be taken from the
               // working directory, so they must be absolute.
-              std::ifstream      included(file);
-              std::stringstream  text;
+              std::ifstream     included(file);
+              std::stringstream text;
               text << included.rdbuf();
-              std::istringstream nested(text.str());
-              std::string        l;
-              std::size_t        nested_line = 0;
-              while (std::getline(nested, l))
-                {
-                  ++nested_line;
-                  l = trim(l);
-                  if ((l.compare(0, 8, "include ") == 0 || l.compare(0, 8, "INCLUDE ") == 0) &&
-                      std::filesystem::path(trim(l.substr(8, l.find('#') == std::string::npos
-                                                                   ? std::string::npos
-                                                                   : l.find('#') - 8)))
-                        .is_relative())
-                    throw InputError("'" + file.string() + "', line " + std::to_string(nested_line) +
-                                     ": an included file's own include needs an absolute path ("
-                                     "only the scene's includes are taken relative to its directory)");
-                }
+              for (const auto &st : scan_statements(text.str()))
+                if (st.kind == PrmStatement::include && std::filesystem::path(st.value).is_relative())
+                  throw InputError("'" + file.string() + "', line " + std::to_string(st.line) +
+                                   ": an included file's own include needs an absolute path ("
+                                   "only the scene's includes are taken relative to its directory)");
               out += "include " + file.string() + "\n";
               continue;
             }
