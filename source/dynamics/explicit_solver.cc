@@ -177,7 +177,7 @@ namespace cfm::dynamics
     v.assign(n_dofs, 0.0);
     force.assign(n_dofs, 0.0);
     external.assign(n_dofs, 0.0);
-    point_force.assign(2 * (m.n_interface_points + 1), 0.0);
+    point_force.assign(4 * (m.n_interface_points + 1), 0.0);
     state = InterfaceState(m.laws, m.point_law, m.initially_broken);
     law_summary_list = law_field_summaries(m);
     constrained.assign(n_dofs, 0);
@@ -349,9 +349,10 @@ namespace cfm::dynamics
     last.tool_displacement.assign(settings.tools.size(), {0, 0});
     last.tool_work.assign(settings.tools.size(), 0.0);
 
-    // Gather slots per node (built here, kept per cell in kernel_slot).
-    const int        zero_point = int(m.n_interface_points) + 1;
-    std::vector<int> gather_slot(2 * m.n_nodes, zero_point);
+    // Gather slots per node (built here, kept per cell in kernel_slot): the force
+    // slot 2 p + side of each of its points (force_slot), else the zero point's.
+    const int        zero_slot = int(2 * m.n_interface_points);
+    std::vector<int> gather_slot(2 * m.n_nodes, zero_slot);
     std::vector<unsigned char> cell_plain(m.n_cells, 0);
     std::vector<unsigned char> loaded(2 * m.n_nodes, 0);
     for (const unsigned dof : traction_dofs)
@@ -371,7 +372,7 @@ namespace cfm::dynamics
             if (count > 2) // two edges of its cell meet at a private node
               throw std::logic_error("model: a breakable node on more than two interface points");
             for (unsigned k = 0; k < count; ++k)
-              gather_slot[2 * n + k] = m.node_point_signed[begin + k];
+              gather_slot[2 * n + k] = model::force_slot(m.node_point_signed[begin + k]);
             for (int d = 0; d < 2; ++d)
               plain = plain && !constrained[2 * n + d] && !loaded[2 * n + d];
           }
@@ -435,8 +436,7 @@ namespace cfm::dynamics
         for (int j = 0; j < 3; ++j)
           for (int k = 0; k < 2; ++k)
             {
-              const int s = gather_slot[2 * m.cell_nodes[3 * c + j] + k];
-              const std::size_t q = std::size_t(std::abs(s) - 1);
+              const std::size_t q = std::size_t(gather_slot[2 * m.cell_nodes[3 * c + j] + k] / 2);
               if (q < m.n_interface_points && !partition.points.contains(q))
                 waits[c] = 1;
             }
@@ -551,7 +551,8 @@ namespace cfm::dynamics
   }
 
   void ExplicitSolver::current_normals(const std::size_t edge0, const std::size_t count,
-                                       double *__restrict normals) const
+                                       double *__restrict normals,
+                                       double *__restrict frame) const
   {
     // The edge runs from v0 (its point 2e: dofs d[0] on A, d[1] on B) to v1 (point
     // 2e + 1: d[2], d[3]). The mid-plane, tangent T + (S(v1) - S(v0))/2,
@@ -579,10 +580,56 @@ namespace cfm::dynamics
         const bool hinged = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
                             (p1 == laws::failed_in_tension && p0 == laws::intact);
         const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
-        model::edge_normal<true>(n0[2 * i], n0[2 * i + 1], len[i],
-                                 wa * (x[a1] - x[a0]) + wb * (x[b1] - x[b0]),
-                                 wa * (x[a1 + 1] - x[a0 + 1]) + wb * (x[b1 + 1] - x[b0 + 1]),
-                                 normals[2 * i], normals[2 * i + 1]);
+        // The tangent as model::edge_normal<true> forms it (T + half the sum).
+        const double tx = -len[i] * n0[2 * i + 1] +
+                          0.5 * (wa * (x[a1] - x[a0]) + wb * (x[b1] - x[b0]));
+        const double ty = len[i] * n0[2 * i] +
+                          0.5 * (wa * (x[a1 + 1] - x[a0 + 1]) + wb * (x[b1 + 1] - x[b0 + 1]));
+        const double inv  = 1 / std::sqrt(tx * tx + ty * ty);
+        normals[2 * i]     = ty * inv;
+        normals[2 * i + 1] = -tx * inv;
+        frame[2 * i]       = inv;
+        frame[2 * i + 1]   = 0.5 * wa;
+      }
+  }
+
+  template <bool corotational>
+  void ExplicitSolver::write_point_forces(const std::size_t edge0, const std::size_t count,
+                                          const double *__restrict force,
+                                          const double *__restrict moment,
+                                          const double *__restrict normals,
+                                          const double *__restrict frame)
+  {
+    // The law's pair: +F on face B, -F on face A. Co-rotational, the frame turns
+    // with its tangent tau, and the interface energy sum_p A phi(j.n, j.s) depends
+    // on that turn: with dn/dtheta = s, ds/dtheta = -n, d/dtheta = -M, M = sum_p A
+    // (T_s delta_n - T_n delta_s), the edge's couple. The pair alone is not the
+    // energy's gradient when the jump is not along the traction (k_s != k_t, or a
+    // damaged point): it exerts the torque j x F = -M per edge, which spun a pair
+    // of triangles up from nothing (doc/design.md "Finite rotations"). The
+    // missing forces, -dPi/dx through dtheta = (nu . dtau) / |tau| with nu = -n:
+    // -M n / |tau| on the nodes at v1 and +M n / |tau| at v0, shared between the
+    // faces as tau is built from them. They sum to zero and cancel the torque; an
+    // elastic law then conserves energy and angular momentum for any k_s / k_t.
+    // Written once here from the block's buffers (no read-modify-write of
+    // point_force).
+    double *__restrict pf = point_force.data() + 8 * edge0; // 4 per point, 2 points
+#pragma omp simd
+    for (std::size_t i = 0; i < count; ++i)
+      {
+        double cx = 0, cy = 0, wa = 0, wb = 0;
+        if constexpr (corotational)
+          {
+            const double c = (moment[2 * i] + moment[2 * i + 1]) * frame[2 * i];
+            cx = c * normals[2 * i], cy = c * normals[2 * i + 1];
+            wa = frame[2 * i + 1], wb = 1 - wa;
+          }
+        const double f0x = force[4 * i], f0y = force[4 * i + 1]; // point 2e, at v0
+        const double f1x = force[4 * i + 2], f1y = force[4 * i + 3]; // 2e + 1, at v1
+        pf[8 * i]     = -f0x + wa * cx, pf[8 * i + 1] = -f0y + wa * cy; // v0, face A
+        pf[8 * i + 2] = f0x + wb * cx, pf[8 * i + 3] = f0y + wb * cy;   // v0, face B
+        pf[8 * i + 4] = -f1x - wa * cx, pf[8 * i + 5] = -f1y - wa * cy; // v1, face A
+        pf[8 * i + 6] = f1x - wb * cx, pf[8 * i + 7] = f1y - wb * cy;   // v1, face B
       }
   }
 
@@ -601,8 +648,8 @@ namespace cfm::dynamics
         nx = edge_normal[2 * e], ny = edge_normal[2 * e + 1];
         return;
       }
-    double n[2];
-    current_normals(e, 1, n);
+    double n[2], frame[2];
+    current_normals(e, 1, n, frame);
     nx = n[0], ny = n[1];
   }
 
@@ -637,8 +684,7 @@ namespace cfm::dynamics
     }
 
     /// One node (x dof i) of a plain cell: its CST force (fx, fy), the interface
-    /// forces of its two gather slots (signed point + 1), the body load, then both
-    /// dofs.
+    /// forces of its two gather slots (force slots), the body load, then both dofs.
     inline void node_update(const double fx, const double fy, const int s0, const int s1,
                             const double *__restrict pf, const double load_x,
                             const double load_y, const double inv_mass, double *__restrict v,
@@ -646,12 +692,11 @@ namespace cfm::dynamics
                             const double dt_v, const double alpha, double &power,
                             double &damping_power)
     {
-      const int    p0 = 2 * ((s0 > 0 ? s0 : -s0) - 1), p1 = 2 * ((s1 > 0 ? s1 : -s1) - 1);
-      const double sign0 = s0 > 0 ? 1.0 : -1.0, sign1 = s1 > 0 ? 1.0 : -1.0;
-      dof_update(fx + sign0 * pf[p0] + sign1 * pf[p1] + load_x, inv_mass, v, u, i, load_x, dt,
-                 dt_v, alpha, power, damping_power);
-      dof_update(fy + sign0 * pf[p0 + 1] + sign1 * pf[p1 + 1] + load_y, inv_mass, v, u, i + 1,
-                 load_y, dt, dt_v, alpha, power, damping_power);
+      const int p0 = 2 * s0, p1 = 2 * s1;
+      dof_update(fx + pf[p0] + pf[p1] + load_x, inv_mass, v, u, i, load_x, dt, dt_v, alpha,
+                 power, damping_power);
+      dof_update(fy + pf[p0 + 1] + pf[p1 + 1] + load_y, inv_mass, v, u, i + 1, load_y, dt, dt_v,
+                 alpha, power, damping_power);
     }
 
     /// One run of plain cells (breakable, nodes 3 per cell in cell order, none
@@ -710,8 +755,10 @@ namespace cfm::dynamics
     if (law_kernels.empty())
       return;
     constexpr std::size_t block = laws::kernel_block;
-    double                current_normal_block[block]; // 2 per edge, block / 2 edges
-    laws::PointBlock      b{};
+    // Per block: 2 per edge (block / 2 edges), 1 or 2 per point.
+    double           current_normal_block[block], frame_block[block], moment_block[block];
+    double           force_block[2 * block];
+    laws::PointBlock b{};
     b.point_law   = m.point_law.data();
     b.point_dof   = point_dof.data();
     b.area        = edge_area.data();
@@ -719,7 +766,6 @@ namespace cfm::dynamics
     b.released    = released.empty() ? nullptr : released.data();
     b.dt          = dt;
     b.state       = state.arrays();
-    b.point_force = point_force.data();
     for (std::size_t begin = points.begin; begin < points.end; begin += block)
       {
         const std::size_t end = std::min(begin + block, points.end);
@@ -729,7 +775,7 @@ namespace cfm::dynamics
         const double     *normals = edge_normal.data() + 2 * edge0;
         if (corotational)
           {
-            current_normals(edge0, n_edges, current_normal_block);
+            current_normals(edge0, n_edges, current_normal_block, frame_block);
             normals = current_normal_block;
           }
         // Runs of points of one law type (an edge's two points share their law).
@@ -747,9 +793,16 @@ namespace cfm::dynamics
             b.begin  = first;
             b.end    = last;
             b.normal = normals + 2 * (first / 2 - edge0);
+            b.force  = force_block + 2 * (first - begin);
+            b.moment = moment_block + (first - begin);
             law_kernels[k]->run(b, general, stored);
             first = last;
           }
+        if (corotational)
+          write_point_forces<true>(edge0, n_edges, force_block, moment_block,
+                                   current_normal_block, frame_block);
+        else
+          write_point_forces<false>(edge0, n_edges, force_block, moment_block, nullptr, nullptr);
       }
   }
 
@@ -1167,11 +1220,9 @@ namespace cfm::dynamics
     auto advance_node = [&](const std::size_t n, double fx, double fy) {
       for (unsigned k = off[n]; k < off[n + 1]; ++k)
         {
-          const int      s = ps[k];
-          const unsigned p = unsigned(std::abs(s) - 1);
-          const double   sign = s > 0 ? 1.0 : -1.0;
-          fx += sign * pf[2 * p];
-          fy += sign * pf[2 * p + 1];
+          const int slot = model::force_slot(ps[k]);
+          fx += pf[2 * slot];
+          fy += pf[2 * slot + 1];
         }
       const double mass = m.mass[n], inv_mass = m.inverse_mass[n];
       double       f[2] = {fx, fy};

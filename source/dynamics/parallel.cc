@@ -174,9 +174,12 @@ namespace cfm::dynamics
     for (std::size_t n = p.nodes.begin; n < p.nodes.end; ++n)
       for (unsigned k = m.node_point_offset[n]; k < m.node_point_offset[n + 1]; ++k)
         {
-          const unsigned q = unsigned(std::abs(m.node_point_signed[k]) - 1);
+          // The face's force slot (model::force_slot): Exchange moves 2 doubles
+          // per index, one face's force.
+          const int      slot = model::force_slot(m.node_point_signed[k]);
+          const unsigned q    = unsigned(slot / 2);
           if (!p.points.contains(q))
-            need_force[owner_of(p.point_begin, q)].insert(q);
+            need_force[owner_of(p.point_begin, q)].insert(unsigned(slot));
         }
     p.displacement = build(need_u, p);
     p.point_force  = build(need_force, p);

@@ -68,7 +68,7 @@ namespace
     std::size_t                n;
     std::vector<unsigned>      point_law;
     std::vector<int>           point_dof;
-    std::vector<double>        normal, area, u, force;
+    std::vector<double>        normal, area, u, force, moment; // force on face B
     std::vector<double>        values; // n_fields x n
     std::vector<unsigned char> broken;
     std::vector<double>        dissipated;
@@ -76,7 +76,7 @@ namespace
     /// Every point in law's initial state.
     Block(const std::size_t n_points, const unsigned n_fields, const Law &law)
       : n(n_points), point_law(n, 0), point_dof(2 * n), normal(n), area(n / 2, 1e-4),
-        u(4 * n, 0.0), force(2 * n, 0.0), values(std::max(1u, n_fields) * n, 0.0),
+        u(4 * n, 0.0), force(2 * n, 0.0), moment(n, 0.0), values(std::max(1u, n_fields) * n, 0.0),
         broken(n, 0), dissipated(n, 0.0)
     {
       const PointHistory h = law.initial(false);
@@ -98,7 +98,7 @@ namespace
       for (unsigned k = 0; k < n_fields; ++k)
         b.state.field[k] = values.data() + k * n;
       b.state.broken = broken.data(), b.state.dissipated = dissipated.data();
-      b.point_force = force.data();
+      b.force = force.data(), b.moment = moment.data();
       return b;
     }
   };
@@ -158,6 +158,10 @@ TEST(LawRegistry, VectorKernelEqualsTheScalarLaw)
               force_scale = std::max(force_scale, std::abs(sca.force[i]));
               worst_force = std::max(worst_force, std::abs(vec.force[i] - sca.force[i]));
             }
+          // The frame's couple (A (T_s dn - T_n ds)): a force times a jump, in
+          // force_scale x d.
+          for (std::size_t p = 0; p < vec.n; ++p)
+            worst_force = std::max(worst_force, std::abs(vec.moment[p] - sca.moment[p]) / d);
           // Each field against its largest magnitude in the block: a rate law's
           // opening rate is a difference of nearly equal openings over dt, where
           // the vector and scalar forms' rounding (fused multiply-adds) differ.
@@ -358,6 +362,8 @@ TEST(LawRegistry, RotatingJumpAndEdgeRotatesTheForce)
           largest = std::max(largest, std::hypot(fx, fy));
           worst   = std::max(worst, std::hypot(co * fx - si * fy - b.force[2 * p],
                                                si * fx + co * fy - b.force[2 * p + 1]));
+          // The couple is a scalar: unchanged.
+          worst = std::max(worst, std::abs(b.moment[p] - a.moment[p]) / d);
         }
       EXPECT_LT(worst, 1e-12 * largest) << c.label;
     }

@@ -181,17 +181,36 @@ TEST(FiniteRotation, ABrokenPointOfAHingeReadsFaceBAgainstFaceA)
 // has one, -A (T_s dn - T_n ds), that the missing frame term would cancel: with
 // k_s = 0.4 k_t this pair gains 857 times its angular momentum in 4.25 turns,
 // doc/design.md "Known defect"; reported here, not yet held.)
-TEST(FiniteRotation, ASpinningPairWithEqualStiffnessesKeepsItsMomentAndEnergy)
+TEST(FiniteRotation, ASpinningPairKeepsItsMomentAndEnergyForAnyStiffnessRatio)
 {
+  // Two triangles (a 2 x 1 mm rectangle cut on its diagonal) joined by elastic
+  // springs, spun at 2e5 rad/s for 10 turns: nothing acts from outside, so the
+  // angular momentum about the centre and the energy must stay. The springs'
+  // pair of forces +-A (T_n n + T_s s) has the torque j x F = -M per edge, M =
+  // sum_p A (T_s delta_n - T_n delta_s), zero only when the jump is along the
+  // traction (k_s = k_t); the frame's couple (explicit_solver.cc
+  // add_frame_couples) cancels it. Before it, k_s = 0.4 k_t multiplied the
+  // moment by 1e5 and the energy books failed by 100 % in 10 turns; R6 runs
+  // k_s = 0.496 k_t. The hinge case (one point of the diagonal pre-cracked, the
+  // frame then face A's own tangent) puts the couple on face A's nodes alone.
   const double L    = 1e-3, w = 2e5, period = 2 * M_PI / w;
   auto         mesh = test::rectangle(1, 1, 2 * L, L, true);
   model::ModelSpec spec;
   spec.thickness = 0.01;
   spec.regions   = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
-  for (const double ratio : {1.0, 0.4})
+  struct Case
+  {
+    double ratio;
+    bool   hinge;
+  };
+  for (const Case c : {Case{1.0, false}, Case{0.4, false}, Case{0.1, false}, Case{0.4, true}})
     {
-      spec.interface_materials = {{"body", "body", test::springs(0.1 * E / h, ratio * 0.1 * E / h)}};
-      const auto               m = model::build_model(mesh, spec);
+      spec.interface_materials = {
+        {"body", "body", test::springs(0.1 * E / h, c.ratio * 0.1 * E / h)}};
+      auto m = model::build_model(mesh, spec);
+      ASSERT_EQ(m.n_interface_points, 2u);
+      if (c.hinge)
+        m.initially_broken[0] = 1;
       dynamics::SolverSettings settings;
       settings.kinematics    = dynamics::Kinematics::corotational;
       settings.end_time      = 1;
@@ -212,7 +231,7 @@ TEST(FiniteRotation, ASpinningPairWithEqualStiffnessesKeepsItsMomentAndEnergy)
       };
       solver.step(true);
       const double H0 = moment();
-      double       worst_moment = 0, worst_energy = 0;
+      double       worst_moment = 0, worst_energy = 0, widest = 0;
       for (std::size_t n = 1; solver.time() < 10 * period; ++n)
         {
           const bool measure = n % 500 == 0;
@@ -222,16 +241,31 @@ TEST(FiniteRotation, ASpinningPairWithEqualStiffnessesKeepsItsMomentAndEnergy)
               worst_moment = std::max(worst_moment, std::abs(moment() / H0 - 1));
               worst_energy = std::max(worst_energy, solver.measurements().energy_error);
             }
+          if (c.hinge) // the broken point's faces open: the hinge is exercised
+            for (int d = 0; d < 2; ++d)
+              widest = std::max(widest, std::abs(u[m.point_nodes[1] * 2 + d] -
+                                                 u[m.point_nodes[0] * 2 + d]));
         }
-      test::report("pair spun at 2e5 rad/s for 10 turns, k_s/k_t = %.1f: angular momentum within "
-                   "%.2e, energy error <= %.2e", ratio, worst_moment, worst_energy);
-      if (ratio == 1.0)
+      test::report("pair spun at 2e5 rad/s for 10 turns, k_s/k_t = %.1f%s: angular momentum "
+                   "within %.2e, energy error <= %.2e", c.ratio,
+                   c.hinge ? ", one point broken (hinge)" : "", worst_moment, worst_energy);
+      // Round-off: 1e-15..3e-15 measured; 1e-12 leaves room, the uncancelled
+      // torque made it O(1).
+      EXPECT_LT(worst_moment, 1e-12);
+      // Without the couple: moment x1e5 (hinge x6e3), books 100 %; with face B's
+      // nodes given half of a hinge's couple: moment x32, books 100 %.
+      if (!c.hinge)
+        // The central difference's error on the interface's vibration at Safety
+        // factor 0.2 (omega dt ~ 0.4): 3.3e-5, 9.7e-6, 2.6e-6 at 0.2, 0.1, 0.05.
+        EXPECT_LT(worst_energy, 1e-4);
+      else
         {
-          // Round-off: 2e-15 measured over 8.5 turns; 1e-12 leaves room, a torque is O(1).
-          EXPECT_LT(worst_moment, 1e-12);
-          // The central difference's error on the interface's vibration at Safety
-          // factor 0.2 (omega dt ~ 0.4): 2e-5 measured.
-          EXPECT_LT(worst_energy, 1e-4);
+          // The broken point's closure spring switches on and off as its faces
+          // swing (a kink in the force): the error is then not of second order,
+          // 1.3e-4, 1.6e-4, 2.9e-5 at Safety factor 0.2, 0.1, 0.05.
+          EXPECT_LT(worst_energy, 1e-3);
+          test::report("  hinge: largest jump of the broken point %.2e m", widest);
+          EXPECT_GT(widest, 1e-3 * L);
         }
     }
 }

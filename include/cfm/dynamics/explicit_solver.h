@@ -302,8 +302,18 @@ namespace cfm::dynamics
     void current_normal(std::size_t p, double &nx, double &ny) const;
     /// Unit normal of face A of edge e in the current configuration (a hinge's frame).
     void face_a_normal(std::size_t e, double &nx, double &ny) const;
-    /// Current unit normals of edges [edge0, edge0 + count), 2 per edge.
-    void current_normals(std::size_t edge0, std::size_t count, double *normals) const;
+    /// Current unit normals of edges [edge0, edge0 + count), 2 per edge, and per
+    /// edge what its frame's couple needs (2 per edge): 1 / |tau| of the frame's
+    /// tangent tau, and the share of face A's nodes in tau (1/2: the mid-plane, 1:
+    /// face A's own tangent; face B's nodes have the rest).
+    void current_normals(std::size_t edge0, std::size_t count, double *normals,
+                         double *frame) const;
+    /// Each face's force of the points of edges [edge0, edge0 + count) into
+    /// point_force, from what the law kernel left (force on face B, moment per
+    /// point) and, co-rotational, the couple of the frame's turn (interface_pass).
+    template <bool corotational>
+    void write_point_forces(std::size_t edge0, std::size_t count, const double *force,
+                            const double *moment, const double *normals, const double *frame);
 
     const model::Model &m;
     SolverSettings      settings;
@@ -319,7 +329,8 @@ namespace cfm::dynamics
     /// How often a relaxation measures its unbalanced-force ratio [steps].
     static constexpr std::size_t ratio_check_interval = 20;
 
-    /// point_force holds one extra, always zero, point: the target of unused
+    /// point_force: per point the force on face A (x, y), on face B (x, y) (laws/
+    /// law.h PointBlock), then one extra, always zero, point: the target of unused
     /// gather slots.
     std::vector<double> u, v, force, external, point_force;
     std::optional<Contact> contact;

@@ -113,7 +113,12 @@ namespace cfm::laws
     const unsigned char *released;    ///< per point (2: its faces are in contact), or null
     double               dt;
     StateArrays          state;
-    double              *point_force; ///< force on face B, 2 per point
+    /// Per point, indexed p - begin: the force on face B (x, y; face A's is the
+    /// opposite), and A (T_s delta_n - T_n delta_s) [N m], the point's part of
+    /// the couple of its edge's turning frame. The solver turns both into each
+    /// face's force (explicit_solver.cc write_point_forces).
+    double              *force;
+    double              *moment;
   };
 
   class Law;

@@ -185,8 +185,8 @@ namespace cfm::laws
     }
 
     /// The jump of point p in its edge's frame: delta_n = jump.n, delta_s =
-    /// jump.s with s = (-n_y, n_x) (spec §2), and the force on face B (Eq 5-9,
-    /// 5-10; face A gets the opposite).
+    /// jump.s with s = (-n_y, n_x) (spec §2), the force on face B (Eq 5-9,
+    /// 5-10; face A gets the opposite) and the point's part of the frame's couple.
     struct CommonResult
     {
       double tn, ts, ok, dissipated;
@@ -247,7 +247,8 @@ namespace cfm::laws
       const unsigned *__restrict point_law = b.point_law;
       const int *__restrict dof = b.point_dof;
       const double *__restrict nrm = b.normal, *__restrict area = b.area, *__restrict u = b.u;
-      double *__restrict pf               = b.point_force;
+      double *__restrict force            = b.force;
+      double *__restrict moment           = b.moment;
       const unsigned char *__restrict brk = b.state.broken;
       [[maybe_unused]] const double *__restrict dissipated = b.state.dissipated;
       const double *f[max_history_fields];
@@ -265,13 +266,15 @@ namespace cfm::laws
           const double      jx = u[c] - u[a], jy = u[c + 1] - u[a + 1];
           const std::size_t edge = p / 2; // points 2e and 2e + 1 share an edge
           const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
-          const auto r = common_point(q, jx * nx + jy * ny, -jx * ny + jy * nx, dt, f, brk,
-                                      next, p, p - begin);
+          const double      dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
+          const auto        r  = common_point(q, dn, ds, dt, f, brk, next, p, p - begin);
           if constexpr (dissipates)
             next[L::common_fields][p - begin] = dissipated[p] + r.dissipated;
-          const double A = area[edge];
-          pf[2 * p]      = -A * (r.tn * nx - r.ts * ny);
-          pf[2 * p + 1]  = -A * (r.tn * ny + r.ts * nx);
+          const double A  = area[edge];
+          const double fx = -A * (r.tn * nx - r.ts * ny), fy = -A * (r.tn * ny + r.ts * nx);
+          force[2 * (p - begin)]     = fx;
+          force[2 * (p - begin) + 1] = fy;
+          moment[p - begin]          = A * (r.ts * dn - r.tn * ds);
           // A broken point always takes the scalar law, whatever the law's common
           // path says: only there is a point whose faces went to contact skipped.
           const bool flagged = (r.ok == 0.0) | (brk[p] != 0);
@@ -283,10 +286,10 @@ namespace cfm::laws
 
     void scalar(const PointBlock &b, const std::size_t p, double *stored) const
     {
-      double *pf = b.point_force;
+      const std::size_t i = p - b.begin;
       if (b.released && b.released[p] == 2) // its faces are in general contact
         {
-          pf[2 * p] = pf[2 * p + 1] = 0.0;
+          b.force[2 * i] = b.force[2 * i + 1] = b.moment[i] = 0.0;
           return;
         }
       const Parameters &q = parameters(b, p);
@@ -307,8 +310,10 @@ namespace cfm::laws
       b.state.dissipated[p] = h.dissipated;
       b.state.broken[p]     = h.broken;
       const double A        = b.area[edge];
-      pf[2 * p]             = -A * (pt.tn * nx - pt.ts * ny);
-      pf[2 * p + 1]         = -A * (pt.tn * ny + pt.ts * nx);
+      const double fx = -A * (pt.tn * nx - pt.ts * ny), fy = -A * (pt.tn * ny + pt.ts * nx);
+      b.force[2 * i]        = fx;
+      b.force[2 * i + 1]    = fy;
+      b.moment[i]           = A * (pt.ts * dn - pt.tn * ds);
       if (stored)
         *stored += A * L::stored_energy(q, dn, ds, h);
     }

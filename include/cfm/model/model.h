@@ -136,4 +136,10 @@ namespace cfm::model
   /// interface area (every point on the node counted) and the bulk's Gershgorin
   /// stiffness per unit interface area there; {0, 0} for a material with no points.
   std::vector<laws::RateCheckNode> rate_check_nodes(const Model &model);
+  /// The force slot of a node_point_signed entry: 2 p + side (0: face A, 1:
+  /// face B), where the solver keeps that face's interface force (laws/law.h).
+  inline int force_slot(const int signed_point)
+  {
+    return signed_point > 0 ? 2 * (signed_point - 1) + 1 : 2 * (-signed_point - 1);
+  }
 } // namespace cfm::model
