@@ -1121,10 +1121,22 @@ namespace cfm::dynamics
             paired_edges[kept++] = e;
             continue;
           }
-        // What the law held goes with it: booked as dissipated.
+        // What the law held goes with it: booked as dissipated. Read in the frame
+        // the books read it in (current_normal, the mid-plane for a pair): a new
+        // pair judged in face A's frame can read a penetration there that its
+        // stored energy never held. (Booked in face A's frame, R6's N = 14 run
+        // at Safety factor 0.4 booked 2.6e-4 J dissipated for two released edges
+        // whose law held 4e-7 J: 9e-4 of the books at 2.3 us.)
+        double bx = nx, by = ny;
+        current_normal(p0, bx, by);
         for (const std::size_t p : {p0, p1})
-          released_energy += m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(
-                                                 opening[p - p0], slip[p - p0], state.get(p));
+          {
+            const int    a = point_dof[2 * p], b = point_dof[2 * p + 1];
+            const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
+            released_energy += m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(
+                                                   jx * bx + jy * by, -jx * by + jy * bx,
+                                                   state.get(p));
+          }
         released[p0] = released[p1] = 2;
         contact->release_interface_edge(contact_handle[e]);
       }

@@ -172,15 +172,6 @@ TEST(FiniteRotation, ABrokenPointOfAHingeReadsFaceBAgainstFaceA)
   EXPECT_EQ(openings, 8);
 }
 
-// A pair spinning: a 2 x 1 mm rectangle cut on its diagonal into two triangles
-// joined by an unbreakable elastic interface with k_s = k_t, set spinning at
-// 2e5 rad/s about its centre. The spin stretches the interface (centrifugal pull)
-// and sets it vibrating; nothing acts from outside, so over 10 turns the angular
-// momentum and the energy must hold. With k_s = k_t the traction is parallel to the
-// jump, and the force pair on the two faces has no net torque. (With k_s != k_t it
-// has one, -A (T_s dn - T_n ds), that the missing frame term would cancel: with
-// k_s = 0.4 k_t this pair gains 857 times its angular momentum in 4.25 turns,
-// doc/design.md "Known defect"; reported here, not yet held.)
 TEST(FiniteRotation, ASpinningPairKeepsItsMomentAndEnergyForAnyStiffnessRatio)
 {
   // Two triangles (a 2 x 1 mm rectangle cut on its diagonal) joined by elastic
@@ -268,4 +259,80 @@ TEST(FiniteRotation, ASpinningPairKeepsItsMomentAndEnergyForAnyStiffnessRatio)
           EXPECT_GT(widest, 1e-3 * L);
         }
     }
+}
+
+TEST(FiniteRotation, AReleasedPairBooksWhatItsLawHeldInTheBooksFrame)
+{
+  // A pre-cracked edge (both points failed in tension: a pair) whose face B has
+  // slid 0.3 of the edge along it and pressed into face A, while cell A has turned
+  // 40 deg about the edge's midpoint. The new pair is judged in face A's frame,
+  // where the slid points read as open beyond 5 % of the edge: contact takes the
+  // edge over at once and the law's stored energy is booked as dissipated. The
+  // books hold that energy in the pair's own frame, the faces' mid-plane: the
+  // booking must be that one (booked in face A's frame, R6's N = 14 run at
+  // Safety factor 0.4 created 9e-4 of its energy in two such releases).
+  const double L    = 1e-3;
+  auto         mesh = test::rectangle(1, 1, L, L, true);
+  model::ModelSpec spec;
+  spec.thickness           = 0.01;
+  spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
+  const double kt          = 100 * E / h;
+  spec.interface_materials = {{"body", "body", test::cfm_law(kt, 40 * E / h, 5e6, 5e6, 30, 50)}};
+  auto m = model::build_model(mesh, spec);
+  ASSERT_EQ(m.n_interface_points, 2u);
+  m.initially_broken.assign(2, 1);
+  const double *X  = m.reference_position.data();
+  const unsigned a0 = m.point_nodes[0], b0 = m.point_nodes[1], a1 = m.point_nodes[2],
+                 b1 = m.point_nodes[3];
+  const double Tx = X[2 * a1] - X[2 * a0], Ty = X[2 * a1 + 1] - X[2 * a0 + 1];
+  const double Le = std::hypot(Tx, Ty), tx = Tx / Le, ty = Ty / Le, nx = ty, ny = -tx;
+  const double cx = 0.5 * (X[2 * a0] + X[2 * a1]), cy = 0.5 * (X[2 * a0 + 1] + X[2 * a1 + 1]);
+  const double th = 40 * M_PI / 180, c = std::cos(th), s = std::sin(th);
+  std::vector<double> u0(2 * m.n_nodes, 0.0);
+  for (std::size_t cell = 0; cell < m.n_cells; ++cell)
+    {
+      const unsigned *cn  = &m.cell_nodes[3 * cell];
+      const bool      isA = cn[0] == a0 || cn[1] == a0 || cn[2] == a0;
+      for (int k = 0; k < 3; ++k)
+        {
+          const unsigned n  = cn[k];
+          const double   dx = X[2 * n] - cx, dy = X[2 * n + 1] - cy;
+          if (isA) // turned about the edge's midpoint
+            u0[2 * n] = c * dx - s * dy - dx, u0[2 * n + 1] = s * dx + c * dy - dy;
+          else // slid along the edge, pressed 2e-3 of it into A (against n, A to B)
+            u0[2 * n]     = 0.3 * Le * tx - 2e-3 * Le * nx,
+            u0[2 * n + 1] = 0.3 * Le * ty - 2e-3 * Le * ny;
+        }
+    }
+  // What the books hold: each point's closure k_t dn^2 / 2 in the mid-plane frame.
+  auto at = [&](const unsigned n, const int k) { return X[2 * n + k] + u0[2 * n + k]; };
+  const double mx = 0.5 * (at(a1, 0) + at(b1, 0) - at(a0, 0) - at(b0, 0));
+  const double my = 0.5 * (at(a1, 1) + at(b1, 1) - at(a0, 1) - at(b0, 1));
+  const double fx = my / std::hypot(mx, my), fy = -mx / std::hypot(mx, my);
+  const double ax = at(a1, 0) - at(a0, 0), ay = at(a1, 1) - at(a0, 1);
+  const double gx = ay / std::hypot(ax, ay), gy = -ax / std::hypot(ax, ay);
+  double       held = 0, opening_in_a = -1;
+  for (const unsigned p : {0u, 1u})
+    {
+      const unsigned a = m.point_nodes[2 * p], b = m.point_nodes[2 * p + 1];
+      const double   jx = u0[2 * b] - u0[2 * a], jy = u0[2 * b + 1] - u0[2 * a + 1];
+      const double   dn = jx * fx + jy * fy;
+      held += dn < 0 ? m.point_area[p] * 0.5 * kt * dn * dn : 0.0;
+      opening_in_a = std::max(opening_in_a, jx * gx + jy * gy);
+    }
+  ASSERT_GT(held, 0.0);
+  ASSERT_GT(opening_in_a, 0.05 * Le); // face A's frame reads it as separated
+  dynamics::SolverSettings settings;
+  settings.kinematics           = dynamics::Kinematics::corotational;
+  settings.contact              = true;
+  settings.end_time             = 1e-6;
+  settings.initial_displacement = u0;
+  settings.time_step            = 1e-16; // the booking, not the motion
+  settings.force_time_step      = true;
+  dynamics::ExplicitSolver solver(m, std::move(settings));
+  solver.step(false);
+  test::report("released pair: booked %.6e J, its law held %.6e J in the mid-plane frame",
+               solver.released_interface_energy(), held);
+  // Both from the same positions; round-off of dn (1e-12 of the edge) squared.
+  EXPECT_NEAR(solver.released_interface_energy(), held, 1e-9 * held);
 }
