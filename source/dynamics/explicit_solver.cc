@@ -412,6 +412,15 @@ namespace cfm::dynamics
     for (std::size_t k = 0; k < 2 * m.n_interface_points; ++k)
       point_dof[k] = int(2 * m.point_nodes[k]);
 
+    frame_turn.assign(m.n_interface_points, 0.0); // 2 per edge: cos, sin
+    frame_kind.assign(m.n_interface_points / 2, 0);
+    for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
+      {
+        const unsigned char p0 = state.broken[2 * e], p1 = state.broken[2 * e + 1];
+        frame_turn[2 * e] = 1.0;
+        frame_kind[e]     = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
+                        (p1 == laws::failed_in_tension && p0 == laws::intact);
+      }
     edge_normal.resize(m.n_interface_points);
     edge_area.resize(m.n_interface_points / 2);
     edge_length.resize(m.n_interface_points / 2);
@@ -555,21 +564,24 @@ namespace cfm::dynamics
                                        double *__restrict frame) const
   {
     // The edge runs from v0 (its point 2e: dofs d[0] on A, d[1] on B) to v1 (point
-    // 2e + 1: d[2], d[3]). The mid-plane, tangent T + (S(v1) - S(v0))/2,
-    // S = u_A + u_B, for an intact edge, for a broken pair (whose faces
-    // release_separated_interfaces hands to contact before they part) and for an
-    // edge whose broken point failed in shear (its faces slide in contact). A
-    // hinge, an edge with one point failed in tension and one intact: face A's own
-    // tangent, T + u_A(v1) - u_A(v0), so that the broken point's closure is that of
-    // face B's point against face A (node to segment). The faces of a hinge can turn far
-    // apart about the intact point, and their mid-plane is the mean of two tangents
-    // that can point opposite ways: it flipped ~100 deg in 5 steps at R6's slit tip
-    // and read a 90 um opening as closure under k_t (doc/reproduction/R6.md). Face
-    // A's tangent turns with cell A only and flips only if that cell inverts, which
-    // stops the run. (doc/design.md "Finite rotations": the variants tried.)
+    // 2e + 1: d[2], d[3]). Its frame turns with a base tangent: the mid-plane, T +
+    // (S(v1) - S(v0))/2, S = u_A + u_B, for an intact edge, for a broken pair
+    // (whose faces release_separated_interfaces hands to contact before they part)
+    // and for an edge whose broken point failed in shear (its faces slide in
+    // contact); for a hinge, an edge with one point failed in tension and one
+    // intact, face A's own tangent, T + u_A(v1) - u_A(v0), so that the broken point
+    // reads the closure of face B's point against face A (node to segment). The
+    // faces of a hinge can turn far apart about the intact point, and their
+    // mid-plane is the mean of two tangents that can point opposite ways: it
+    // flipped ~100 deg in 5 steps at R6's slit tip and read a 90 um opening as
+    // closure under k_t (doc/reproduction/R6.md). Face A's tangent turns with cell
+    // A only. The frame is the base turned by the edge's frame_turn, the angle
+    // update_frame_turns keeps across a change of base, so that the frame itself
+    // never jumps (doc/design.md "Finite rotations").
     const int *__restrict           d      = point_dof.data() + 4 * edge0;
     const double *__restrict        n0     = edge_normal.data() + 2 * edge0;
     const double *__restrict        len    = edge_length.data() + edge0;
+    const double *__restrict        turn   = frame_turn.data() + 2 * edge0;
     const double *__restrict        x      = u.data();
     const unsigned char *__restrict broken = state.broken.data() + 2 * edge0;
 #pragma omp simd
@@ -580,16 +592,49 @@ namespace cfm::dynamics
         const bool hinged = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
                             (p1 == laws::failed_in_tension && p0 == laws::intact);
         const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
-        // The tangent as model::edge_normal<true> forms it (T + half the sum).
+        // The base tangent as model::edge_normal<true> forms it (T + half the sum).
         const double tx = -len[i] * n0[2 * i + 1] +
                           0.5 * (wa * (x[a1] - x[a0]) + wb * (x[b1] - x[b0]));
         const double ty = len[i] * n0[2 * i] +
                           0.5 * (wa * (x[a1 + 1] - x[a0 + 1]) + wb * (x[b1 + 1] - x[b0 + 1]));
-        const double inv  = 1 / std::sqrt(tx * tx + ty * ty);
-        normals[2 * i]     = ty * inv;
-        normals[2 * i + 1] = -tx * inv;
-        frame[2 * i]       = inv;
-        frame[2 * i + 1]   = 0.5 * wa;
+        const double inv = 1 / std::sqrt(tx * tx + ty * ty);
+        const double bx = ty * inv, by = -tx * inv; // the base's unit normal
+        const double c = turn[2 * i], s = turn[2 * i + 1];
+        normals[2 * i]     = c * bx - s * by;
+        normals[2 * i + 1] = s * bx + c * by;
+        frame[4 * i]       = inv;
+        frame[4 * i + 1]   = 0.5 * wa;
+        frame[4 * i + 2]   = bx;
+        frame[4 * i + 3]   = by;
+      }
+  }
+
+  void ExplicitSolver::update_frame_turns()
+  {
+    // An edge whose base changes (a hinge forms, or becomes a pair) keeps its frame:
+    // its turn becomes the angle from the new base to the frame it had, both read
+    // in the configuration of this step. Switching the frame by the faces' half
+    // relative turn instead read a stretched or slid point's jump in another frame
+    // at once: in R6's N = 14 run at Safety factor 0.2 a forming hinge's broken
+    // point read 7.3e-4 J of closure energy that no work had put in. The turn
+    // stays until the base changes again; the couple (write_point_forces) is that
+    // of the base, which the frame follows.
+    const unsigned char *broken = state.broken.data();
+    for (std::size_t e = partition.points.begin / 2; e < partition.points.end / 2; ++e)
+      {
+        const unsigned char p0 = broken[2 * e], p1 = broken[2 * e + 1];
+        const unsigned char kind = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
+                                   (p1 == laws::failed_in_tension && p0 == laws::intact);
+        if (kind == frame_kind[e])
+          continue;
+        double ob[2], nb[2];
+        base_normal(e, frame_kind[e], ob[0], ob[1]);
+        base_normal(e, kind, nb[0], nb[1]);
+        const double c = frame_turn[2 * e], s = frame_turn[2 * e + 1];
+        const double fx = c * ob[0] - s * ob[1], fy = s * ob[0] + c * ob[1]; // the frame it had
+        frame_turn[2 * e]     = nb[0] * fx + nb[1] * fy; // cos, new base to that frame
+        frame_turn[2 * e + 1] = nb[0] * fy - nb[1] * fx; // sin
+        frame_kind[e]         = kind;
       }
   }
 
@@ -607,9 +652,10 @@ namespace cfm::dynamics
     // energy's gradient when the jump is not along the traction (k_s != k_t, or a
     // damaged point): it exerts the torque j x F = -M per edge, which spun a pair
     // of triangles up from nothing (doc/design.md "Finite rotations"). The
-    // missing forces, -dPi/dx through dtheta = (nu . dtau) / |tau| with nu = -n:
-    // -M n / |tau| on the nodes at v1 and +M n / |tau| at v0, shared between the
-    // faces as tau is built from them. They sum to zero and cancel the torque; an
+    // missing forces, -dPi/dx through dtheta = (nu . dtau) / |tau| with nu = -n_b
+    // (n_b: the normal of the base tangent tau, which the frame follows at a fixed
+    // turn): -M n_b / |tau| on the nodes at v1 and +M n_b / |tau| at v0, shared
+    // between the faces as tau is built from them. They sum to zero and cancel the torque; an
     // elastic law then conserves energy and angular momentum for any k_s / k_t.
     // Written once here from the block's buffers (no read-modify-write of
     // point_force).
@@ -620,9 +666,9 @@ namespace cfm::dynamics
         double cx = 0, cy = 0, wa = 0, wb = 0;
         if constexpr (corotational)
           {
-            const double c = (moment[2 * i] + moment[2 * i + 1]) * frame[2 * i];
-            cx = c * normals[2 * i], cy = c * normals[2 * i + 1];
-            wa = frame[2 * i + 1], wb = 1 - wa;
+            const double c = (moment[2 * i] + moment[2 * i + 1]) * frame[4 * i];
+            cx = c * frame[4 * i + 2], cy = c * frame[4 * i + 3]; // the base's normal
+            wa = frame[4 * i + 1], wb = 1 - wa;
           }
         const double f0x = force[4 * i], f0y = force[4 * i + 1]; // point 2e, at v0
         const double f1x = force[4 * i + 2], f1y = force[4 * i + 3]; // 2e + 1, at v1
@@ -633,11 +679,15 @@ namespace cfm::dynamics
       }
   }
 
-  void ExplicitSolver::face_a_normal(const std::size_t e, double &nx, double &ny) const
+  void ExplicitSolver::base_normal(const std::size_t e, const bool hinged, double &nx,
+                                   double &ny) const
   {
-    const int *d = point_dof.data() + 4 * e; // a0, b0, a1, b1
+    const int   *d  = point_dof.data() + 4 * e; // a0, b0, a1, b1
+    const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
     model::edge_normal<true>(edge_normal[2 * e], edge_normal[2 * e + 1], edge_length[e],
-                             2 * (u[d[2]] - u[d[0]]), 2 * (u[d[2] + 1] - u[d[0] + 1]), nx, ny);
+                             wa * (u[d[2]] - u[d[0]]) + wb * (u[d[3]] - u[d[1]]),
+                             wa * (u[d[2] + 1] - u[d[0] + 1]) + wb * (u[d[3] + 1] - u[d[1] + 1]),
+                             nx, ny);
   }
 
   void ExplicitSolver::current_normal(const std::size_t p, double &nx, double &ny) const
@@ -648,7 +698,7 @@ namespace cfm::dynamics
         nx = edge_normal[2 * e], ny = edge_normal[2 * e + 1];
         return;
       }
-    double n[2], frame[2];
+    double n[2], frame[4];
     current_normals(e, 1, n, frame);
     nx = n[0], ny = n[1];
   }
@@ -755,8 +805,8 @@ namespace cfm::dynamics
     if (law_kernels.empty())
       return;
     constexpr std::size_t block = laws::kernel_block;
-    // Per block: 2 per edge (block / 2 edges), 1 or 2 per point.
-    double           current_normal_block[block], frame_block[block], moment_block[block];
+    // Per block (block / 2 edges): normals 2 per edge, frame 4 per edge, 1 or 2 per point.
+    double           current_normal_block[block], frame_block[2 * block], moment_block[block];
     double           force_block[2 * block];
     laws::PointBlock b{};
     b.point_law   = m.point_law.data();
@@ -1078,15 +1128,12 @@ namespace cfm::dynamics
     // R6.md, the branching run). The scan for newly broken edges reads two bytes per
     // edge; the paired ones are kept in a list.
     //
-    // An edge that has just become a pair with a point failed in tension is judged
-    // in face A's frame, the one it read last step as a hinge (current_normals): a
-    // hinge's faces may have turned far apart about its intact point, and their
-    // mid-plane, the pair's frame from now on, can then read an opening as closure.
-    // The faces of a kept pair stay within 5 % of the edge, where the frames agree.
+    // A pair is judged in its own frame, which kept the frame of the hinge it was
+    // (update_frame_turns): a hinge's faces may have turned far apart about its
+    // intact point, and their bare mid-plane could read an opening as closure.
     constexpr double release_opening = 0.05;
     const std::size_t n_edges = m.n_interface_points / 2;
     const unsigned char *broken = state.broken.data();
-    const std::size_t    first_new = paired_edges.size();
     for (std::size_t e = 0; e < n_edges; ++e)
       if (released[2 * e] == 0 && broken[2 * e] && broken[2 * e + 1])
         {
@@ -1101,11 +1148,7 @@ namespace cfm::dynamics
       {
         const std::size_t e = paired_edges[i], p0 = 2 * e, p1 = p0 + 1;
         double nx, ny;
-        if (i >= first_new && corotational &&
-            (broken[p0] == laws::failed_in_tension || broken[p1] == laws::failed_in_tension))
-          face_a_normal(e, nx, ny);
-        else
-          current_normal(p0, nx, ny);
+        current_normal(p0, nx, ny);
         const double L = edge_length[e];
         double opening[2], slip[2];
         bool   away = false;
@@ -1121,22 +1164,11 @@ namespace cfm::dynamics
             paired_edges[kept++] = e;
             continue;
           }
-        // What the law held goes with it: booked as dissipated. Read in the frame
-        // the books read it in (current_normal, the mid-plane for a pair): a new
-        // pair judged in face A's frame can read a penetration there that its
-        // stored energy never held. (Booked in face A's frame, R6's N = 14 run
-        // at Safety factor 0.4 booked 2.6e-4 J dissipated for two released edges
-        // whose law held 4e-7 J: 9e-4 of the books at 2.3 us.)
-        double bx = nx, by = ny;
-        current_normal(p0, bx, by);
+        // What the law held goes with it: booked as dissipated, in the frame the
+        // books read it in.
         for (const std::size_t p : {p0, p1})
-          {
-            const int    a = point_dof[2 * p], b = point_dof[2 * p + 1];
-            const double jx = u[b] - u[a], jy = u[b + 1] - u[a + 1];
-            released_energy += m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(
-                                                   jx * bx + jy * by, -jx * by + jy * bx,
-                                                   state.get(p));
-          }
+          released_energy += m.point_area[p] * m.laws[m.point_law[p]]->stored_energy(
+                                                 opening[p - p0], slip[p - p0], state.get(p));
         released[p0] = released[p1] = 2;
         contact->release_interface_edge(contact_handle[e]);
       }
@@ -1145,7 +1177,11 @@ namespace cfm::dynamics
 
   void ExplicitSolver::step(const bool measure)
   {
-    // Broken interfaces join contact, separated ones leave the law.
+    // Frames carried across a change of base (here for a state set between steps,
+    // after the step for the law's failures), then broken interfaces join contact
+    // and separated ones leave the law.
+    if (corotational && m.n_interface_points > 0)
+      update_frame_turns();
     if (!released.empty())
       release_separated_interfaces();
     // A relaxation measures its unbalanced-force ratio every ratio_check_interval
@@ -1158,6 +1194,8 @@ namespace cfm::dynamics
       advance<true>();
     else
       advance<false>();
+    if (corotational && m.n_interface_points > 0) // the bases the law's failures changed
+      update_frame_turns();
     if (settings.hold_loads)
       return;
     if (!relaxing())

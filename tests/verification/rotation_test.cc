@@ -265,12 +265,11 @@ TEST(FiniteRotation, AReleasedPairBooksWhatItsLawHeldInTheBooksFrame)
 {
   // A pre-cracked edge (both points failed in tension: a pair) whose face B has
   // slid 0.3 of the edge along it and pressed into face A, while cell A has turned
-  // 40 deg about the edge's midpoint. The new pair is judged in face A's frame,
-  // where the slid points read as open beyond 5 % of the edge: contact takes the
-  // edge over at once and the law's stored energy is booked as dissipated. The
-  // books hold that energy in the pair's own frame, the faces' mid-plane: the
-  // booking must be that one (booked in face A's frame, R6's N = 14 run at
-  // Safety factor 0.4 created 9e-4 of its energy in two such releases).
+  // 40 deg about the edge's midpoint: contact takes the edge over at once and the
+  // law's stored energy is booked as dissipated. The booking must read the jump
+  // in the frame the books read it in, the pair's own (booked in face A's frame,
+  // where new pairs were once judged, R6's N = 14 run at Safety factor 0.4 created
+  // 9e-4 of its energy in two such releases; here 12.0 J against 41.2 J held).
   const double L    = 1e-3;
   auto         mesh = test::rectangle(1, 1, L, L, true);
   model::ModelSpec spec;
@@ -321,7 +320,7 @@ TEST(FiniteRotation, AReleasedPairBooksWhatItsLawHeldInTheBooksFrame)
       opening_in_a = std::max(opening_in_a, jx * gx + jy * gy);
     }
   ASSERT_GT(held, 0.0);
-  ASSERT_GT(opening_in_a, 0.05 * Le); // face A's frame reads it as separated
+  ASSERT_GT(opening_in_a, 0.05 * Le); // face A's frame would read it as separated
   dynamics::SolverSettings settings;
   settings.kinematics           = dynamics::Kinematics::corotational;
   settings.contact              = true;
@@ -335,4 +334,75 @@ TEST(FiniteRotation, AReleasedPairBooksWhatItsLawHeldInTheBooksFrame)
                solver.released_interface_energy(), held);
   // Both from the same positions; round-off of dn (1e-12 of the edge) squared.
   EXPECT_NEAR(solver.released_interface_energy(), held, 1e-9 * held);
+}
+
+TEST(FiniteRotation, AFormingHingeKeepsTheFrameItHad)
+{
+  // Cell A turned 20 deg about the edge's v0 node, both points intact: the far
+  // point (v1) is stretched far beyond delta_ut and fails in tension in the first
+  // step, which makes the edge a hinge, whose base is face A's own tangent. Its
+  // frame must not jump: from the second step on it is face A's tangent turned by
+  // the angle it had from the mid-plane (10 deg, half the faces' relative turn), so
+  // that the jumps of both points read as before. (Switching the frame outright
+  // read a forming hinge's point 10 deg off at once: in R6's N = 14 run at Safety
+  // factor 0.2, 7.3e-4 J of closure energy appeared without work.)
+  const double L    = 1e-3;
+  auto         mesh = test::rectangle(1, 1, L, L, true);
+  model::ModelSpec spec;
+  spec.thickness           = 0.01;
+  spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
+  spec.interface_materials = {{"body", "body", test::cfm_law(100 * E / h, 40 * E / h, 5e6, 5e6, 30, 50)}};
+  const auto m = model::build_model(mesh, spec);
+  ASSERT_EQ(m.n_interface_points, 2u);
+  const double  *X  = m.reference_position.data();
+  const unsigned a0 = m.point_nodes[0], b0 = m.point_nodes[1], a1 = m.point_nodes[2],
+                 b1 = m.point_nodes[3];
+  const double th = 20 * M_PI / 180, c = std::cos(th), s = std::sin(th);
+  std::vector<double> u0(2 * m.n_nodes, 0.0);
+  for (std::size_t cell = 0; cell < m.n_cells; ++cell)
+    {
+      const unsigned *cn = &m.cell_nodes[3 * cell];
+      if (cn[0] != a0 && cn[1] != a0 && cn[2] != a0)
+        continue;
+      for (int k = 0; k < 3; ++k)
+        {
+          const unsigned n  = cn[k];
+          const double   dx = X[2 * n] - X[2 * a0], dy = X[2 * n + 1] - X[2 * a0 + 1];
+          u0[2 * n] = c * dx - s * dy - dx, u0[2 * n + 1] = s * dx + c * dy - dy;
+        }
+    }
+  dynamics::SolverSettings settings;
+  settings.kinematics           = dynamics::Kinematics::corotational;
+  settings.end_time             = 1e-6;
+  settings.initial_displacement = u0;
+  settings.time_step            = 1e-16; // nothing moves measurably
+  settings.force_time_step      = true;
+  dynamics::ExplicitSolver solver(m, std::move(settings));
+  const auto &u = solver.displacement();
+  auto at = [&](const unsigned n, const int k) { return X[2 * n + k] + u[2 * n + k]; };
+  // The frames by hand: the mid-plane's and face A's.
+  auto normal_of = [&](const double tx, const double ty, double &nx, double &ny) {
+    nx = ty / std::hypot(tx, ty), ny = -tx / std::hypot(tx, ty);
+  };
+  double mx, my, ax, ay;
+  normal_of(0.5 * (at(a1, 0) + at(b1, 0) - at(a0, 0) - at(b0, 0)),
+            0.5 * (at(a1, 1) + at(b1, 1) - at(a0, 1) - at(b0, 1)), mx, my);
+  normal_of(at(a1, 0) - at(a0, 0), at(a1, 1) - at(a0, 1), ax, ay);
+  ASSERT_NEAR(mx * ax + my * ay, std::cos(th / 2), 1e-12); // the frames differ by 10 deg
+  std::vector<double> jump, traction;
+  for (int step = 0; step < 3; ++step)
+    {
+      solver.step(false);
+      ASSERT_EQ(int(solver.history(1).broken), int(laws::failed_in_tension));
+      ASSERT_EQ(int(solver.history(0).broken), int(laws::intact));
+      solver.interface_fields(jump, traction);
+      const double jx = at(b1, 0) - at(a1, 0), jy = at(b1, 1) - at(a1, 1);
+      // Round-off of positions of size L: 1e-12 L.
+      EXPECT_NEAR(jump[2], jx * mx + jy * my, 1e-12 * L) << "step " << step;
+      EXPECT_NEAR(jump[3], -jx * my + jy * mx, 1e-12 * L) << "step " << step;
+    }
+  test::report("forming hinge: far point's jump (%.4e, %.4e) m in the frame it had; in face "
+               "A's it would read (%.4e, %.4e) m",
+               jump[2], jump[3], (at(b1, 0) - at(a1, 0)) * ax + (at(b1, 1) - at(a1, 1)) * ay,
+               -(at(b1, 0) - at(a1, 0)) * ay + (at(b1, 1) - at(a1, 1)) * ax);
 }

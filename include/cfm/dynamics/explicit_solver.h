@@ -300,12 +300,16 @@ namespace cfm::dynamics
     void interface_pass(Range points, bool general, double *stored);
     /// Unit normal of point p's edge, A to B, in the current configuration.
     void current_normal(std::size_t p, double &nx, double &ny) const;
-    /// Unit normal of face A of edge e in the current configuration (a hinge's frame).
-    void face_a_normal(std::size_t e, double &nx, double &ny) const;
+    /// Unit normal of edge e's base tangent in the current configuration: the
+    /// faces' mid-plane, or (hinged) face A's own tangent (current_normals).
+    void base_normal(std::size_t e, bool hinged, double &nx, double &ny) const;
+    /// Keeps each edge's frame across a change of its base (update at step start).
+    void update_frame_turns();
     /// Current unit normals of edges [edge0, edge0 + count), 2 per edge, and per
-    /// edge what its frame's couple needs (2 per edge): 1 / |tau| of the frame's
-    /// tangent tau, and the share of face A's nodes in tau (1/2: the mid-plane, 1:
-    /// face A's own tangent; face B's nodes have the rest).
+    /// edge what its frame's couple needs (4 per edge): 1 / |tau| of the base
+    /// tangent tau, the share of face A's nodes in tau (1/2: the mid-plane, 1: face
+    /// A's own tangent; face B's nodes have the rest), and the base's unit normal
+    /// (the frame is the base turned by frame_turn).
     void current_normals(std::size_t edge0, std::size_t count, double *normals,
                          double *frame) const;
     /// Each face's force of the points of edges [edge0, edge0 + count) into
@@ -342,6 +346,10 @@ namespace cfm::dynamics
     std::vector<unsigned char> released;
     std::vector<std::size_t>   contact_handle; ///< per edge, from add_broken_interface_edge
     std::vector<std::size_t>   paired_edges;   ///< broken edges with released == 1
+    /// Co-rotational, per edge: the turn (cos, sin) from its base tangent to its
+    /// frame, and the base it had last step (1: face A, a hinge; 0: mid-plane).
+    std::vector<double>        frame_turn;
+    std::vector<unsigned char> frame_kind;
     struct ToolState
     {
       std::array<double, 2> d{0, 0}, v{0, 0}; ///< displacement, velocity at t - dt/2
