@@ -418,8 +418,7 @@ namespace cfm::dynamics
       {
         const unsigned char p0 = state.broken[2 * e], p1 = state.broken[2 * e + 1];
         frame_turn[2 * e] = 1.0;
-        frame_kind[e]     = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
-                        (p1 == laws::failed_in_tension && p0 == laws::intact);
+        frame_kind[e]     = (p0 == laws::intact) != (p1 == laws::intact);
       }
     edge_normal.resize(m.n_interface_points);
     edge_area.resize(m.n_interface_points / 2);
@@ -565,12 +564,14 @@ namespace cfm::dynamics
   {
     // The edge runs from v0 (its point 2e: dofs d[0] on A, d[1] on B) to v1 (point
     // 2e + 1: d[2], d[3]). Its frame turns with a base tangent: the mid-plane, T +
-    // (S(v1) - S(v0))/2, S = u_A + u_B, for an intact edge, for a broken pair
-    // (whose faces release_separated_interfaces hands to contact before they part)
-    // and for an edge whose broken point failed in shear (its faces slide in
-    // contact); for a hinge, an edge with one point failed in tension and one
-    // intact, face A's own tangent, T + u_A(v1) - u_A(v0), so that the broken point
-    // reads the closure of face B's point against face A (node to segment). The
+    // (S(v1) - S(v0))/2, S = u_A + u_B, for an intact edge and for a broken pair
+    // (whose faces release_separated_interfaces hands to contact before they
+    // part); for a hinge, an edge with one point broken (in tension or in shear)
+    // and one intact, face A's own tangent, T + u_A(v1) - u_A(v0), so that the
+    // broken point reads the closure of face B's point against face A (node to
+    // segment). (A shear-failed hinge on the mid-plane flipped it 100 deg in one
+    // step in R6's N = 14 run at Safety factor 0.4, its broken point slid 1.3
+    // edges.) The
     // faces of a hinge can turn far apart about the intact point, and their
     // mid-plane is the mean of two tangents that can point opposite ways: it
     // flipped ~100 deg in 5 steps at R6's slit tip and read a 90 um opening as
@@ -589,8 +590,7 @@ namespace cfm::dynamics
       {
         const int    a0 = d[4 * i], b0 = d[4 * i + 1], a1 = d[4 * i + 2], b1 = d[4 * i + 3];
         const unsigned char p0 = broken[2 * i], p1 = broken[2 * i + 1];
-        const bool hinged = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
-                            (p1 == laws::failed_in_tension && p0 == laws::intact);
+        const bool hinged = (p0 == laws::intact) != (p1 == laws::intact);
         const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
         // The base tangent as model::edge_normal<true> forms it (T + half the sum).
         const double tx = -len[i] * n0[2 * i + 1] +
@@ -623,8 +623,7 @@ namespace cfm::dynamics
     for (std::size_t e = partition.points.begin / 2; e < partition.points.end / 2; ++e)
       {
         const unsigned char p0 = broken[2 * e], p1 = broken[2 * e + 1];
-        const unsigned char kind = (p0 == laws::failed_in_tension && p1 == laws::intact) ||
-                                   (p1 == laws::failed_in_tension && p0 == laws::intact);
+        const unsigned char kind = (p0 == laws::intact) != (p1 == laws::intact);
         if (kind == frame_kind[e])
           continue;
         double ob[2], nb[2];
