@@ -1176,11 +1176,9 @@ namespace cfm::dynamics
 
   void ExplicitSolver::step(const bool measure)
   {
-    // Frames carried across a change of base (here for a state set between steps,
-    // after the step for the law's failures), then broken interfaces join contact
-    // and separated ones leave the law.
-    if (corotational && m.n_interface_points > 0)
-      update_frame_turns();
+    // Broken interfaces join contact, separated ones leave the law. (Frames are
+    // carried across a change of base after each step: only the law changes the
+    // points' state, and the constructor starts frame_kind from it.)
     if (!released.empty())
       release_separated_interfaces();
     // A relaxation measures its unbalanced-force ratio every ratio_check_interval
