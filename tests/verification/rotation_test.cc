@@ -17,6 +17,18 @@ namespace
 {
   constexpr double E = 10e9, h = 0.01;
 
+  /// An L x L square cut on its diagonal: two breakable cells sharing one edge,
+  /// the thesis's law on it (k_t = 100 E/h, k_s = 40 E/h).
+  model::Model two_cells_on_a_diagonal(const double L)
+  {
+    model::ModelSpec spec;
+    spec.thickness = 0.01;
+    spec.regions   = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
+    spec.interface_materials = {
+      {"body", "body", test::cfm_law(100 * E / h, 40 * E / h, 5e6, 5e6, 30, 50)}};
+    return model::build_model(test::rectangle(1, 1, L, L, true), spec);
+  }
+
   /// Largest |stress| (any component, any cell) over the rotation, and the angle
   /// reached [rad].
   std::pair<double, double> rotate(const dynamics::Kinematics kinematics)
@@ -94,12 +106,7 @@ TEST(FiniteRotation, RigidRotationOf90DegreesAndBackCarriesNoStress)
 TEST(FiniteRotation, ABrokenPointOfAHingeReadsFaceBAgainstFaceA)
 {
   const double L    = 1e-3;
-  auto         mesh = test::rectangle(1, 1, L, L, true); // two cells, one shared edge
-  model::ModelSpec spec;
-  spec.thickness           = 0.01;
-  spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
-  spec.interface_materials = {{"body", "body", test::cfm_law(100 * E / h, 40 * E / h, 5e6, 5e6, 30, 50)}};
-  const auto base          = model::build_model(mesh, spec);
+  const auto   base = two_cells_on_a_diagonal(L);
   ASSERT_EQ(base.n_interface_points, 2u);
   const double kt = 100 * E / h, Le = std::sqrt(2.0) * L; // the shared edge: the diagonal
   int          closures = 0, openings = 0;
@@ -270,14 +277,9 @@ TEST(FiniteRotation, AReleasedPairBooksWhatItsLawHeldInTheBooksFrame)
   // in the frame the books read it in, the pair's own (booked in face A's frame,
   // where new pairs were once judged, R6's N = 14 run at Safety factor 0.4 created
   // 9e-4 of its energy in two such releases; here 12.0 J against 41.2 J held).
-  const double L    = 1e-3;
-  auto         mesh = test::rectangle(1, 1, L, L, true);
-  model::ModelSpec spec;
-  spec.thickness           = 0.01;
-  spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
-  const double kt          = 100 * E / h;
-  spec.interface_materials = {{"body", "body", test::cfm_law(kt, 40 * E / h, 5e6, 5e6, 30, 50)}};
-  auto m = model::build_model(mesh, spec);
+  const double L  = 1e-3;
+  const double kt = 100 * E / h;
+  auto         m  = two_cells_on_a_diagonal(L);
   ASSERT_EQ(m.n_interface_points, 2u);
   m.initially_broken.assign(2, 1);
   const double *X  = m.reference_position.data();
@@ -346,13 +348,8 @@ TEST(FiniteRotation, AFormingHingeKeepsTheFrameItHad)
   // that the jumps of both points read as before. (Switching the frame outright
   // read a forming hinge's point 10 deg off at once: in R6's N = 14 run at Safety
   // factor 0.2, 7.3e-4 J of closure energy appeared without work.)
-  const double L    = 1e-3;
-  auto         mesh = test::rectangle(1, 1, L, L, true);
-  model::ModelSpec spec;
-  spec.thickness           = 0.01;
-  spec.regions             = {test::region("body", model::RegionType::breakable, E, 0.25, 2500)};
-  spec.interface_materials = {{"body", "body", test::cfm_law(100 * E / h, 40 * E / h, 5e6, 5e6, 30, 50)}};
-  const auto m = model::build_model(mesh, spec);
+  const double L = 1e-3;
+  const auto   m = two_cells_on_a_diagonal(L);
   ASSERT_EQ(m.n_interface_points, 2u);
   const double  *X  = m.reference_position.data();
   const unsigned a0 = m.point_nodes[0], b0 = m.point_nodes[1], a1 = m.point_nodes[2],
