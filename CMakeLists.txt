@@ -36,6 +36,7 @@ add_library(cfm_core STATIC
   source/laws/registry.cc
   source/laws/rate_step_check.cc
   source/mesh/gmsh_reader.cc
+  source/mesh/gmsh_session.cc
   source/mesh/orientation.cc
   source/model/model.cc
   source/model/fields.cc
@@ -63,7 +64,19 @@ target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.
 set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# No fused multiply-adds in the time loop: GCC contracts a*b + c differently in a
+# vectorised loop's body and its remainder, so a point's forces depended on where
+# its edge fell in a block, and blocks start elsewhere on 2 ranks (mpi_vibration:
+# 1 and 2 ranks 4e-10 apart). Measured cost: none within the bench's noise
+# (doc/performance.md "Interface pass").
+set_source_files_properties(source/dynamics/explicit_solver.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
+
+# The mesh distributed through deal.II (fully distributed triangulation, METIS):
+# a deal.II unit of its own, linked where a run distributes its mesh.
+add_library(cfm_distributed STATIC source/mesh/distributed.cc)
+target_include_directories(cfm_distributed SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(cfm_distributed PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 
 # The parameter file, through deal.II's ParameterHandler (one deal.II unit).
 add_library(cfm_input STATIC source/io/scene.cc source/calibration/plan.cc)

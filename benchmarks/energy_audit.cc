@@ -33,13 +33,7 @@ int main(int argc, char **argv)
   auto       scene = io::read_scene(argv[1], "/tmp/cfm-energy-audit");
   auto       mesh_file = scene.mesh_file;
   if (std::filesystem::path(mesh_file).extension() == ".geo")
-    {
-      const std::string msh = "/tmp/cfm-energy-audit.msh";
-      const std::string cmd = "gmsh -2 -format msh41 -v 0 '" + mesh_file + "' -o " + msh;
-      if (std::system(cmd.c_str()) != 0)
-        return 1;
-      mesh_file = msh;
-    }
+    mesh_file = mesh::mesh_geo_file(mesh_file, "/tmp/cfm-energy-audit-meshes", scene.geometry_parameters);
   const auto mesh  = mesh::read_gmsh(mesh_file, scene.length_unit);
   const auto model = model::build_model(mesh, scene.model);
   const double end_time = scene.solver.end_time;

@@ -9,8 +9,10 @@ add_executable(cfm_unit_tests
   laws/vector_exp_test.cc
   laws/bilinear_test.cc
   calibration/design_test.cc
-  mesh/orientation_test.cc)
-target_link_libraries(cfm_unit_tests PRIVATE cfm_core cfm_laws GTest::gtest_main)
+  mesh/orientation_test.cc
+  mesh/gmsh_reader_test.cc)
+target_link_libraries(cfm_unit_tests PRIVATE cfm_core cfm_laws GTest::gtest_main ${GMSH_LIBRARY})
+target_compile_definitions(cfm_unit_tests PRIVATE CFM_SCENE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scenes/data")
 include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -145,3 +147,13 @@ set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene
   mpi_pmma_strip_probes PROPERTIES
   LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The mesh distributed through deal.II on 1, 2 and 4 ranks (issue 11 items 1-2).
+add_executable(verify_distributed_mesh mpi/distributed_mesh_test.cc)
+target_link_libraries(verify_distributed_mesh PRIVATE cfm_distributed)
+foreach(ranks 1 2 4)
+  add_test(NAME distributed_mesh_${ranks}_ranks
+           COMMAND mpirun -np ${ranks} --oversubscribe $<TARGET_FILE:verify_distributed_mesh>)
+  set_tests_properties(distributed_mesh_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()

@@ -414,11 +414,15 @@ namespace cfm::dynamics
 
     frame_turn.assign(m.n_interface_points, 0.0); // 2 per edge: cos, sin
     frame_kind.assign(m.n_interface_points / 2, 0);
+    turned_per_chunk.assign(m.n_interface_points / 2 / turn_chunk + 1, 0);
+    edge_turned.assign(m.n_interface_points / 2, 0);
     for (std::size_t e = 0; e < m.n_interface_points / 2; ++e)
       {
         const unsigned char p0 = state.broken[2 * e], p1 = state.broken[2 * e + 1];
         frame_turn[2 * e] = 1.0;
         frame_kind[e]     = (p0 == laws::intact) != (p1 == laws::intact);
+        if (frame_kind[e])
+          mark_turned(e);
       }
     edge_normal.resize(m.n_interface_points);
     edge_area.resize(m.n_interface_points / 2);
@@ -558,9 +562,26 @@ namespace cfm::dynamics
     floor_energy = std::isfinite(scene_energy) ? 1e-3 * scene_energy : 0.0;
   }
 
-  void ExplicitSolver::current_normals(const std::size_t edge0, const std::size_t count,
-                                       double *__restrict normals,
-                                       double *__restrict frame) const
+  void ExplicitSolver::mark_turned(const std::size_t e)
+  {
+    if (!edge_turned[e])
+      edge_turned[e] = 1, ++turned_per_chunk[e / turn_chunk];
+  }
+
+  bool ExplicitSolver::any_turned(const std::size_t edge0, const std::size_t count) const
+  {
+    if (count == 0)
+      return false;
+    for (std::size_t k = edge0 / turn_chunk; k <= (edge0 + count - 1) / turn_chunk; ++k)
+      if (turned_per_chunk[k])
+        return true;
+    return false;
+  }
+
+  template <bool corotational, bool turned>
+  void ExplicitSolver::edge_frames(const std::size_t edge0, const std::size_t count,
+                                   double *__restrict normals, double *__restrict frame,
+                                   double *__restrict jump) const
   {
     // The edge runs from v0 (its point 2e: dofs d[0] on A, d[1] on B) to v1 (point
     // 2e + 1: d[2], d[3]). Its frame turns with a base tangent: the mid-plane, T +
@@ -579,33 +600,55 @@ namespace cfm::dynamics
     // A only. The frame is the base turned by the edge's frame_turn, the angle
     // update_frame_turns keeps across a change of base, so that the frame itself
     // never jumps (doc/design.md "Finite rotations").
+    // The points' jumps in the frame are formed here, where the four faces' nodes
+    // are read once for both (the law sees only delta_n, delta_s).
     const int *__restrict           d      = point_dof.data() + 4 * edge0;
     const double *__restrict        n0     = edge_normal.data() + 2 * edge0;
     const double *__restrict        len    = edge_length.data() + edge0;
-    const double *__restrict        turn   = frame_turn.data() + 2 * edge0;
+    const double *__restrict        turn   = turned ? frame_turn.data() + 2 * edge0 : nullptr;
     const double *__restrict        x      = u.data();
     const unsigned char *__restrict broken = state.broken.data() + 2 * edge0;
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i)
       {
         const int    a0 = d[4 * i], b0 = d[4 * i + 1], a1 = d[4 * i + 2], b1 = d[4 * i + 3];
-        const unsigned char p0 = broken[2 * i], p1 = broken[2 * i + 1];
-        const bool hinged = (p0 == laws::intact) != (p1 == laws::intact);
-        const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
-        // The base tangent as model::edge_normal<true> forms it (T + half the sum).
-        const double tx = -len[i] * n0[2 * i + 1] +
-                          0.5 * (wa * (x[a1] - x[a0]) + wb * (x[b1] - x[b0]));
-        const double ty = len[i] * n0[2 * i] +
-                          0.5 * (wa * (x[a1 + 1] - x[a0 + 1]) + wb * (x[b1 + 1] - x[b0 + 1]));
-        const double inv = 1 / std::sqrt(tx * tx + ty * ty);
-        const double bx = ty * inv, by = -tx * inv; // the base's unit normal
-        const double c = turn[2 * i], s = turn[2 * i + 1];
-        normals[2 * i]     = c * bx - s * by;
-        normals[2 * i + 1] = s * bx + c * by;
-        frame[4 * i]       = inv;
-        frame[4 * i + 1]   = 0.5 * wa;
-        frame[4 * i + 2]   = bx;
-        frame[4 * i + 3]   = by;
+        const double ua0x = x[a0], ua0y = x[a0 + 1], ub0x = x[b0], ub0y = x[b0 + 1];
+        const double ua1x = x[a1], ua1y = x[a1 + 1], ub1x = x[b1], ub1y = x[b1 + 1];
+        double       nx = n0[2 * i], ny = n0[2 * i + 1];
+        if constexpr (corotational && !turned) // the mid-plane itself
+          {
+            const double tx  = -len[i] * ny + 0.5 * ((ua1x - ua0x) + (ub1x - ub0x));
+            const double ty  = len[i] * nx + 0.5 * ((ua1y - ua0y) + (ub1y - ub0y));
+            const double inv = 1 / std::sqrt(tx * tx + ty * ty);
+            nx = ty * inv, ny = -tx * inv;
+            normals[2 * i]     = nx;
+            normals[2 * i + 1] = ny;
+            frame[i]           = inv;
+          }
+        if constexpr (corotational && turned)
+          {
+            const unsigned char p0 = broken[2 * i], p1 = broken[2 * i + 1];
+            const bool   hinged = (p0 == laws::intact) != (p1 == laws::intact);
+            const double wa = hinged ? 2.0 : 1.0, wb = hinged ? 0.0 : 1.0;
+            // The base tangent as model::edge_normal<true> forms it (T + half the sum).
+            const double tx = -len[i] * ny + 0.5 * (wa * (ua1x - ua0x) + wb * (ub1x - ub0x));
+            const double ty = len[i] * nx + 0.5 * (wa * (ua1y - ua0y) + wb * (ub1y - ub0y));
+            const double inv = 1 / std::sqrt(tx * tx + ty * ty);
+            const double bx = ty * inv, by = -tx * inv; // the base's unit normal
+            const double c = turn[2 * i], s = turn[2 * i + 1];
+            nx = c * bx - s * by, ny = s * bx + c * by;
+            normals[2 * i]     = nx;
+            normals[2 * i + 1] = ny;
+            frame[4 * i]       = inv;
+            frame[4 * i + 1]   = 0.5 * wa;
+            frame[4 * i + 2]   = bx;
+            frame[4 * i + 3]   = by;
+          }
+        const double j0x = ub0x - ua0x, j0y = ub0y - ua0y, j1x = ub1x - ua1x, j1y = ub1y - ua1y;
+        jump[4 * i]     = j0x * nx + j0y * ny;  // delta_n of point 2e
+        jump[4 * i + 1] = -j0x * ny + j0y * nx; // delta_s, s = (-n_y, n_x)
+        jump[4 * i + 2] = j1x * nx + j1y * ny;  // point 2e + 1
+        jump[4 * i + 3] = -j1x * ny + j1y * nx;
       }
   }
 
@@ -634,13 +677,14 @@ namespace cfm::dynamics
         frame_turn[2 * e]     = nb[0] * fx + nb[1] * fy; // cos, new base to that frame
         frame_turn[2 * e + 1] = nb[0] * fy - nb[1] * fx; // sin
         frame_kind[e]         = kind;
+        mark_turned(e);
       }
   }
 
-  template <bool corotational>
+  template <bool corotational, bool turned>
   void ExplicitSolver::write_point_forces(const std::size_t edge0, const std::size_t count,
-                                          const double *__restrict force,
-                                          const double *__restrict moment,
+                                          const double *__restrict traction,
+                                          const double *__restrict jump,
                                           const double *__restrict normals,
                                           const double *__restrict frame)
   {
@@ -658,24 +702,49 @@ namespace cfm::dynamics
     // elastic law then conserves energy and angular momentum for any k_s / k_t.
     // Written once here from the block's buffers (no read-modify-write of
     // point_force).
-    double *__restrict pf = point_force.data() + 8 * edge0; // 4 per point, 2 points
+    // Two loops: the arithmetic across edges into the block's columns, then
+    // the columns interleaved into point_force (8 per edge). In one loop GCC
+    // stored the 8 interleaved results one double at a time (vmovsd): 12 % of
+    // the bench's cycles.
+    constexpr std::size_t most = laws::kernel_block / 2;
+    double                out[8][most];
+    const double *__restrict area = edge_area.data() + edge0;
 #pragma omp simd
     for (std::size_t i = 0; i < count; ++i)
       {
-        double cx = 0, cy = 0, wa = 0, wb = 0;
+        const double A = area[i], nx = normals[2 * i], ny = normals[2 * i + 1];
+        const double t0n = traction[4 * i], t0s = traction[4 * i + 1]; // point 2e, at v0
+        const double t1n = traction[4 * i + 2], t1s = traction[4 * i + 3]; // 2e + 1, at v1
+        // The force on face B, -A (T_n n + T_s s) (Eq 5-9, 5-10).
+        const double f0x = -A * (t0n * nx - t0s * ny), f0y = -A * (t0n * ny + t0s * nx);
+        const double f1x = -A * (t1n * nx - t1s * ny), f1y = -A * (t1n * ny + t1s * nx);
+        double       cx = 0, cy = 0, wa = 0, wb = 0;
         if constexpr (corotational)
           {
-            const double c = (moment[2 * i] + moment[2 * i + 1]) * frame[4 * i];
-            cx = c * frame[4 * i + 2], cy = c * frame[4 * i + 3]; // the base's normal
-            wa = frame[4 * i + 1], wb = 1 - wa;
+            const double m0 = A * (t0s * jump[4 * i] - t0n * jump[4 * i + 1]);
+            const double m1 = A * (t1s * jump[4 * i + 2] - t1n * jump[4 * i + 3]);
+            if constexpr (turned)
+              {
+                const double c = (m0 + m1) * frame[4 * i];
+                cx = c * frame[4 * i + 2], cy = c * frame[4 * i + 3]; // the base's normal
+                wa = frame[4 * i + 1], wb = 1 - wa;
+              }
+            else // the mid-plane: the frame's own normal, half on each face
+              {
+                const double c = (m0 + m1) * frame[i];
+                cx = c * nx, cy = c * ny;
+                wa = 0.5, wb = 0.5;
+              }
           }
-        const double f0x = force[4 * i], f0y = force[4 * i + 1]; // point 2e, at v0
-        const double f1x = force[4 * i + 2], f1y = force[4 * i + 3]; // 2e + 1, at v1
-        pf[8 * i]     = -f0x + wa * cx, pf[8 * i + 1] = -f0y + wa * cy; // v0, face A
-        pf[8 * i + 2] = f0x + wb * cx, pf[8 * i + 3] = f0y + wb * cy;   // v0, face B
-        pf[8 * i + 4] = -f1x - wa * cx, pf[8 * i + 5] = -f1y - wa * cy; // v1, face A
-        pf[8 * i + 6] = f1x - wb * cx, pf[8 * i + 7] = f1y - wb * cy;   // v1, face B
+        out[0][i] = -f0x + wa * cx, out[1][i] = -f0y + wa * cy; // v0, face A
+        out[2][i] = f0x + wb * cx, out[3][i] = f0y + wb * cy;   // v0, face B
+        out[4][i] = -f1x - wa * cx, out[5][i] = -f1y - wa * cy; // v1, face A
+        out[6][i] = f1x - wb * cx, out[7][i] = f1y - wb * cy;   // v1, face B
       }
+    double *__restrict pf = point_force.data() + 8 * edge0; // 4 per point, 2 points
+    for (std::size_t i = 0; i < count; ++i)
+      for (std::size_t k = 0; k < 8; ++k)
+        pf[8 * i + k] = out[k][i];
   }
 
   void ExplicitSolver::base_normal(const std::size_t e, const bool hinged, double &nx,
@@ -697,8 +766,11 @@ namespace cfm::dynamics
         nx = edge_normal[2 * e], ny = edge_normal[2 * e + 1];
         return;
       }
-    double n[2], frame[4];
-    current_normals(e, 1, n, frame);
+    double n[2], frame[4], jump[4];
+    if (any_turned(e, 1))
+      edge_frames<true, true>(e, 1, n, frame, jump);
+    else
+      edge_frames<true, false>(e, 1, n, frame, jump);
     nx = n[0], ny = n[1];
   }
 
@@ -804,29 +876,34 @@ namespace cfm::dynamics
     if (law_kernels.empty())
       return;
     constexpr std::size_t block = laws::kernel_block;
-    // Per block (block / 2 edges): normals 2 per edge, frame 4 per edge, 1 or 2 per point.
-    double           current_normal_block[block], frame_block[2 * block], moment_block[block];
-    double           force_block[2 * block];
+    // Per block (block / 2 edges): normals 2 per edge, frame 4 per edge, jumps
+    // and tractions 2 per point.
+    double           normal_block[block], frame_block[2 * block];
+    double           jump_block[2 * block], traction_block[2 * block];
     laws::PointBlock b{};
     b.point_law   = m.point_law.data();
-    b.point_dof   = point_dof.data();
     b.area        = edge_area.data();
-    b.u           = u.data();
     b.released    = released.empty() ? nullptr : released.data();
     b.dt          = dt;
     b.state       = state.arrays();
     for (std::size_t begin = points.begin; begin < points.end; begin += block)
       {
         const std::size_t end = std::min(begin + block, points.end);
-        // The edges' unit normals: the reference ones, or (co-rotational) those of
-        // the current mid-plane, once per edge for its two points.
+        // The edges' frames, once per edge for its two points: the reference
+        // normals, or (co-rotational) the current ones (edge_frames).
         const std::size_t edge0 = begin / 2, n_edges = (end - begin) / 2;
         const double     *normals = edge_normal.data() + 2 * edge0;
+        // Blocks with no edge whose frame ever left its mid-plane (most of them)
+        // take the plain form: no turn, no base of its own.
+        const bool turned = corotational && any_turned(edge0, n_edges);
+        if (turned)
+          edge_frames<true, true>(edge0, n_edges, normal_block, frame_block, jump_block);
+        else if (corotational)
+          edge_frames<true, false>(edge0, n_edges, normal_block, frame_block, jump_block);
+        else
+          edge_frames<false, false>(edge0, n_edges, nullptr, nullptr, jump_block);
         if (corotational)
-          {
-            current_normals(edge0, n_edges, current_normal_block, frame_block);
-            normals = current_normal_block;
-          }
+          normals = normal_block;
         // Runs of points of one law type (an edge's two points share their law).
         for (std::size_t first = begin; first < end;)
           {
@@ -839,19 +916,22 @@ namespace cfm::dynamics
                 while (last < end && point_kernel[last] == k)
                   last += 2;
               }
-            b.begin  = first;
-            b.end    = last;
-            b.normal = normals + 2 * (first / 2 - edge0);
-            b.force  = force_block + 2 * (first - begin);
-            b.moment = moment_block + (first - begin);
+            b.begin    = first;
+            b.end      = last;
+            b.jump     = jump_block + 2 * (first - begin);
+            b.traction = traction_block + 2 * (first - begin);
             law_kernels[k]->run(b, general, stored);
             first = last;
           }
-        if (corotational)
-          write_point_forces<true>(edge0, n_edges, force_block, moment_block,
-                                   current_normal_block, frame_block);
+        if (turned)
+          write_point_forces<true, true>(edge0, n_edges, traction_block, jump_block, normals,
+                                         frame_block);
+        else if (corotational)
+          write_point_forces<true, false>(edge0, n_edges, traction_block, jump_block, normals,
+                                          frame_block);
         else
-          write_point_forces<false>(edge0, n_edges, force_block, moment_block, nullptr, nullptr);
+          write_point_forces<false, false>(edge0, n_edges, traction_block, jump_block, normals,
+                                           nullptr);
       }
   }
 

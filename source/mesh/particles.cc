@@ -2,6 +2,7 @@
 // The particle generator of thesis §4.4.1 (see include/cfm/mesh/particles.h).
 #include <cfm/mesh/particles.h>
 
+#include <cfm/mesh/gmsh_session.h>
 #include <gmsh.h>
 
 #include <algorithm>
@@ -29,20 +30,6 @@ namespace cfm::mesh
       unsigned a, b;  ///< point indices
       int      curve; ///< Gmsh curve tag
     };
-
-    /// Gmsh is a process-wide singleton: initialised once, its model cleared per use.
-    void start_gmsh()
-    {
-      static bool started = false;
-      if (!started)
-        {
-          gmsh::initialize(0, nullptr, false);
-          started = true;
-        }
-      gmsh::option::setNumber("General.Terminal", 0);
-      gmsh::option::setNumber("General.Verbosity", 0);
-      gmsh::clear();
-    }
 
     /// Segments of one surface's boundary, bucketed by rows of the spacing grid so
     /// that the even-odd test of a point reads the few segments of its row.
@@ -158,14 +145,15 @@ namespace cfm::mesh
     if (!(d > 0))
       throw fail("the minimum spacing d_l must be > 0");
 
-    start_gmsh();
+    GmshSession session;
     try
       {
         gmsh::open(geo_file);
       }
     catch (...)
       {
-        throw fail("Gmsh cannot read this geometry");
+        const std::string why = session.errors();
+        throw fail("Gmsh cannot read this geometry" + (why.empty() ? std::string() : ": " + why));
       }
 
     // Surfaces and the curves that bound them.

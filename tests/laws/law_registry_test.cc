@@ -1,9 +1,10 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // What every registered interface law must do (laws/law.h), run on each of them:
 // its vector kernel and its scalar form agree, the energy books close on random
-// paths, damage never decreases, a full opening dissipates its fracture energy,
-// and rotating the jump with the edge rotates the force. A new law that registers
-// itself is tested here without a line added.
+// paths, damage never decreases and a full opening dissipates its fracture energy.
+// (A kernel sees only the jump in its edge's frame, law.h PointBlock: that turning
+// the edge turns the force is the solver's, tests/verification/rotation_test.cc.)
+// A new law that registers itself is tested here without a line added.
 #include <cfm/laws/cfm_law.h>
 #include <cfm/laws/law.h>
 #include <cfm/laws/mixed_mode_potential.h>
@@ -61,44 +62,38 @@ namespace
                                     1e-6;
   }
 
-  /// n points on edges with random normals, random jumps u (2 nodes per point)
-  /// and a state advanced along a random history, for the kernel tests.
+  /// n points with their jumps (delta_n, delta_s) and a state advanced along a
+  /// random history, for the kernel tests.
   struct Block
   {
     std::size_t                n;
     std::vector<unsigned>      point_law;
-    std::vector<int>           point_dof;
-    std::vector<double>        normal, area, u, force, moment; // force on face B
+    std::vector<double>        jump, area, traction;
     std::vector<double>        values; // n_fields x n
     std::vector<unsigned char> broken;
     std::vector<double>        dissipated;
 
     /// Every point in law's initial state.
     Block(const std::size_t n_points, const unsigned n_fields, const Law &law)
-      : n(n_points), point_law(n, 0), point_dof(2 * n), normal(n), area(n / 2, 1e-4),
-        u(4 * n, 0.0), force(2 * n, 0.0), moment(n, 0.0), values(std::max(1u, n_fields) * n, 0.0),
-        broken(n, 0), dissipated(n, 0.0)
+      : n(n_points), point_law(n, 0), jump(2 * n, 0.0), area(n / 2, 1e-4), traction(2 * n, 0.0),
+        values(std::max(1u, n_fields) * n, 0.0), broken(n, 0), dissipated(n, 0.0)
     {
       const PointHistory h = law.initial(false);
       for (std::size_t p = 0; p < n; ++p)
-        {
-          point_dof[2 * p] = int(4 * p), point_dof[2 * p + 1] = int(4 * p + 2);
-          for (unsigned k = 0; k < n_fields; ++k)
-            values[k * n + p] = h.field[k];
-        }
+        for (unsigned k = 0; k < n_fields; ++k)
+          values[k * n + p] = h.field[k];
     }
 
     PointBlock view(const unsigned n_fields)
     {
       PointBlock b{};
       b.begin = 0, b.end = n;
-      b.point_law = point_law.data(), b.point_dof = point_dof.data();
-      b.normal = normal.data(), b.area = area.data(), b.u = u.data();
+      b.point_law = point_law.data(), b.jump = jump.data(), b.area = area.data();
       b.dt = 1e-8;
       for (unsigned k = 0; k < n_fields; ++k)
         b.state.field[k] = values.data() + k * n;
       b.state.broken = broken.data(), b.state.dissipated = dissipated.data();
-      b.force = force.data(), b.moment = moment.data();
+      b.traction = traction.data();
       return b;
     }
   };
@@ -135,33 +130,23 @@ TEST(LawRegistry, VectorKernelEqualsTheScalarLaw)
       constexpr std::size_t n = kernel_block;
       Block          vec(n, nf, law), sca(n, nf, law);
       std::mt19937   rng(11);
-      std::uniform_real_distribution<double> unit(-1, 1), angle(0, 2 * M_PI);
-      for (std::size_t e = 0; e < n / 2; ++e)
-        {
-          const double a = angle(rng);
-          vec.normal[2 * e] = sca.normal[2 * e] = std::cos(a);
-          vec.normal[2 * e + 1] = sca.normal[2 * e + 1] = std::sin(a);
-        }
+      std::uniform_real_distribution<double> unit(-1, 1);
       const double d = scale(law);
-      double       worst_force = 0, worst_state = 0, force_scale = 0;
+      double       worst_traction = 0, worst_state = 0, traction_scale = 0;
       std::size_t  flagged_steps = 0;
       for (int step = 0; step < 200; ++step)
         {
-          for (std::size_t i = 0; i < vec.u.size(); ++i)
-            vec.u[i] = sca.u[i] = sca.u[i] + 0.15 * d * unit(rng);
+          for (std::size_t i = 0; i < vec.jump.size(); ++i)
+            vec.jump[i] = sca.jump[i] = sca.jump[i] + 0.3 * d * unit(rng);
           auto bv = vec.view(nf), bs = sca.view(nf);
           kernel->run(bv, false, nullptr);
           double stored = 0;
           kernel->run(bs, true, &stored);
-          for (std::size_t i = 0; i < vec.force.size(); ++i)
+          for (std::size_t i = 0; i < vec.traction.size(); ++i)
             {
-              force_scale = std::max(force_scale, std::abs(sca.force[i]));
-              worst_force = std::max(worst_force, std::abs(vec.force[i] - sca.force[i]));
+              traction_scale = std::max(traction_scale, std::abs(sca.traction[i]));
+              worst_traction = std::max(worst_traction, std::abs(vec.traction[i] - sca.traction[i]));
             }
-          // The frame's couple (A (T_s dn - T_n ds)): a force times a jump, in
-          // force_scale x d.
-          for (std::size_t p = 0; p < vec.n; ++p)
-            worst_force = std::max(worst_force, std::abs(vec.moment[p] - sca.moment[p]) / d);
           // Each field against its largest magnitude in the block: a rate law's
           // opening rate is a difference of nearly equal openings over dt, where
           // the vector and scalar forms' rounding (fused multiply-adds) differ.
@@ -191,9 +176,9 @@ TEST(LawRegistry, VectorKernelEqualsTheScalarLaw)
             }
           flagged_steps += off_common > 0;
         }
-      std::printf("%s: max |force difference| %.2e of %.2e N, state %.2e\n", c.label.c_str(),
-                  worst_force, force_scale, worst_state);
-      EXPECT_LE(worst_force, 1e-12 * force_scale) << c.label;
+      std::printf("%s: max |traction difference| %.2e of %.2e Pa, state %.2e\n", c.label.c_str(),
+                  worst_traction, traction_scale, worst_state);
+      EXPECT_LE(worst_traction, 1e-12 * traction_scale) << c.label;
       EXPECT_LE(worst_state, 1e-12) << c.label;
       if (law.can_break())
         {
@@ -324,48 +309,6 @@ TEST(LawRegistry, FullOpeningDissipatesTheFractureEnergy)
                   std::max(1e-7 * law.fracture_energy(), corner))
         << c.label;
       EXPECT_NEAR(law.fracture_energy(), 436.0, 1e-9 * 436) << c.label;
-    }
-}
-
-TEST(LawRegistry, RotatingJumpAndEdgeRotatesTheForce)
-{
-  for (const auto &c : every_law())
-    {
-      const Law     &law = *c.law;
-      const unsigned nf  = unsigned(law.history_fields().size());
-      const auto     kernel = law.kernel({&law});
-      constexpr std::size_t n = 64;
-      Block          a(n, nf, law), b(n, nf, law);
-      std::mt19937   rng(9);
-      std::uniform_real_distribution<double> unit(-1, 1), angle(0, 2 * M_PI);
-      const double   r = 0.7, co = std::cos(r), si = std::sin(r), d = scale(law);
-      for (std::size_t e = 0; e < n / 2; ++e)
-        {
-          const double t = angle(rng);
-          a.normal[2 * e] = std::cos(t), a.normal[2 * e + 1] = std::sin(t);
-          b.normal[2 * e]     = co * a.normal[2 * e] - si * a.normal[2 * e + 1];
-          b.normal[2 * e + 1] = si * a.normal[2 * e] + co * a.normal[2 * e + 1];
-        }
-      for (std::size_t k = 0; k < a.u.size(); k += 2)
-        {
-          a.u[k] = 2 * d * unit(rng), a.u[k + 1] = 2 * d * unit(rng);
-          b.u[k]     = co * a.u[k] - si * a.u[k + 1];
-          b.u[k + 1] = si * a.u[k] + co * a.u[k + 1];
-        }
-      auto va = a.view(nf), vb = b.view(nf);
-      kernel->run(va, false, nullptr);
-      kernel->run(vb, false, nullptr);
-      double worst = 0, largest = 0;
-      for (std::size_t p = 0; p < n; ++p)
-        {
-          const double fx = a.force[2 * p], fy = a.force[2 * p + 1];
-          largest = std::max(largest, std::hypot(fx, fy));
-          worst   = std::max(worst, std::hypot(co * fx - si * fy - b.force[2 * p],
-                                               si * fx + co * fy - b.force[2 * p + 1]));
-          // The couple is a scalar: unchanged.
-          worst = std::max(worst, std::abs(b.moment[p] - a.moment[p]) / d);
-        }
-      EXPECT_LT(worst, 1e-12 * largest) << c.label;
     }
 }
 

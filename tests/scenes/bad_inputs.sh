@@ -58,7 +58,7 @@ check missing_group        "granite.*not a physical surface"    's/Region body/R
 check unknown_boundary     "boundary 'rightside'"               's/Boundary right/Boundary rightside/'
 check missing_interface    "no 'subsection Interface body-body'" '/^subsection Interface/,/^end/d'
 check missing_mesh         "does not exist"                     's#data/square.msh#data/nothing.msh#'
-check corrupted_mesh       "square_truncated.msh.*(unexpected end|incomplete|malformed)" 's#data/square.msh#data/square_truncated.msh#'
+check corrupted_mesh       "square_truncated.msh': Gmsh cannot read it: .*Could not read nodes" 's#data/square.msh#data/square_truncated.msh#'
 check inverted_triangle    "inverted"                           's#data/square.msh#data/square_inverted.msh#'
 check bad_expression       "not a valid expression"             's/  set x    = 0.1/  set x    = 0.1 * (t +/'
 check time_step_too_large  "entry 'Time step \[s\]'.*exceeds the stable bound"         's/  set End time \[s\] = 1e-5/  set End time [s] = 1e-5\n  set Time step [s] = 1e-3/'
@@ -78,11 +78,11 @@ check repeated_subsection  "line 21: subsection 'Boundary left' is given a secon
 check expression_infinite  "entry 'x': '1/t' is infinite at t = 0 s" 's/  set x    = 0.1/  set x    = 1\/t/'
 check expression_nan       "entry 'Initial velocity x \[m/s\]': 'sqrt\(x - 0.5\)' is NaN at t = 0 s, x = 0 m" 's/^subsection Simulation/subsection Simulation\n  set Initial velocity x [m\/s] = sqrt(x - 0.5)/'
 # Meshes: names that mean two groups, incoherent or 3-D nodes, wrong counts.
-check duplicate_group_name "square_duplicate_name.msh', line 7: two physical curves are named 'left' \(tags 2 and 3\)" 's#data/square.msh#data/square_duplicate_name.msh#'
+check duplicate_group_name "square_duplicate_name.msh': two physical curves are named 'left' \(tags 2 and 3\)" 's#data/square.msh#data/square_duplicate_name.msh#'
 check surface_curve_name   "physical surface 'body' \(tag 1\) has the name of physical curve 'body' \(tag 5\)" 's#data/square.msh#data/square_surface_curve_name.msh#'
-check duplicate_node       "square_duplicate_node.msh', lines 53 and 54: two distinct nodes at \(0.5, 0.5\).*hidden crack" 's#data/square.msh#data/square_duplicate_node.msh#'
-check node_off_plane       "square_z.msh', line 52: a node at \(0.5, 0.5\) has z = 0.01" 's#data/square.msh#data/square_z.msh#'
-check element_count        "square_element_count.msh', line 55: the \\\$Elements header announces 17 elements, its blocks hold 16" 's#data/square.msh#data/square_element_count.msh#'
+check duplicate_node       "square_duplicate_node.msh', nodes 9 and 10: two distinct nodes at \(0.5, 0.5\).*hidden crack" 's#data/square.msh#data/square_duplicate_node.msh#'
+check node_off_plane       "square_z.msh', node 9: a node at \(0.5, 0.5\) has z = 0.01" 's#data/square.msh#data/square_z.msh#'
+check quadrilaterals       "square_quads.msh': element type 3 \\(Quadrilateral 4, in entity \\(2, 1\\)\\) is not supported: cfm takes 3-node triangles" 's#data/square.msh#data/square_quads.msh#'
 # The output directory: checked before anything is written.
 touch "$work/a_file"
 check_output output_in_proc  "--output: the output directory '/proc/x' cannot be created" /proc/x

@@ -301,23 +301,28 @@ namespace cfm::dynamics
     /// Unit normal of point p's edge, A to B, in the current configuration.
     void current_normal(std::size_t p, double &nx, double &ny) const;
     /// Unit normal of edge e's base tangent in the current configuration: the
-    /// faces' mid-plane, or (hinged) face A's own tangent (current_normals).
+    /// faces' mid-plane, or (hinged) face A's own tangent (edge_frames).
     void base_normal(std::size_t e, bool hinged, double &nx, double &ny) const;
     /// Keeps each edge's frame across a change of its base (update at step start).
     void update_frame_turns();
-    /// Current unit normals of edges [edge0, edge0 + count), 2 per edge, and per
-    /// edge what its frame's couple needs (4 per edge): 1 / |tau| of the base
-    /// tangent tau, the share of face A's nodes in tau (1/2: the mid-plane, 1: face
-    /// A's own tangent; face B's nodes have the rest), and the base's unit normal
-    /// (the frame is the base turned by frame_turn).
-    void current_normals(std::size_t edge0, std::size_t count, double *normals,
-                         double *frame) const;
+    /// Edges [edge0, edge0 + count): each point's jump (delta_n, delta_s) in its
+    /// edge's frame (2 per point), and co-rotational the frame itself: the
+    /// current unit normals (2 per edge) and what the frame's couple needs (4 per
+    /// edge): 1 / |tau| of the base tangent tau, the share of face A's nodes in
+    /// tau (1/2: the mid-plane, 1: face A's own tangent; face B's nodes have the
+    /// rest), and the base's unit normal (the frame is the base turned by
+    /// frame_turn). Without co-rotation the frame is the reference normal.
+    /// turned = false: no edge of the range has ever left its mid-plane
+    /// (any_turned), and the frame buffer holds 1 / |tau| alone (1 per edge).
+    template <bool corotational, bool turned>
+    void edge_frames(std::size_t edge0, std::size_t count, double *normals, double *frame,
+                     double *jump) const;
     /// Each face's force of the points of edges [edge0, edge0 + count) into
-    /// point_force, from what the law kernel left (force on face B, moment per
-    /// point) and, co-rotational, the couple of the frame's turn (interface_pass).
-    template <bool corotational>
-    void write_point_forces(std::size_t edge0, std::size_t count, const double *force,
-                            const double *moment, const double *normals, const double *frame);
+    /// point_force, from the law's tractions and, co-rotational, the couple of the
+    /// frame's turn (interface_pass).
+    template <bool corotational, bool turned>
+    void write_point_forces(std::size_t edge0, std::size_t count, const double *traction,
+                            const double *jump, const double *normals, const double *frame);
 
     const model::Model &m;
     SolverSettings      settings;
@@ -350,6 +355,14 @@ namespace cfm::dynamics
     /// frame, and the base it had last step (1: face A, a hinge; 0: mid-plane).
     std::vector<double>        frame_turn;
     std::vector<unsigned char> frame_kind;
+    /// Edges whose frame has left the bare mid-plane (a hinge's base, or a turn
+    /// kept from one): 1 per edge, and their count per chunk of turn_chunk edges,
+    /// so that a block of plain edges skips the turn (edge_frames).
+    static constexpr std::size_t turn_chunk = 64;
+    std::vector<unsigned char>   edge_turned;
+    std::vector<unsigned>        turned_per_chunk;
+    void                         mark_turned(std::size_t e);
+    bool                         any_turned(std::size_t edge0, std::size_t count) const;
     struct ToolState
     {
       std::array<double, 2> d{0, 0}, v{0, 0}; ///< displacement, velocity at t - dt/2

@@ -106,19 +106,18 @@ namespace cfm::laws
   {
     std::size_t          begin, end;  ///< points [begin, end), all of this kernel's law
     const unsigned      *point_law;   ///< material index per point
-    const int           *point_dof;   ///< x dof of face A, of face B, per point
-    const double        *normal;      ///< unit normal per edge, from edge begin/2
-    const double        *area;        ///< tributary area per edge (= per point)
-    const double        *u;           ///< displacement
+    /// Per point, indexed p - begin: the jump (delta_n, delta_s) in its edge's
+    /// frame, s = (-n_y, n_x) (spec §2). The solver forms it with the frame it
+    /// turns (explicit_solver.cc edge_frames): the law sees only local jumps.
+    const double        *jump;
+    const double        *area;        ///< tributary area per edge (= per point), by edge
     const unsigned char *released;    ///< per point (2: its faces are in contact), or null
     double               dt;
     StateArrays          state;
-    /// Per point, indexed p - begin: the force on face B (x, y; face A's is the
-    /// opposite), and A (T_s delta_n - T_n delta_s) [N m], the point's part of
-    /// the couple of its edge's turning frame. The solver turns both into each
-    /// face's force (explicit_solver.cc write_point_forces).
-    double              *force;
-    double              *moment;
+    /// Per point, indexed p - begin: the traction (T_n, T_s) [Pa] (Eq 5-9, 5-10).
+    /// The solver turns it into each face's force and the frame's couple
+    /// (explicit_solver.cc write_point_forces).
+    double              *traction;
   };
 
   class Law;

@@ -184,9 +184,7 @@ namespace cfm::laws
       return table[one ? 0 : b.point_law[p]];
     }
 
-    /// The jump of point p in its edge's frame: delta_n = jump.n, delta_s =
-    /// jump.s with s = (-n_y, n_x) (spec §2), the force on face B (Eq 5-9,
-    /// 5-10; face A gets the opposite) and the point's part of the frame's couple.
+    /// The traction of one point on the common path and what the kernel keeps of it.
     struct CommonResult
     {
       double tn, ts, ok, dissipated;
@@ -245,40 +243,30 @@ namespace cfm::laws
     {
       const Parameters *__restrict laws = parameters;
       const unsigned *__restrict point_law = b.point_law;
-      const int *__restrict dof = b.point_dof;
-      const double *__restrict nrm = b.normal, *__restrict area = b.area, *__restrict u = b.u;
-      double *__restrict force            = b.force;
-      double *__restrict moment           = b.moment;
+      const double *__restrict jump       = b.jump;
+      double *__restrict traction         = b.traction;
       const unsigned char *__restrict brk = b.state.broken;
       [[maybe_unused]] const double *__restrict dissipated = b.state.dissipated;
       const double *f[max_history_fields];
       for (unsigned k = 0; k < max_history_fields; ++k)
         f[k] = b.state.field[k];
-      const std::size_t begin = b.begin, edge0 = begin / 2;
+      const std::size_t begin = b.begin;
       const double      dt      = b.dt;
       unsigned          n_other = 0;
 #pragma omp simd reduction(+ : n_other)
       for (std::size_t p = lo; p < hi; ++p)
         {
-          const Parameters &q = laws[one_law ? 0 : point_law[p]];
-          // int dof indices: the gathers use them as they are (no widening).
-          const int         a = dof[2 * p], c = dof[2 * p + 1];
-          const double      jx = u[c] - u[a], jy = u[c + 1] - u[a + 1];
-          const std::size_t edge = p / 2; // points 2e and 2e + 1 share an edge
-          const double      nx = nrm[2 * (edge - edge0)], ny = nrm[2 * (edge - edge0) + 1];
-          const double      dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
-          const auto        r  = common_point(q, dn, ds, dt, f, brk, next, p, p - begin);
+          const Parameters &q  = laws[one_law ? 0 : point_law[p]];
+          const std::size_t i  = p - begin;
+          const auto        r  = common_point(q, jump[2 * i], jump[2 * i + 1], dt, f, brk, next, p, i);
           if constexpr (dissipates)
-            next[L::common_fields][p - begin] = dissipated[p] + r.dissipated;
-          const double A  = area[edge];
-          const double fx = -A * (r.tn * nx - r.ts * ny), fy = -A * (r.tn * ny + r.ts * nx);
-          force[2 * (p - begin)]     = fx;
-          force[2 * (p - begin) + 1] = fy;
-          moment[p - begin]          = A * (r.ts * dn - r.tn * ds);
+            next[L::common_fields][i] = dissipated[p] + r.dissipated;
+          traction[2 * i]     = r.tn;
+          traction[2 * i + 1] = r.ts;
           // A broken point always takes the scalar law, whatever the law's common
           // path says: only there is a point whose faces went to contact skipped.
           const bool flagged = (r.ok == 0.0) | (brk[p] != 0);
-          other[p - begin]   = flagged;
+          other[i]           = flagged;
           n_other += flagged;
         }
       return n_other;
@@ -289,7 +277,7 @@ namespace cfm::laws
       const std::size_t i = p - b.begin;
       if (b.released && b.released[p] == 2) // its faces are in general contact
         {
-          b.force[2 * i] = b.force[2 * i + 1] = b.moment[i] = 0.0;
+          b.traction[2 * i] = b.traction[2 * i + 1] = 0.0;
           return;
         }
       const Parameters &q = parameters(b, p);
@@ -298,24 +286,17 @@ namespace cfm::laws
         h.field[k] = b.state.field[k][p];
       h.dissipated = b.state.dissipated[p];
       h.broken     = b.state.broken[p];
-      const int         a = b.point_dof[2 * p], c = b.point_dof[2 * p + 1];
-      const double      jx = b.u[c] - b.u[a], jy = b.u[c + 1] - b.u[a + 1];
-      const std::size_t edge = p / 2, edge0 = b.begin / 2;
-      const double      nx = b.normal[2 * (edge - edge0)], ny = b.normal[2 * (edge - edge0) + 1];
-      const double      dn = jx * nx + jy * ny, ds = -jx * ny + jy * nx;
-      ScalarPoint       pt{dn, ds, b.dt, h};
+      const double dn = b.jump[2 * i], ds = b.jump[2 * i + 1];
+      ScalarPoint  pt{dn, ds, b.dt, h};
       L::respond(q, pt);
       for (unsigned k = 0; k < L::n_fields; ++k)
         b.state.field[k][p] = h.field[k];
       b.state.dissipated[p] = h.dissipated;
       b.state.broken[p]     = h.broken;
-      const double A        = b.area[edge];
-      const double fx = -A * (pt.tn * nx - pt.ts * ny), fy = -A * (pt.tn * ny + pt.ts * nx);
-      b.force[2 * i]        = fx;
-      b.force[2 * i + 1]    = fy;
-      b.moment[i]           = A * (pt.ts * dn - pt.tn * ds);
+      b.traction[2 * i]     = pt.tn;
+      b.traction[2 * i + 1] = pt.ts;
       if (stored)
-        *stored += A * L::stored_energy(q, dn, ds, h);
+        *stored += b.area[p / 2] * L::stored_energy(q, dn, ds, h);
     }
   };
 

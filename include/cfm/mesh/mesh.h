@@ -37,15 +37,20 @@ namespace cfm::mesh
     std::string curve_name(int tag) const;
   };
 
-  /// Reads an ASCII Gmsh 4.1 file. Scales coordinates by length_unit (e.g. 1e-3 for
-  /// mm). Triangles of a surface meshed clockwise are reordered; a triangle whose
-  /// orientation disagrees with the rest of its surface, or of zero area, is an error.
+  /// Reads a Gmsh mesh file (what Gmsh reads: .msh 2.2 or 4.x, ASCII or binary)
+  /// through the Gmsh API. Scales coordinates by length_unit (e.g. 1e-3 for mm).
+  /// Triangles of a surface meshed clockwise are reordered; a triangle whose
+  /// orientation disagrees with the rest of its surface, or of zero area, is an
+  /// error, as are nodes off z = 0, two nodes at one place and elements other than
+  /// 3-node triangles, 2-node lines and points. A curve in several physical groups
+  /// gives its edges to each.
   Mesh read_gmsh(const std::string &filename, double length_unit);
 
-  /// Meshes a .geo file with the gmsh executable into cache_directory (reused while
-  /// the .geo is unchanged) and returns the .msh path.
-  /// parameters: (name, value) pairs passed to gmsh as -setnumber (a .geo reads
-  /// them with DefineConstant[name = {default}]); they are part of the cache key.
+  /// Meshes a .geo file with the Gmsh API into cache_directory (reused while the
+  /// .geo is unchanged) and returns the .msh path (ASCII 4.1).
+  /// parameters: (name, value) pairs given to Gmsh as its command line's
+  /// -setnumber (a .geo reads them with DefineConstant[name = {default}]); they
+  /// are part of the cache key.
   std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory,
                             const std::vector<std::pair<std::string, double>> &parameters = {});
 

@@ -1,0 +1,48 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// A mesh distributed over MPI ranks through deal.II (issue 11 items 1-2): the
+// triangles as a deal.II Triangulation<2> (material id = physical surface tag,
+// boundary id = physical curve tag of an outer edge), partitioned by METIS
+// (GridTools::partition_triangulation) and handed out as a
+// parallel::fullydistributed::Triangulation<2> (TriangulationDescription), so
+// that no rank keeps more than its part and one ghost layer. This header holds
+// no deal.II type: what a rank gets is plain arrays of global cell indices.
+#pragma once
+
+#include <cfm/mesh/mesh.h>
+
+#include <mpi.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace cfm::mesh
+{
+  /// This rank's part of a distributed mesh.
+  struct LocalPart
+  {
+    unsigned              rank = 0, n_ranks = 1;
+    std::size_t           global_cells = 0;
+    /// Global indices (into Mesh::triangles) of the cells this rank owns, ascending.
+    std::vector<unsigned> owned_cells;
+    /// The ghost layer (deal.II's: cells of other ranks that share a vertex with an
+    /// owned one), ascending, and the rank owning each.
+    std::vector<unsigned> ghost_cells, ghost_owner;
+    /// Active cells of this rank's deal.II triangulation (owned + ghost + any
+    /// artificial ones the description carries): what its memory holds.
+    std::size_t           local_cells = 0;
+    /// Material and boundary ids as this rank's triangulation holds them, per
+    /// owned cell and per outer edge of an owned cell (for the tests).
+    std::vector<int>      owned_material;
+  };
+
+  /// The METIS partition of the mesh's cells into n_parts (cell -> part), from
+  /// deal.II's GridTools::partition_triangulation on the face graph.
+  std::vector<unsigned> metis_partition(const Mesh &mesh, unsigned n_parts);
+
+  /// Distributes the mesh over the ranks of comm: every rank passes the same mesh
+  /// (read on each, as today) and gets its part through a fully distributed
+  /// triangulation built from a METIS partition. group_size: ranks per group of
+  /// which only the first builds the serial triangulation (deal.II's
+  /// create_description_from_triangulation_in_groups); 1 = every rank its own.
+  LocalPart distribute(const Mesh &mesh, MPI_Comm comm, unsigned group_size = 1);
+} // namespace cfm::mesh

@@ -1,0 +1,109 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The mesh as a deal.II triangulation, partitioned by METIS and distributed
+// (include/cfm/mesh/distributed.h). One deal.II translation unit.
+#include <cfm/mesh/distributed.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/grid/tria_description.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+namespace cfm::mesh
+{
+  namespace
+  {
+    using namespace dealii;
+
+    /// The mesh's triangles as a serial deal.II triangulation, cell c of the mesh
+    /// its coarse cell c (create_triangulation keeps the order of simplex cells).
+    void make_triangulation(const Mesh &mesh, Triangulation<2> &tria)
+    {
+      std::vector<Point<2>> vertices(mesh.vertices.size());
+      for (std::size_t v = 0; v < vertices.size(); ++v)
+        vertices[v] = Point<2>(mesh.vertices[v][0], mesh.vertices[v][1]);
+      std::vector<CellData<2>> cells(mesh.triangles.size(), CellData<2>(3));
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        {
+          for (unsigned k = 0; k < 3; ++k)
+            cells[c].vertices[k] = mesh.triangles[c][k];
+          cells[c].material_id = types::material_id(mesh.cell_region[c]);
+        }
+      // Outer edges carry their (first) physical curve as boundary id; deal.II
+      // keeps none on interior faces, and cfm's conditions use the mesh's own
+      // boundary lists, where an edge may be in several groups.
+      std::map<std::pair<unsigned, unsigned>, unsigned> faces_on; // edge -> triangles on it
+      for (const auto &t : mesh.triangles)
+        for (unsigned k = 0; k < 3; ++k)
+          ++faces_on[std::minmax(t[k], t[(k + 1) % 3])];
+      SubCellData boundary;
+      std::map<std::pair<unsigned, unsigned>, bool> given;
+      for (const auto &e : mesh.boundary_edges)
+        {
+          const auto key = std::minmax(e.vertex[0], e.vertex[1]);
+          const auto it  = faces_on.find(key);
+          if (it == faces_on.end() || it->second != 1 || given[key])
+            continue;
+          given[key] = true;
+          CellData<1> line(2);
+          line.vertices[0] = e.vertex[0], line.vertices[1] = e.vertex[1];
+          line.boundary_id = types::boundary_id(e.physical_tag);
+          boundary.boundary_lines.push_back(line);
+        }
+      tria.create_triangulation(vertices, cells, boundary);
+    }
+  } // namespace
+
+  std::vector<unsigned> metis_partition(const Mesh &mesh, const unsigned n_parts)
+  {
+    Triangulation<2> tria;
+    make_triangulation(mesh, tria);
+    GridTools::partition_triangulation(n_parts, tria, SparsityTools::Partitioner::metis);
+    std::vector<unsigned> part(mesh.triangles.size());
+    for (const auto &cell : tria.active_cell_iterators())
+      part[cell->index()] = cell->subdomain_id();
+    return part;
+  }
+
+  LocalPart distribute(const Mesh &mesh, const MPI_Comm comm, const unsigned group_size)
+  {
+    const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    const auto description =
+      TriangulationDescription::Utilities::create_description_from_triangulation_in_groups<2, 2>(
+        [&](Triangulation<2> &tria) { make_triangulation(mesh, tria); },
+        [&](Triangulation<2> &tria, const MPI_Comm, const unsigned) {
+          GridTools::partition_triangulation(n_ranks, tria, SparsityTools::Partitioner::metis);
+        },
+        comm, int(std::max(1u, group_size)));
+    parallel::fullydistributed::Triangulation<2> tria(comm);
+    tria.create_triangulation(description);
+
+    LocalPart part;
+    part.rank         = Utilities::MPI::this_mpi_process(comm);
+    part.n_ranks      = n_ranks;
+    part.global_cells = tria.n_global_active_cells();
+    std::vector<std::pair<unsigned, int>>      owned;
+    std::vector<std::pair<unsigned, unsigned>> ghosts;
+    for (const auto &cell : tria.active_cell_iterators())
+      {
+        ++part.local_cells;
+        const auto global = unsigned(cell->id().get_coarse_cell_id());
+        if (cell->is_locally_owned())
+          owned.emplace_back(global, int(cell->material_id()));
+        else if (cell->is_ghost())
+          ghosts.emplace_back(global, cell->subdomain_id());
+      }
+    std::sort(owned.begin(), owned.end());
+    std::sort(ghosts.begin(), ghosts.end());
+    for (const auto &[c, material] : owned)
+      part.owned_cells.push_back(c), part.owned_material.push_back(material);
+    for (const auto &[c, owner] : ghosts)
+      part.ghost_cells.push_back(c), part.ghost_owner.push_back(owner);
+    return part;
+  }
+} // namespace cfm::mesh

@@ -1,0 +1,63 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+#include <cfm/mesh/gmsh_session.h>
+
+#include <gmsh.h>
+
+#include <cstdio>
+#include <mutex>
+
+namespace cfm::mesh
+{
+  namespace
+  {
+    std::mutex gmsh_mutex;
+  }
+
+  struct GmshSession::Lock
+  {
+    std::lock_guard<std::mutex> guard{gmsh_mutex};
+  };
+
+  GmshSession::GmshSession(const std::vector<std::pair<std::string, double>> &numbers)
+    : lock(std::make_unique<Lock>())
+  {
+    std::vector<std::string> args{"cfm"};
+    for (const auto &[name, value] : numbers)
+      {
+        char number[64];
+        std::snprintf(number, sizeof number, "%.17g", value);
+        args.insert(args.end(), {"-setnumber", name, number});
+      }
+    std::vector<char *> argv;
+    for (auto &a : args)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    gmsh::initialize(int(args.size()), argv.data(), false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 2); // errors and warnings to the logger
+    gmsh::logger::start();
+  }
+
+  GmshSession::~GmshSession()
+  {
+    gmsh::logger::stop();
+    gmsh::finalize();
+  }
+
+  std::string GmshSession::errors() const
+  {
+    std::vector<std::string> log;
+    gmsh::logger::get(log);
+    std::string text;
+    for (const auto &line : log)
+      if (line.rfind("Error", 0) == 0)
+        text += (text.empty() ? "" : "\n") + line;
+    if (text.empty())
+      {
+        std::string last;
+        gmsh::logger::getLastError(last);
+        text = last;
+      }
+    return text;
+  }
+} // namespace cfm::mesh

@@ -1,0 +1,135 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The mesh distributed through deal.II (issue 11 items 1-2), run on 1, 2 and 4
+// ranks: the owned cells of all ranks are every cell once, with their regions;
+// the ghost layer is exactly the other ranks' cells that share a vertex with an
+// owned one, each with its owner; the METIS parts are balanced; and no rank's
+// triangulation holds more than 0.3 + 0.7 / ranks of the cells (the issue's
+// memory bound). Prints the halo per rank. Usage: mpirun -np N distributed_mesh_test
+#include <cfm/mesh/distributed.h>
+#include <cfm/mesh/mesh.h>
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using namespace cfm;
+
+namespace
+{
+  int failures = 0;
+  void check(const bool ok, const std::string &what, const int rank)
+  {
+    if (!ok)
+      {
+        std::printf("FAIL (rank %d): %s\n", rank, what.c_str());
+        ++failures;
+      }
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  {
+    // Two regions (a square and the strip beside it) on an unstructured mesh of
+    // ~5,000 triangles, meshed by each rank in its own directory (Gmsh is
+    // deterministic: every rank gets the same mesh, as a run reads it today).
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("cfm-distributed-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "two.geo")
+      << "Mesh.CharacteristicLengthMax = 0.025; Mesh.Algorithm = 5;\n"
+         "Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0}; Point(4) = {0, 1, 0};\n"
+         "Point(5) = {1.5, 0, 0}; Point(6) = {1.5, 1, 0};\n"
+         "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
+         "Line(5) = {2, 5}; Line(6) = {5, 6}; Line(7) = {6, 3};\n"
+         "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+         "Curve Loop(2) = {5, 6, 7, -2}; Plane Surface(2) = {2};\n"
+         "Physical Surface(\"rock\") = {1}; Physical Surface(\"strip\") = {2};\n"
+         "Physical Curve(\"left\") = {4}; Physical Curve(\"right\") = {6};\n";
+    const auto msh  = mesh::mesh_geo_file((dir / "two.geo").string(), (dir / "cache").string());
+    const auto mesh = mesh::read_gmsh(msh, 1.0);
+    std::filesystem::remove_all(dir);
+    const std::size_t n = mesh.triangles.size();
+
+    const auto part = mesh::distribute(mesh, MPI_COMM_WORLD);
+    check(part.global_cells == n, "global cells " + std::to_string(part.global_cells), rank);
+    check(std::is_sorted(part.owned_cells.begin(), part.owned_cells.end()), "owned sorted", rank);
+    for (std::size_t k = 0; k < part.owned_cells.size(); ++k)
+      check(part.owned_material[k] == mesh.cell_region[part.owned_cells[k]],
+            "cell " + std::to_string(part.owned_cells[k]) + " has material " +
+              std::to_string(part.owned_material[k]),
+            rank);
+
+    // Every cell owned by exactly one rank: gather the owners.
+    std::vector<int> owner(n, -1), mine(n, -1), count(n, 0), one(n, 0);
+    for (const unsigned c : part.owned_cells)
+      mine[c] = rank, one[c] = 1;
+    MPI_Allreduce(mine.data(), owner.data(), int(n), MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(one.data(), count.data(), int(n), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    check(std::all_of(count.begin(), count.end(), [](int k) { return k == 1; }),
+          "a cell is owned by no rank or by two", rank);
+
+    // The ghost layer: the other ranks' cells sharing a vertex with an owned cell.
+    std::vector<std::vector<unsigned>> cells_at(mesh.vertices.size());
+    for (unsigned c = 0; c < n; ++c)
+      for (const unsigned v : mesh.triangles[c])
+        cells_at[v].push_back(c);
+    std::set<unsigned> expected;
+    for (const unsigned c : part.owned_cells)
+      for (const unsigned v : mesh.triangles[c])
+        for (const unsigned d : cells_at[v])
+          if (owner[d] != rank)
+            expected.insert(d);
+    check(std::vector<unsigned>(expected.begin(), expected.end()) == part.ghost_cells,
+          "ghost layer: " + std::to_string(part.ghost_cells.size()) + " cells, expected " +
+            std::to_string(expected.size()),
+          rank);
+    for (std::size_t k = 0; k < part.ghost_cells.size(); ++k)
+      check(int(part.ghost_owner[k]) == owner[part.ghost_cells[k]], "ghost owner", rank);
+
+    // Balance (METIS's default tolerance is 3 %; 5 % here) and memory.
+    const double share = double(part.owned_cells.size()) * size / n;
+    check(share < 1.05 && share > 0.95, "owned share " + std::to_string(share), rank);
+    const double bound = size == 1 ? 1.0 : 0.3 + 0.7 / size;
+    check(double(part.local_cells) <= bound * n,
+          "the rank's triangulation holds " + std::to_string(part.local_cells) + " of " +
+            std::to_string(n) + " cells, above " + std::to_string(bound),
+          rank);
+    // The serial partition is the one the distribution used.
+    if (size > 1)
+      {
+        const auto parts = mesh::metis_partition(mesh, unsigned(size));
+        bool       same  = true;
+        for (std::size_t c = 0; c < n; ++c)
+          same = same && int(parts[c]) == owner[c];
+        check(same, "metis_partition differs from the distributed owners", rank);
+      }
+    for (int r = 0; r < size; ++r)
+      {
+        if (r == rank)
+          std::printf("rank %d of %d: %zu of %zu cells owned, %zu ghosts, %zu in its "
+                      "triangulation (%.3f of the mesh; bound %.3f)\n",
+                      rank, size, part.owned_cells.size(), n, part.ghost_cells.size(),
+                      part.local_cells, double(part.local_cells) / n, bound);
+        std::fflush(stdout);
+        MPI_Barrier(MPI_COMM_WORLD);
+      }
+  }
+  int total = 0;
+  MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (rank == 0)
+    std::printf(total ? "%d checks failed\n" : "all checks passed\n", total);
+  MPI_Finalize();
+  return total ? 1 : 0;
+}
