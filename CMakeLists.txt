@@ -109,7 +109,7 @@ add_library(cfm_monitors OBJECT
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc source/app/law_tool.cc)
-target_link_libraries(cfm-solver PRIVATE cfm_input cfm_monitors cfm_laws)
+target_link_libraries(cfm-solver PRIVATE cfm_input cfm_distributed cfm_monitors cfm_laws)
 
 enable_testing()
 add_subdirectory(tests)

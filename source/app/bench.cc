@@ -4,6 +4,7 @@
 #include <cfm/dynamics/parallel.h>
 #include <cfm/io/output.h>
 #include <cfm/laws/cfm_law.h>
+#include <cfm/mesh/distributed.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
 
@@ -64,8 +65,9 @@ namespace cfm::app
 
     // What the loop reads and writes per step, from the arrays the kernels touch
     // (explicit_solver.cc; write-allocate traffic not counted, as in STREAM).
-    // Interface pass, per point: 2 dof indices, half an edge's normal and area,
-    // delta_max and the state byte read, the force written, delta_max, friction
+    // Interface pass, per point: 2 dof indices, half an edge's normal, area and
+    // length, delta_max and the state byte read, each face's force written (4
+    // doubles), delta_max, friction
     // memory and previous slip written back. Cell pass, per plain cell: 6
     // gradients, volume, first dof, 6 gather slots, 1/mass, u and v of 3 nodes
     // read and written, the 6 point forces gathered (and the elasticity when
@@ -77,7 +79,7 @@ namespace cfm::app
       const bool   one_material =
         std::adjacent_find(m.cell_region.begin(), m.cell_region.end(),
                            std::not_equal_to<int>()) == m.cell_region.end();
-      const double interface_pass = points * (2 * 4 + 8 + 4 + 8 + 1 + 16 + 3 * 8);
+      const double interface_pass = points * (2 * 4 + 8 + 4 + 4 + 8 + 1 + 32 + 3 * 8);
       const double cell_pass =
         cells * (6 * 8 + 8 + 4 + 6 * 4 + 8 + 2 * 48 + 2 * 48 + 6 * 16 + (one_material ? 0 : 24));
       return (interface_pass + cell_pass) / cells;
@@ -324,6 +326,138 @@ namespace cfm::app
         std::ofstream(output + "/bench.json") << result.str() << '\n';
         std::printf("written: %s/bench.json\n", output.c_str());
       }
+    return 0;
+  }
+} // namespace cfm::app
+
+namespace cfm::app
+{
+  // ./cfm bench --scaling: a projected strong-scaling curve for a cluster, from
+  // METIS partitions of a large mesh computed here (issue 11 item 7). What a rank
+  // does per step is measured on this machine (one rank, the RI bench's rock, on
+  // a 1e5 and a 1e6 cell mesh); what it exchanges follows from its partition's
+  // cut faces; the network is a latency-bandwidth model (doc/performance.md
+  // "Scaling").
+  int bench_scaling(const double target_cells, const std::string &output)
+  {
+    int world_rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
+    if (world_rank != 0)
+      return 0; // one process computes the partitions
+    dynamics::restrict_to_this_rank(true);
+    const std::string cache = "output/.mesh-cache";
+    // Delaunay cells per unit square at size h: 115,240 at h = 0.0048, so
+    // 2.655 / h^2.
+    const auto h_for = [](const double cells) { return std::sqrt(2.655 / cells); };
+
+    // The per-rank rate: one rank on the bench's 1e5 and 1e6 meshes.
+    double measured_cells[2], measured_rate[2];
+    const double sizes[2] = {0.0048, 0.00152};
+    for (int k = 0; k < 2; ++k)
+      {
+        const auto mesh  = mesh::read_gmsh(mesh::mesh_geo_file(square_geo(cache, sizes[k]), cache), 1.0);
+        const auto model = model::build_model(mesh, bench_spec());
+        const std::size_t steps = std::max<std::size_t>(30, std::size_t(4e7 / model.n_cells));
+        std::vector<double> r;
+        for (int repeat = 0; repeat < 3; ++repeat)
+          {
+            dynamics::ExplicitSolver solver(model, bench_settings());
+            const auto t0 = Clock::now();
+            for (std::size_t s = 0; s < steps; ++s)
+              solver.step(false);
+            r.push_back(double(model.n_cells) * steps /
+                        std::chrono::duration<double>(Clock::now() - t0).count());
+          }
+        std::sort(r.begin(), r.end());
+        measured_cells[k] = double(model.n_cells), measured_rate[k] = r[1];
+        std::printf("one rank, %.0f cells: %.3g cell-steps/s (median of 3)\n", measured_cells[k],
+                    measured_rate[k]);
+      }
+    // Between the two meshes the rate interpolated in log(cells), constant outside.
+    const auto rate = [&](const double cells) {
+      if (cells <= measured_cells[0])
+        return measured_rate[0];
+      if (cells >= measured_cells[1])
+        return measured_rate[1];
+      const double t = std::log(cells / measured_cells[0]) / std::log(measured_cells[1] / measured_cells[0]);
+      return measured_rate[0] * std::pow(measured_rate[1] / measured_rate[0], t);
+    };
+
+    const auto t0   = Clock::now();
+    const auto msh  = mesh::mesh_geo_file(square_geo(cache, h_for(target_cells)), cache);
+    const auto mesh = mesh::read_gmsh(msh, 1.0);
+    const double t_mesh = std::chrono::duration<double>(Clock::now() - t0).count();
+    const mesh::CellGraph graph(mesh);
+    const double n = double(graph.cells());
+    std::printf("mesh: %.0f cells (%.0f s to mesh and read)\n", n, t_mesh);
+
+    // The network: latency alpha per message, bandwidth beta per rank (an
+    // InfiniBand EDR cluster: ~1-2 us MPI latency, 12 GB/s; taken as 2 us, 10 GB/s).
+    // Per step two exchanges with each neighbouring part (displacements in,
+    // forces out), 32 B per cut face each way (4 doubles).
+    const double alpha = 2e-6, beta = 10e9, bytes_per_cut_face = 32;
+    const double t_one = n / rate(n);
+    std::string  rows  = "[";
+    std::printf("%6s %10s %9s %8s %6s %12s %10s %9s %8s %9s %13s\n", "parts", "cells/part",
+                "cut/part", "cut max", "nbrs", "halo B/step", "t_compute", "t_comm", "speedup",
+                "efficiency", "flat-rate eff");
+    for (unsigned parts = 2; parts <= 1024; parts *= 2)
+      {
+        const auto   tp    = Clock::now();
+        const auto   part  = graph.partition(parts);
+        const double t_par = std::chrono::duration<double>(Clock::now() - tp).count();
+        const auto   s     = graph.statistics(part, parts);
+        const double halo  = bytes_per_cut_face * double(s.most_cut); // sent per step (= received)
+        const double t_compute = double(s.largest_part) / rate(double(s.largest_part));
+        const double t_comm    = 2 * s.most_neighbours * alpha + 2 * halo / beta;
+        const double speedup   = t_one / (t_compute + t_comm);
+        // The same with every part at the large mesh's rate: what the exchange
+        // alone costs, without the cache's gain on small parts.
+        const double t_flat       = double(s.largest_part) / measured_rate[1];
+        const double speedup_flat = (n / measured_rate[1]) / (t_flat + t_comm);
+        std::printf("%6u %10zu %9.0f %8zu %6u %12.0f %9.2es %8.2es %8.1f %8.0f %% %11.0f %%   "
+                    "(METIS %.0f s)\n",
+                    parts, s.largest_part, s.mean_cut, s.most_cut, s.most_neighbours, halo,
+                    t_compute, t_comm, speedup, 100 * speedup / parts, 100 * speedup_flat / parts,
+                    t_par);
+        std::fflush(stdout);
+        rows += std::string(parts == 2 ? "\n  " : ",\n  ") +
+                io::JsonObject()
+                  .add("parts", (long long)parts)
+                  .add("largest_part_cells", (long long)s.largest_part)
+                  .add("smallest_part_cells", (long long)s.smallest_part)
+                  .add("mean_cut_faces", s.mean_cut)
+                  .add("most_cut_faces", (long long)s.most_cut)
+                  .add("most_neighbours", (long long)s.most_neighbours)
+                  .add("mean_neighbours", s.mean_neighbours)
+                  .add("halo_bytes_per_step", halo)
+                  .add("t_compute_s", t_compute)
+                  .add("t_comm_s", t_comm)
+                  .add("speedup", speedup)
+                  .add("speedup_at_large_mesh_rate", speedup_flat)
+                  .add("metis_s", t_par)
+                  .str();
+      }
+    rows += "\n]";
+    const auto pair = [](const double *x) {
+      char text[64];
+      std::snprintf(text, sizeof text, "[%.6g, %.6g]", x[0], x[1]);
+      return std::string(text);
+    };
+    std::filesystem::create_directories(output);
+    std::ofstream(output + "/scaling.json")
+      << io::JsonObject()
+           .add("cells", (long long)n)
+           .add_raw("measured_cells", pair(measured_cells))
+           .add_raw("measured_cell_steps_per_s", pair(measured_rate))
+           .add("latency_s", alpha)
+           .add("bandwidth_B_per_s", beta)
+           .add("bytes_per_cut_face", bytes_per_cut_face)
+           .add_raw("partitions", rows)
+           .str()
+      << '\n';
+    std::printf("written: %s/scaling.json\n", output.c_str());
+    dynamics::restrict_to_this_rank(false);
     return 0;
   }
 } // namespace cfm::app

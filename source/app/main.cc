@@ -46,6 +46,7 @@
 namespace cfm::app
 {
   int bench(bool quick, int only_mesh, const std::string &output);
+  int bench_scaling(double target_cells, const std::string &output);
   int params(const std::string &rock_prm, std::string output);
   int law_tool(const std::vector<std::string> &args);
 }
@@ -63,7 +64,7 @@ namespace
                  "       cfm params ROCK.prm [--output DIR]\n"
                  "       cfm law SCENE.prm --path PATH.csv [--interface A-B] [--steps N] [--output DIR]\n"
                  "       cfm calibrate CALIBRATION.prm [--output DIR] | --help-parameters\n"
-                 "       cfm bench [--quick]\n";
+                 "       cfm bench [--quick] | cfm bench --scaling [CELLS]\n";
     return 2;
   }
 
@@ -1321,6 +1322,16 @@ int main_without_mpi(int argc, char **argv)
       const auto mesh  = std::find(args.begin(), args.end(), "--mesh");
       if (mesh != args.end() && mesh + 1 != args.end())
         only = std::atoi((mesh + 1)->c_str());
+      // --scaling [CELLS]: the projected strong scaling from METIS partitions of a
+      // CELLS-cell mesh (default 1e7) into 2 ... 1024 parts.
+      const auto scaling = std::find(args.begin(), args.end(), "--scaling");
+      if (scaling != args.end())
+        {
+          double cells = 1e7;
+          if (scaling + 1 != args.end() && std::atof((scaling + 1)->c_str()) > 0)
+            cells = std::atof((scaling + 1)->c_str());
+          return cfm::app::bench_scaling(cells, "output/bench");
+        }
       return cfm::app::bench(quick, only, "output/bench");
     }
   if (command == "reproduce" && args.size() >= 2)

@@ -8,11 +8,14 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/grid/tria_description.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
 
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 
 namespace cfm::mesh
 {
@@ -68,6 +71,68 @@ namespace cfm::mesh
     for (const auto &cell : tria.active_cell_iterators())
       part[cell->index()] = cell->subdomain_id();
     return part;
+  }
+
+  struct CellGraph::Impl
+  {
+    std::vector<std::pair<unsigned, unsigned>> faces; ///< the two cells of each inner edge
+    SparsityPattern                            graph;
+    std::size_t                                n_cells = 0;
+  };
+
+  CellGraph::CellGraph(const Mesh &mesh) : impl(std::make_unique<Impl>())
+  {
+    impl->n_cells = mesh.triangles.size();
+    DynamicSparsityPattern dsp(impl->n_cells, impl->n_cells);
+    for (const auto &e : edges(mesh))
+      if (e.cell[1] != invalid)
+        {
+          impl->faces.emplace_back(e.cell[0], e.cell[1]);
+          dsp.add(e.cell[0], e.cell[1]);
+          dsp.add(e.cell[1], e.cell[0]);
+        }
+    impl->graph.copy_from(dsp);
+  }
+
+  CellGraph::~CellGraph() = default;
+
+  std::size_t CellGraph::cells() const { return impl->n_cells; }
+
+  std::vector<unsigned> CellGraph::partition(const unsigned n_parts) const
+  {
+    std::vector<unsigned> part(impl->n_cells, 0);
+    if (n_parts > 1)
+      SparsityTools::partition(impl->graph, n_parts, part, SparsityTools::Partitioner::metis);
+    return part;
+  }
+
+  CellGraph::Statistics CellGraph::statistics(const std::vector<unsigned> &part,
+                                              const unsigned n_parts) const
+  {
+    Statistics s;
+    s.parts = n_parts;
+    std::vector<std::size_t>        cells(n_parts, 0), cut(n_parts, 0);
+    std::vector<std::set<unsigned>> neighbours(n_parts);
+    for (const unsigned p : part)
+      ++cells[p];
+    for (const auto &[a, b] : impl->faces)
+      if (part[a] != part[b])
+        {
+          ++cut[part[a]], ++cut[part[b]];
+          neighbours[part[a]].insert(part[b]);
+          neighbours[part[b]].insert(part[a]);
+          s.total_cut += 1;
+        }
+    s.largest_part  = *std::max_element(cells.begin(), cells.end());
+    s.smallest_part = *std::min_element(cells.begin(), cells.end());
+    s.most_cut      = *std::max_element(cut.begin(), cut.end());
+    s.mean_cut      = 2 * s.total_cut / n_parts;
+    for (const auto &n : neighbours)
+      {
+        s.most_neighbours = std::max(s.most_neighbours, unsigned(n.size()));
+        s.mean_neighbours += double(n.size()) / n_parts;
+      }
+    return s;
   }
 
   LocalPart distribute(const Mesh &mesh, const MPI_Comm comm, const unsigned group_size)

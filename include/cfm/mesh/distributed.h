@@ -13,6 +13,7 @@
 #include <mpi.h>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace cfm::mesh
@@ -38,6 +39,40 @@ namespace cfm::mesh
   /// The METIS partition of the mesh's cells into n_parts (cell -> part), from
   /// deal.II's GridTools::partition_triangulation on the face graph.
   std::vector<unsigned> metis_partition(const Mesh &mesh, unsigned n_parts);
+
+  /// The face graph of a mesh's cells (two cells joined where they share an
+  /// edge), built once and partitioned by METIS (deal.II's SparsityTools) for as
+  /// many part counts as asked: what the projected scaling reads
+  /// (doc/performance.md "Scaling").
+  class CellGraph
+  {
+  public:
+    explicit CellGraph(const Mesh &mesh);
+    ~CellGraph();
+    std::size_t cells() const;
+    /// cell -> part, METIS's k-way partition of the face graph.
+    std::vector<unsigned> partition(unsigned n_parts) const;
+
+    /// What a partition costs each part per step, from its cut faces: with one
+    /// owner per interface point, each cut face (two points) sends the other
+    /// side's two face nodes' displacements one way and its two points' forces on
+    /// them the other (4 doubles each way).
+    struct Statistics
+    {
+      unsigned    parts         = 0;
+      std::size_t largest_part  = 0, smallest_part = 0; ///< cells
+      std::size_t most_cut      = 0;                    ///< cut faces of the worst part
+      double      mean_cut      = 0;
+      unsigned    most_neighbours = 0;                  ///< parts it exchanges with
+      double      mean_neighbours = 0;
+      double      total_cut       = 0;                  ///< cut faces over the mesh
+    };
+    Statistics statistics(const std::vector<unsigned> &part, unsigned n_parts) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl;
+  };
 
   /// Distributes the mesh over the ranks of comm: every rank passes the same mesh
   /// (read on each, as today) and gets its part through a fully distributed
