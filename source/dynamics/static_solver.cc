@@ -4,6 +4,7 @@
 // preconditioner tuning, whereas CG with algebraic multigrid struggles with the
 // contrast k_t h/E ~ 1e3 between interface and bulk stiffness (doc/design.md).
 #include <cfm/dynamics/static_solver.h>
+#include <cfm/dynamics/trilinos_solve.h>
 #include <cfm/model/fields.h>
 
 #include <Eigen/CholmodSupport>
@@ -142,7 +143,8 @@ namespace cfm::dynamics
 
   StaticSolution solve_linear_static(const model::Model                            &m,
                                      const std::vector<double>                     &load,
-                                     const std::vector<std::pair<unsigned, double>> &constraints)
+                                     const std::vector<std::pair<unsigned, double>> &constraints,
+                                     const StaticOptions                           &options)
   {
     const auto        start  = std::chrono::steady_clock::now();
     const std::size_t n_dofs = 2 * m.n_nodes;
@@ -210,14 +212,30 @@ namespace cfm::dynamics
     triplets.clear();
     triplets.shrink_to_fit();
 
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
-    cholesky.compute(K);
-    if (cholesky.info() != Eigen::Success)
-      throw std::runtime_error("static solve: the stiffness matrix is singular; the "
-                               "constraints leave a rigid-body motion (or a loose fragment) free");
-    const Eigen::VectorXd x = cholesky.solve(rhs);
-
     StaticSolution s;
+    s.method = options.method;
+    Eigen::VectorXd x;
+    if (options.method == "cholmod")
+      {
+        Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholesky;
+        cholesky.compute(K);
+        if (cholesky.info() != Eigen::Success)
+          throw std::runtime_error("static solve: the stiffness matrix is singular; the "
+                                   "constraints leave a rigid-body motion (or a loose fragment) free");
+        x = cholesky.solve(rhs);
+      }
+    else
+      {
+        K.makeCompressed();
+        TrilinosReport report;
+        const auto     solution = trilinos_solve(
+          n_free, K.outerIndexPtr(), K.innerIndexPtr(), K.valuePtr(),
+          std::vector<double>(rhs.data(), rhs.data() + n_free), options.method, options.tolerance,
+          report);
+        x          = Eigen::Map<const Eigen::VectorXd>(solution.data(), n_free);
+        s.iterations = report.iterations;
+      }
+
     s.free_dofs = n_free;
     s.note      = pinned_note;
     s.nonzeros  = K.nonZeros();

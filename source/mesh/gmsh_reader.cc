@@ -18,7 +18,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 #include <unistd.h>
@@ -100,8 +102,10 @@ namespace cfm::mesh
     }
   } // namespace
 
-  Mesh read_gmsh(const std::string &filename, const double length_unit)
+  namespace
   {
+    Mesh read_through_gmsh(const std::string &filename, const double length_unit)
+    {
     if (!std::ifstream(filename))
       throw MeshError("cannot open mesh file '" + filename + "'");
     Mesh mesh;
@@ -174,6 +178,7 @@ namespace cfm::mesh
       return dim == 2 ? mesh.surface_name(tag) : mesh.curve_name(tag);
     };
     std::vector<int> cell_entity;
+    std::set<std::tuple<unsigned, unsigned, int>> seen_edges;
     gmsh::vectorpair entities;
     gmsh::model::getEntities(entities);
     for (const auto &[dim, entity] : entities)
@@ -224,7 +229,15 @@ namespace cfm::mesh
                   }
                 else
                   for (const int tag : physical)
-                    mesh.boundary_edges.push_back({{idx[0], idx[1]}, tag});
+                    {
+                      // A .msh 2.2 file holds a line once per physical group it is
+                      // in, and Gmsh reads each copy back as an element: one edge
+                      // per (vertex pair, group).
+                      const auto key = std::make_tuple(std::min(idx[0], idx[1]),
+                                                       std::max(idx[0], idx[1]), tag);
+                      if (seen_edges.insert(key).second)
+                        mesh.boundary_edges.push_back({{idx[0], idx[1]}, tag});
+                    }
               }
           }
       }
@@ -246,7 +259,7 @@ namespace cfm::mesh
                                        std::abs(d[0] - a[0]), std::abs(d[1] - a[1])});
         if (!(std::abs(signed_area[c]) > 1e-12 * scale * scale))
           throw MeshError("mesh file '" + filename + "': triangle #" + std::to_string(c + 1) +
-                          " (in file order) near (" + std::to_string(a[0] / length_unit) + ", " +
+                          " (in Gmsh's element order, the file's for a .msh 4) near (" + std::to_string(a[0] / length_unit) + ", " +
                           std::to_string(a[1] / length_unit) + ") has zero area");
         auto &o = orientation[cell_entity[c]];
         (signed_area[c] > 0 ? o.first : o.second)++;
@@ -259,7 +272,7 @@ namespace cfm::mesh
           {
             const auto &a = mesh.vertices[mesh.triangles[c][0]];
             throw MeshError("mesh file '" + filename + "': triangle #" + std::to_string(c + 1) +
-                            " (in file order) near (" + std::to_string(a[0] / length_unit) + ", " +
+                            " (in Gmsh's element order, the file's for a .msh 4) near (" + std::to_string(a[0] / length_unit) + ", " +
                             std::to_string(a[1] / length_unit) +
                             ") is inverted (its orientation disagrees with the rest of its surface)");
           }
@@ -267,6 +280,27 @@ namespace cfm::mesh
           std::swap(mesh.triangles[c][1], mesh.triangles[c][2]);
       }
     return mesh;
+    }
+  } // namespace
+
+  Mesh read_gmsh(const std::string &filename, const double length_unit)
+  {
+    try
+      {
+        return read_through_gmsh(filename, length_unit);
+      }
+    catch (const MeshError &)
+      {
+        throw;
+      }
+    catch (const std::exception &e)
+      {
+        throw MeshError("mesh file '" + filename + "': " + e.what());
+      }
+    catch (...) // the Gmsh API's own exceptions past gmsh::open
+      {
+        throw MeshError("mesh file '" + filename + "': Gmsh failed while cfm read its mesh");
+      }
   }
 
   std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory,
@@ -295,11 +329,27 @@ namespace cfm::mesh
     // same geometry at once; each writes its own file and the last rename wins, with
     // the same content.
     const std::string tmp = msh + "." + std::to_string(::getpid()) + ".tmp.msh";
+    // Parameters as definitions ahead of the file (DefineConstant keeps a value
+    // already defined, as with gmsh -setnumber): Gmsh keeps -setnumber values for
+    // the rest of the process, so a later .geo would read them too.
+    std::string source = geo_file;
+    if (!parameters.empty())
+      {
+        source = msh + "." + std::to_string(::getpid()) + ".parameters.geo";
+        std::ofstream wrapper(source);
+        for (const auto &[name, value] : parameters)
+          {
+            char number[64];
+            std::snprintf(number, sizeof number, "%.17g", value);
+            wrapper << name << " = " << number << ";\n";
+          }
+        wrapper << "Include \"" << std::filesystem::absolute(geo_file).string() << "\";\n";
+      }
     {
-      GmshSession session(parameters);
+      GmshSession session;
       try
         {
-          gmsh::open(geo_file);
+          gmsh::open(source);
           gmsh::model::mesh::generate(2);
           gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
           gmsh::option::setNumber("Mesh.Binary", 0);
@@ -309,10 +359,14 @@ namespace cfm::mesh
         {
           const std::string why = session.errors();
           std::filesystem::remove(tmp);
+          if (source != geo_file)
+            std::filesystem::remove(source);
           throw MeshError("gmsh failed to mesh '" + geo_file + "'" +
                           (why.empty() ? std::string() : ":\n" + why));
         }
     }
+    if (source != geo_file)
+      std::filesystem::remove(source);
     std::filesystem::rename(tmp, msh);
     return msh;
   }

@@ -18,21 +18,11 @@ namespace cfm::mesh
     std::lock_guard<std::mutex> guard{gmsh_mutex};
   };
 
-  GmshSession::GmshSession(const std::vector<std::pair<std::string, double>> &numbers)
-    : lock(std::make_unique<Lock>())
+  GmshSession::GmshSession() : lock(std::make_unique<Lock>())
   {
-    std::vector<std::string> args{"cfm"};
-    for (const auto &[name, value] : numbers)
-      {
-        char number[64];
-        std::snprintf(number, sizeof number, "%.17g", value);
-        args.insert(args.end(), {"-setnumber", name, number});
-      }
-    std::vector<char *> argv;
-    for (auto &a : args)
-      argv.push_back(a.data());
-    argv.push_back(nullptr);
-    gmsh::initialize(int(args.size()), argv.data(), false);
+    char  name[] = "cfm";
+    char *argv[] = {name, nullptr};
+    gmsh::initialize(1, argv, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 2); // errors and warnings to the logger
     gmsh::logger::start();

@@ -69,27 +69,52 @@ namespace cfm::scenes
       model, load, {{2 * bottom, 0.0}, {2 * bottom + 1, 0.0}, {2 * top, 0.0}});
 
     // Force per ligament edge: both of its interface points (nodal integration).
-    std::vector<double> jump;
-    model::interface_jumps(model, solution.displacement, jump);
-    const unsigned      n_report = 10;
-    std::vector<double> force(n_report + 1, 0.0);
-    for (std::size_t p = 0; p < model.n_interface_points; ++p)
+    const unsigned n_report = 10;
+    auto forces = [&](const std::vector<double> &displacement) {
+      std::vector<double> jump;
+      model::interface_jumps(model, displacement, jump);
+      std::vector<double> force(n_report + 1, 0.0);
+      for (std::size_t p = 0; p < model.n_interface_points; ++p)
+        {
+          const unsigned na = model.point_nodes[2 * p];
+          const double   xa = model.reference_position[2 * na], ya = model.reference_position[2 * na + 1];
+          if (std::abs(ya) > 1e-3 * d || std::abs(std::abs(model.point_normal[2 * p + 1]) - 1) > 1e-9)
+            continue; // not on the crack line
+          // The edge this point belongs to: points 2e, 2e+1 share an edge (model.cc).
+          const std::size_t q  = p ^ 1;
+          const double xm = 0.5 * (xa + model.reference_position[2 * model.point_nodes[2 * q]]);
+          const double r  = std::abs(xm) - a; // distance of the edge centre from the tip
+          if (r <= 0)
+            continue;
+          const int m = int(std::floor(r / d)) + 1;
+          if (m > int(n_report))
+            continue;
+          // Both tips, averaged; T_n = k_t delta_n on the tributary area.
+          force[m] += 0.5 * k * jump[2 * p] * model.point_area[p] / spec.thickness;
+        }
+      return force;
+    };
+    const std::vector<double> force = forces(solution.displacement);
+
+    // The same system through Trilinos (issue 11 item 6): Amesos's KLU beside
+    // CHOLMOD, timed in the same run. (CG with ML's AMG stops with AztecOO's "loss
+    // of precision" on this system at relative residuals 1e-8 and 1e-10, k_t d/E
+    // ~ 2000: not yet usable here; doc/performance.md "Static solve".)
+    struct Other
+    {
+      const char               *method;
+      dynamics::StaticSolution solution;
+    };
+    std::vector<Other> others;
+    for (const char *method : {"amesos-klu"})
       {
-        const unsigned na = model.point_nodes[2 * p];
-        const double   xa = model.reference_position[2 * na], ya = model.reference_position[2 * na + 1];
-        if (std::abs(ya) > 1e-3 * d || std::abs(std::abs(model.point_normal[2 * p + 1]) - 1) > 1e-9)
-          continue; // not on the crack line
-        // The edge this point belongs to: points 2e, 2e+1 share an edge (model.cc).
-        const std::size_t q  = p ^ 1;
-        const double xm = 0.5 * (xa + model.reference_position[2 * model.point_nodes[2 * q]]);
-        const double r  = std::abs(xm) - a; // distance of the edge centre from the tip
-        if (r <= 0)
-          continue;
-        const int m = int(std::floor(r / d)) + 1;
-        if (m > int(n_report))
-          continue;
-        // Both tips, averaged; T_n = k_t delta_n on the tributary area.
-        force[m] += 0.5 * k * jump[2 * p] * model.point_area[p] / spec.thickness;
+        dynamics::StaticOptions options;
+        options.method    = method;
+        options.tolerance = 1e-8;
+        others.push_back({method, dynamics::solve_linear_static(
+                                    model, load,
+                                    {{2 * bottom, 0.0}, {2 * bottom + 1, 0.0}, {2 * top, 0.0}},
+                                    options)});
       }
 
     const double ratio = a / w;
@@ -147,6 +172,23 @@ namespace cfm::scenes
                   "implicit solve: %zu free dofs, %zu nonzeros, relative residual %.2e, %.2f s",
                   solution.free_dofs, solution.nonzeros, solution.residual, solution.seconds);
     report.notes.push_back(buf);
+    for (const auto &o : others)
+      {
+        std::snprintf(buf, sizeof buf,
+                      "the same solve with Trilinos %s: %u iterations, relative residual %.2e, "
+                      "%.2f s (CHOLMOD %.2f s)",
+                      o.method, o.solution.iterations, o.solution.residual, o.solution.seconds,
+                      solution.seconds);
+        report.notes.push_back(buf);
+        // Its crack-tip force against CHOLMOD's. Both direct solves leave relative
+        // residuals of 2-3e-9 on this stiff system (k_t d/E ~ 2000: cond(K) ~ 1e7,
+        // times the rounding of the assembly): the forces agree to that order,
+        // measured 3.3e-9 on the quick mesh; 1e-7 allowed.
+        std::snprintf(buf, sizeof buf, "F_p(m=2), Trilinos %s vs CHOLMOD [N/m]", o.method);
+        report.rows.push_back({buf, force[2], forces(o.solution.displacement)[2],
+                               1e-7,
+                               "the same linear system, another solver"});
+      }
     report.notes.push_back(
       "not given by the thesis: plane stress, sigma_f applied as a uniform traction on the "
       "top and bottom edges (remote stress), the plate's half-width w = a + 3a rounded to "

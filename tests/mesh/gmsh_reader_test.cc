@@ -148,6 +148,10 @@ TEST(GmshReader, ACurveInTwoPhysicalGroupsBoundsInBoth)
   EXPECT_EQ(edges_of[mesh.curve_tags.at("top")], 2);
   EXPECT_EQ(edges_of[mesh.curve_tags.at("load")], 2);
   EXPECT_EQ(mesh.boundary_edges.size(), 10u);
+  // A 2.2 file stores such a line once per group (Gmsh reads two elements back):
+  // still one edge per group.
+  expect_same(mesh, mesh::read_gmsh(rewrite(msh, dir + "/two_groups22.msh", 2.2, false), 1.0),
+              "ASCII 2.2, a curve in two groups");
   std::filesystem::remove_all(dir);
 }
 
@@ -167,9 +171,11 @@ TEST(GmshReader, MeshesAGeoInProcessWithItsParameters)
                 "DefineConstant[ n = {3} ];\nTransfinite Curve{1, 2, 3, 4} = n;");
     std::ofstream(dir + "/square_n.geo") << geo;
   }
-  const auto three = mesh::read_gmsh(mesh::mesh_geo_file(dir + "/square_n.geo", dir + "/cache"), 1.0);
-  const auto six   = mesh::read_gmsh(
+  // With n = 6 first: a parameter must not stay for the next .geo of the process
+  // (Gmsh keeps -setnumber values; cfm defines them ahead of the file instead).
+  const auto six = mesh::read_gmsh(
     mesh::mesh_geo_file(dir + "/square_n.geo", dir + "/cache", {{"n", 6}}), 1.0);
+  const auto three = mesh::read_gmsh(mesh::mesh_geo_file(dir + "/square_n.geo", dir + "/cache"), 1.0);
   EXPECT_EQ(three.triangles.size(), 8u);
   EXPECT_EQ(six.triangles.size(), 50u);
   // A geometry Gmsh cannot read: its own message, with the file's name.

@@ -21,10 +21,13 @@ namespace
 {
   struct PatchResult
   {
-    double alpha, stress_deviation, modulus_deviation, residual;
+    double              alpha, stress_deviation, modulus_deviation, residual;
+    std::vector<double> displacement;
+    unsigned            iterations;
   };
 
-  PatchResult patch(const mesh::Mesh &mesh, const double alpha)
+  PatchResult patch(const mesh::Mesh &mesh, const double alpha,
+                    const dynamics::StaticOptions &options = {})
   {
     constexpr double E = 20e9, nu = 0.25, sigma = 1e6;
     const auto       stats = mesh::statistics(mesh);
@@ -44,7 +47,7 @@ namespace
       constraints.emplace_back(2 * n + 1, 0.0);
     std::sort(constraints.begin(), constraints.end());
     constraints.erase(std::unique(constraints.begin(), constraints.end()), constraints.end());
-    const auto solution = dynamics::solve_linear_static(model, load, constraints);
+    const auto solution = dynamics::solve_linear_static(model, load, constraints, options);
 
     std::vector<double> strain, stress;
     model::cell_strain_stress(model, solution.displacement, strain, stress);
@@ -57,7 +60,8 @@ namespace
     for (const unsigned n : right)
       u_right += solution.displacement[2 * n] / right.size();
     const double apparent_modulus = sigma / u_right; // L = 1 m
-    return {alpha, deviation, std::abs(apparent_modulus - E) / E, solution.residual};
+    return {alpha,     deviation, std::abs(apparent_modulus - E) / E, solution.residual,
+            solution.displacement, solution.iterations};
   }
 } // namespace
 
@@ -155,4 +159,43 @@ TEST(PatchTest, FreeRigidMotionIsPinnedWhenTheLoadsBalance)
     {
       EXPECT_NE(std::string(e.what()).find("no static equilibrium"), std::string::npos) << e.what();
     }
+}
+
+TEST(PatchTest, TrilinosSolversAgreeWithCholmod)
+{
+  // The static solve's Trilinos paths (issue 11 item 6) on the patch test at
+  // k_t h/E = 1e3: Amesos's KLU is a direct solve (equal to CHOLMOD to rounding:
+  // 1e-9 of the largest displacement allows cond(K) ~ 1e7 times 1e-16); CG with
+  // ML to a relative residual of 1e-10 (AztecOO's CG loses precision before
+  // 1e-12 here) leaves an error of at most cond(K) x 1e-10: bound 1e-3 of the
+  // largest displacement for cond(K) <= 1e7.
+  const std::string geo   = std::string(CFM_TEST_DATA) + "/patch_square.geo";
+  const std::string cache = (std::filesystem::temp_directory_path() / "cfm-test-meshes").string();
+  const auto mesh = mesh::read_gmsh(mesh::mesh_geo_file(geo, cache), 1.0);
+  const auto reference = patch(mesh, 1e3);
+  double     largest   = 0;
+  for (const double u : reference.displacement)
+    largest = std::max(largest, std::abs(u));
+  for (const auto &[method, bound] : {std::pair<std::string, double>{"amesos-klu", 1e-9},
+                                      std::pair<std::string, double>{"cg-ml", 1e-3}})
+    {
+      dynamics::StaticOptions options;
+      options.method    = method;
+      options.tolerance = 1e-10;
+      const auto r      = patch(mesh, 1e3, options);
+      double     worst  = 0;
+      for (std::size_t d = 0; d < r.displacement.size(); ++d)
+        worst = std::max(worst, std::abs(r.displacement[d] - reference.displacement[d]));
+      test::report("  %-10s: %u iterations, residual %.2e, max |u - u_cholmod| %.2e of %.2e m",
+                   method.c_str(), r.iterations, r.residual, worst, largest);
+      EXPECT_LE(worst, bound * largest) << method;
+      EXPECT_NEAR(r.modulus_deviation, reference.modulus_deviation, 1e-6) << method;
+      if (method == "cg-ml")
+        {
+          EXPECT_GT(r.iterations, 0u);
+        }
+    }
+  dynamics::StaticOptions bad;
+  bad.method = "gauss-seidel";
+  EXPECT_THROW(patch(mesh, 1e3, bad), std::runtime_error);
 }

@@ -22,6 +22,18 @@ namespace cfm::dynamics
     double              residual  = 0; ///< |K u - f| / |f| on the free dofs
     double              seconds   = 0;
     std::string         note;          ///< rigid motions left free and pinned (else empty)
+    std::string         method;        ///< the linear solver that ran (StaticOptions)
+    unsigned            iterations = 0;///< its iterations (0 for a direct solver)
+  };
+
+  /// The linear solver of the static solve: "cholmod" (supernodal Cholesky, the
+  /// default), "cg-ml" (Trilinos CG with ML's AMG, to `tolerance` relative
+  /// residual) or "amesos-klu" (Trilinos's direct KLU); doc/performance.md
+  /// "Static solve".
+  struct StaticOptions
+  {
+    std::string method    = "cholmod";
+    double      tolerance = 1e-10;
   };
 
   /// `load` holds 2 nodal forces per node [N]; `constraints` (dof, value [m]).
@@ -30,7 +42,8 @@ namespace cfm::dynamics
   /// do, or when the reduced stiffness is singular otherwise (a mechanism).
   StaticSolution solve_linear_static(const model::Model                          &model,
                                      const std::vector<double>                   &load,
-                                     const std::vector<std::pair<unsigned, double>> &constraints);
+                                     const std::vector<std::pair<unsigned, double>> &constraints,
+                                     const StaticOptions &options = {});
 
   /// Nodal forces of a uniform traction (tx, ty) [Pa] on a named boundary's edges.
   void add_boundary_traction(const model::Model &model, const std::string &boundary,

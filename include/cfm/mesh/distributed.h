@@ -31,13 +31,12 @@ namespace cfm::mesh
     /// Active cells of this rank's deal.II triangulation (owned + ghost + any
     /// artificial ones the description carries): what its memory holds.
     std::size_t           local_cells = 0;
-    /// Material and boundary ids as this rank's triangulation holds them, per
-    /// owned cell and per outer edge of an owned cell (for the tests).
+    /// Material ids as this rank's triangulation holds them, per owned cell.
     std::vector<int>      owned_material;
   };
 
   /// The METIS partition of the mesh's cells into n_parts (cell -> part), from
-  /// deal.II's GridTools::partition_triangulation on the face graph.
+  /// deal.II's GridTools::partition_triangulation.
   std::vector<unsigned> metis_partition(const Mesh &mesh, unsigned n_parts);
 
   /// The face graph of a mesh's cells (two cells joined where they share an
@@ -50,7 +49,8 @@ namespace cfm::mesh
     explicit CellGraph(const Mesh &mesh);
     ~CellGraph();
     std::size_t cells() const;
-    /// cell -> part, METIS's k-way partition of the face graph.
+    /// cell -> part, METIS's partition of the face graph (deal.II calls its
+    /// recursive bisection for up to 8 parts, k-way above).
     std::vector<unsigned> partition(unsigned n_parts) const;
 
     /// What a partition costs each part per step, from its cut faces: with one
@@ -76,7 +76,9 @@ namespace cfm::mesh
 
   /// Distributes the mesh over the ranks of comm: every rank passes the same mesh
   /// (read on each, as today) and gets its part through a fully distributed
-  /// triangulation built from a METIS partition. group_size: ranks per group of
+  /// triangulation built from a METIS partition. (The serial triangulation is
+  /// built on each group's first rank: with group_size = 1 on every rank, so the
+  /// peak memory is the whole mesh's; only what a rank keeps is its part.) group_size: ranks per group of
   /// which only the first builds the serial triangulation (deal.II's
   /// create_description_from_triangulation_in_groups); 1 = every rank its own.
   LocalPart distribute(const Mesh &mesh, MPI_Comm comm, unsigned group_size = 1);

@@ -15,9 +15,9 @@ namespace cfm::mesh
   class GmshSession
   {
   public:
-    /// numbers: (name, value) pairs given to Gmsh as its command line's
-    /// -setnumber, which a .geo reads with DefineConstant[name = {default}].
-    explicit GmshSession(const std::vector<std::pair<std::string, double>> &numbers = {});
+    /// (No -setnumber here: Gmsh keeps those values for the rest of the process;
+    /// mesh_geo_file defines a .geo's parameters ahead of it instead.)
+    GmshSession();
     ~GmshSession();
     GmshSession(const GmshSession &)            = delete;
     GmshSession &operator=(const GmshSession &) = delete;

@@ -48,9 +48,9 @@ namespace cfm::mesh
 
   /// Meshes a .geo file with the Gmsh API into cache_directory (reused while the
   /// .geo is unchanged) and returns the .msh path (ASCII 4.1).
-  /// parameters: (name, value) pairs given to Gmsh as its command line's
-  /// -setnumber (a .geo reads them with DefineConstant[name = {default}]); they
-  /// are part of the cache key.
+  /// parameters: (name, value) pairs defined ahead of the .geo, as Gmsh's
+  /// -setnumber does (a .geo reads them with DefineConstant[name = {default}]);
+  /// they are part of the cache key.
   std::string mesh_geo_file(const std::string &geo_file, const std::string &cache_directory,
                             const std::vector<std::pair<std::string, double>> &parameters = {});
 

@@ -1,0 +1,28 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// The static solve's linear system through Trilinos (issue 11 item 6), beside
+// CHOLMOD: CG preconditioned by ML's smoothed-aggregation AMG, or Amesos's KLU
+// direct solver. On one rank for now (MPI_COMM_SELF); the distributed model will
+// hand each rank its rows. No deal.II or Trilinos type in this header.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cfm::dynamics
+{
+  struct TrilinosReport
+  {
+    unsigned iterations    = 0; ///< CG iterations (0 for the direct solver)
+    double   setup_seconds = 0; ///< matrix copy and preconditioner / factorisation
+    double   solve_seconds = 0;
+  };
+
+  /// Solves K x = b for symmetric positive definite K given by its lower triangle
+  /// in compressed-column form (Eigen's default: column j's entries are
+  /// rows[start[j] .. start[j+1]), all >= j). method: "cg-ml" (relative residual
+  /// `tolerance`; dofs interleaved x, y give ML the two translations as near-null
+  /// space) or "amesos-klu". Throws std::runtime_error if the solve fails.
+  std::vector<double> trilinos_solve(int n, const int *start, const int *rows, const double *values,
+                                     const std::vector<double> &b, const std::string &method,
+                                     double tolerance, TrilinosReport &report);
+} // namespace cfm::dynamics

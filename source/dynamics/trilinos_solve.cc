@@ -1,0 +1,122 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// include/cfm/dynamics/trilinos_solve.h. One deal.II translation unit.
+#include <cfm/dynamics/trilinos_solve.h>
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace cfm::dynamics
+{
+  std::vector<double> trilinos_solve(const int n, const int *start, const int *rows,
+                                     const double *values, const std::vector<double> &b,
+                                     const std::string &method, const double tolerance,
+                                     TrilinosReport &report)
+  {
+    using namespace dealii;
+    // Epetra runs on MPI_COMM_SELF; a test or tool that did not start MPI gets
+    // it started here and finalised at exit.
+    int started = 0;
+    MPI_Initialized(&started);
+    if (!started)
+      {
+        MPI_Init(nullptr, nullptr);
+        std::atexit([] {
+          int finalized = 0;
+          MPI_Finalized(&finalized);
+          if (!finalized)
+            MPI_Finalize();
+        });
+      }
+    using Clock   = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    IndexSet   all(n);
+    all.add_range(0, n);
+    // The full symmetric pattern from the lower triangle.
+    TrilinosWrappers::SparsityPattern pattern(all, MPI_COMM_SELF);
+    for (int j = 0; j < n; ++j)
+      for (int k = start[j]; k < start[j + 1]; ++k)
+        {
+          pattern.add(rows[k], j);
+          pattern.add(j, rows[k]);
+        }
+    pattern.compress();
+    TrilinosWrappers::SparseMatrix K;
+    K.reinit(pattern);
+    for (int j = 0; j < n; ++j)
+      for (int k = start[j]; k < start[j + 1]; ++k)
+        {
+          K.set(rows[k], j, values[k]);
+          if (rows[k] != j)
+            K.set(j, rows[k], values[k]);
+        }
+    K.compress(VectorOperation::insert);
+    TrilinosWrappers::MPI::Vector x(all, MPI_COMM_SELF), rhs(all, MPI_COMM_SELF);
+    for (int i = 0; i < n; ++i)
+      rhs[i] = b[i];
+    rhs.compress(VectorOperation::insert);
+
+    if (method == "amesos-klu")
+      {
+        SolverControl control(1, 0);
+        TrilinosWrappers::SolverDirect::AdditionalData data(false, "Amesos_Klu");
+        TrilinosWrappers::SolverDirect solver(control, data);
+        solver.initialize(K);
+        report.setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        const auto t1        = Clock::now();
+        solver.solve(x, rhs);
+        report.solve_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
+        report.iterations    = 0;
+      }
+    else if (method == "cg-ml")
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic              = true;
+        data.higher_order_elements = false;
+        data.smoother_sweeps       = 2;
+        data.aggregation_threshold = 1e-4;
+        data.constant_modes.assign(2, std::vector<bool>(n, false)); // x and y translations
+        for (int i = 0; i < n; ++i)
+          data.constant_modes[i % 2][i] = true;
+        TrilinosWrappers::PreconditionAMG amg;
+        amg.initialize(K, data);
+        report.setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        const auto    t1     = Clock::now();
+        SolverControl control(100000, tolerance * rhs.l2_norm());
+        TrilinosWrappers::SolverCG solver(control);
+        try
+          {
+            solver.solve(K, x, rhs, amg);
+          }
+        catch (const std::exception &e)
+          {
+            throw std::runtime_error("static solve (cg-ml): CG stopped after " +
+                                     std::to_string(control.last_step()) +
+                                     " iterations short of the relative residual " +
+                                     std::to_string(tolerance) + " (AztecOO: " +
+                                     (std::string(e.what()).find("loss of precision") != std::string::npos ?
+                                        "loss of precision" : "see below") +
+                                     "); choose a larger tolerance or a direct solver\n" + e.what());
+          }
+        report.solve_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
+        report.iterations    = control.last_step();
+      }
+    else
+      throw std::runtime_error("trilinos_solve: unknown method '" + method +
+                               "' (allowed: cg-ml, amesos-klu)");
+    std::vector<double> result(n);
+    for (int i = 0; i < n; ++i)
+      result[i] = x[i];
+    return result;
+  }
+} // namespace cfm::dynamics
