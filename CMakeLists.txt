@@ -71,13 +71,14 @@ set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_
 # (doc/performance.md "Interface pass").
 set_source_files_properties(source/dynamics/explicit_solver.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
-# The static solve's Trilinos path: a deal.II unit of its own, which needs nothing
-# of the core (plain arrays in, plain arrays out).
-add_library(cfm_trilinos STATIC source/dynamics/trilinos_solve.cc)
-target_include_directories(cfm_trilinos PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_include_directories(cfm_trilinos SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
-target_link_libraries(cfm_trilinos PUBLIC ${DEAL_II_TARGET_RELEASE})
-target_link_libraries(cfm_core PUBLIC cfm_trilinos)
+# What the core calls of deal.II: the static solve's Trilinos path and a per-rank
+# model's exchanges (Utilities::MPI::Partitioner). deal.II units of their own,
+# which need nothing of the core (plain arrays and the model's header in).
+add_library(cfm_dealii STATIC source/dynamics/trilinos_solve.cc source/dynamics/halo_exchange.cc)
+target_include_directories(cfm_dealii PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(cfm_dealii SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(cfm_dealii PUBLIC ${DEAL_II_TARGET_RELEASE} MPI::MPI_CXX)
+target_link_libraries(cfm_core PUBLIC cfm_dealii)
 
 # The mesh distributed through deal.II (fully distributed triangulation, METIS):
 # a deal.II unit of its own, linked where a run distributes its mesh.

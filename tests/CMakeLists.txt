@@ -141,6 +141,30 @@ add_test(NAME mpi_pmma_strip_rate_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/s
          --set "Simulation/End time [s] = 30e-6" --set "Output/Write fields = false")
 set_tests_properties(mpi_pmma_strip_rate_law PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The same with each rank holding only its METIS part of the model (issue 11):
+# 2 and 4 ranks, the default scene on 3 (the issue's), and R6's strip (elastic
+# halves with shared nodes on the partition boundary, breakable interfaces
+# between them; from rest, pulled apart over 10 us, as a per-rank model has no
+# static start yet). The runs agree with 1 rank as the replicated ones do: the state
+# is the same to the bit (the node sums run in the whole model's order), only
+# the reductions over ranks differ in their last digits.
+set(per_rank --set "Simulation/MPI model = per rank" --set "Output/Write fields = false")
+foreach(scene wave vibration interface_pull)
+  foreach(ranks 2 4)
+    add_test(NAME mpi_per_rank_${scene}_${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+             $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/${scene}.prm --ranks ${ranks} ${per_rank})
+    list(APPEND per_rank_tests mpi_per_rank_${scene}_${ranks})
+  endforeach()
+endforeach()
+add_test(NAME mpi_per_rank_default_scene_3 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm --ranks 3 ${per_rank})
+add_test(NAME mpi_per_rank_pmma_strip_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm --ranks 2 ${per_rank}
+         --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
+         --set "Initial state/Type = rest" --set "Output/Monitors = energy, boundary forces, law fields"
+         --set "Boundary top/y = 0.14e-3 * min(t / 10e-6, 1)" --set "Boundary bottom/y = -0.14e-3 * min(t / 10e-6, 1)")
+set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
+  LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_test(NAME mpi_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2)
 set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene mpi_interrupt
@@ -148,12 +172,17 @@ set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene
   LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-# The mesh distributed through deal.II on 1, 2 and 4 ranks (issue 11 items 1-2).
+# On 1, 2 and 4 ranks (issue 11 items 1-2): the mesh distributed through deal.II,
+# and the per-rank model against the whole one.
 add_executable(verify_distributed_mesh mpi/distributed_mesh_test.cc)
 target_link_libraries(verify_distributed_mesh PRIVATE cfm_distributed)
-foreach(ranks 1 2 4)
-  add_test(NAME distributed_mesh_${ranks}_ranks
-           COMMAND mpirun -np ${ranks} --oversubscribe $<TARGET_FILE:verify_distributed_mesh>)
-  set_tests_properties(distributed_mesh_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_executable(verify_rank_model mpi/rank_model_test.cc)
+target_link_libraries(verify_rank_model PRIVATE cfm_distributed cfm_laws)
+foreach(check distributed_mesh rank_model)
+  foreach(ranks 1 2 4)
+    add_test(NAME ${check}_${ranks}_ranks
+             COMMAND mpirun -np ${ranks} --oversubscribe $<TARGET_FILE:verify_${check}>)
+    set_tests_properties(${check}_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
 endforeach()

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 namespace cfm::app
@@ -197,17 +198,31 @@ namespace cfm::app
             MPI_Barrier(MPI_COMM_WORLD);
           }
 
-        for (const int ranks : {1, 2})
+        // 1 rank, 2 ranks on the replicated model, 2 ranks each on its METIS part.
+        std::optional<model::Model> part_model;
+        if (world_size == 2)
           {
+            const auto local = mesh::distribute(mesh, MPI_COMM_WORLD, 1,
+                                                model::partition_weights(mesh, spec));
+            const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells,
+                                       local.ghost_owner};
+            part_model.emplace(model::build_model(mesh, spec, &part));
+            dynamics::count_over_ranks(*part_model);
+          }
+        for (const int configuration : {0, 1, 2})
+          {
+            const int  ranks    = configuration == 0 ? 1 : 2;
+            const bool per_rank = configuration == 2;
             if (ranks > world_size)
               continue;
+            const model::Model &timed = per_rank ? *part_model : model;
             const bool takes_part = world_rank < ranks;
             dynamics::restrict_to_this_rank(ranks == 1);
             std::vector<double> rates;
             if (takes_part)
               for (int r = 0; r < repeats; ++r)
                 {
-                  dynamics::ExplicitSolver solver(model, bench_settings());
+                  dynamics::ExplicitSolver solver(timed, bench_settings());
                   if (ranks > 1)
                     MPI_Barrier(MPI_COMM_WORLD);
                   const auto t0 = Clock::now();
@@ -225,13 +240,15 @@ namespace cfm::app
             std::sort(rates.begin(), rates.end());
             const double median   = rates[rates.size() / 2];
             const double fraction = median * bytes / (ranks * triad * 1e9);
-            std::printf("cells %8zu  interface points %8zu  ranks %d  %.3g cell-steps/s (median of "
+            std::printf("cells %8zu  interface points %8zu  ranks %d%s  %.3g cell-steps/s (median of "
                         "%d)  %.0f B/cell-step  %.0f %% of %d x triad\n",
-                        model.n_cells, model.n_interface_points, ranks, median, repeats, bytes,
+                        model.n_cells, model.n_interface_points, ranks,
+                        per_rank ? " (per-rank model)" : "", median, repeats, bytes,
                         100 * fraction, ranks);
             io::JsonObject o;
             o.add("cells", (long long)model.n_cells)
               .add("ranks", (long long)ranks)
+              .add("mpi_model", std::string(per_rank ? "per rank" : "replicated"))
               .add("interface_points", (long long)model.n_interface_points)
               .add("steps", (long long)steps)
               .add("repeats", (long long)repeats)

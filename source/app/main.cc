@@ -18,6 +18,7 @@
 #include <cfm/io/output.h>
 #include <cfm/io/picture.h>
 #include <cfm/io/scene.h>
+#include <cfm/mesh/distributed.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/fields.h>
 #include <cfm/model/model.h>
@@ -248,6 +249,25 @@ namespace
     using namespace cfm;
     std::vector<RateCheckRecord> records;
     auto                         nodes = model::rate_check_nodes(model);
+    if (model.partitioned) // each part's lightest owned node; the lightest of all ranks
+      {
+        const int           ranks = dynamics::mpi_size();
+        std::vector<double> mine, all(2 * nodes.size() * std::size_t(ranks));
+        for (const auto &n : nodes)
+          mine.insert(mine.end(), {n.mass_per_area, n.stiffness_per_area});
+        MPI_Allgather(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), int(mine.size()),
+                      MPI_DOUBLE, dynamics::solver_communicator());
+        for (std::size_t l = 0; l < nodes.size(); ++l)
+          {
+            nodes[l] = {0, 0};
+            for (int r = 0; r < ranks; ++r)
+              {
+                const double *n = &all[mine.size() * std::size_t(r) + 2 * l];
+                if (n[0] > 0 && (nodes[l].mass_per_area == 0 || n[0] < nodes[l].mass_per_area))
+                  nodes[l] = {n[0], n[1]};
+              }
+          }
+      }
     // Materials with the same law (the same tractions along a probe path) share one
     // check, at the lightest node of them all: an all-breakable scene has three alike.
     auto fingerprint = [&](const laws::Law &law) {
@@ -336,6 +356,32 @@ namespace
     return records;
   }
 
+  /// What a per-rank model cannot do yet (issue 11: each needs the whole state or
+  /// the whole mesh on one rank): refused, naming the entry.
+  void check_per_rank_model(const cfm::io::Scene &scene, const std::string &prm_file)
+  {
+    using namespace cfm;
+    auto refuse = [&](const std::string &where, const std::string &what) {
+      throw io::InputError("'" + prm_file + "', " + where + ": " + what +
+                           " does not run with 'Simulation/MPI model = per rank' yet; use "
+                           "'MPI model = replicated'");
+    };
+    if (scene.solver.contact || !scene.solver.tools.empty())
+      refuse("subsection 'Simulation', entry 'Contact'", "contact (and so tools)");
+    if (scene.output.write_fields)
+      refuse("subsection 'Output', entry 'Write fields'", "field output (VTU)");
+    for (const auto &bc : scene.solver.boundary_conditions)
+      if (bc.kind == dynamics::BoundaryKind::absorbing)
+        refuse("subsection 'Boundary " + bc.boundary + "', entry 'Type'", "an absorbing boundary");
+    if (!scene.probes.empty())
+      refuse("subsection 'Probe " + scene.probes.front().name + "'", "a probe");
+    if (scene.initial_state != "rest")
+      refuse("subsection 'Initial state', entry 'Type'", "a '" + scene.initial_state + "' initial state");
+    for (const auto &request : scene.monitors)
+      if (const auto *r = monitors::find_monitor(request.name); r && r->needs_whole_model)
+        refuse("subsection 'Output', entry 'Monitors'", "monitor '" + request.name + "'");
+  }
+
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
           const bool strict, const std::vector<std::string> &set_arguments)
   {
@@ -418,7 +464,22 @@ namespace
         for (auto &tool : scene.solver.tools)
           if (!tool.curve.empty())
             tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
-        model  = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
+        if (scene.per_rank_model)
+          {
+            check_per_rank_model(scene, prm_file);
+            // METIS through deal.II's fully distributed triangulation: this rank's
+            // cells and their ghost layer, then the model of those alone. One
+            // group: rank 0 alone builds the serial triangulation and partitions
+            // it (the others' peak memory then holds no whole triangulation).
+            const auto local = mesh::distribute(mesh, MPI_COMM_WORLD, unsigned(ranks),
+                                                model::partition_weights(mesh, scene.model));
+            const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells,
+                                       local.ghost_owner};
+            model = std::make_unique<model::Model>(model::build_model(mesh, scene.model, &part));
+            dynamics::count_over_ranks(*model);
+          }
+        else
+          model = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
         end_time      = scene.solver.end_time;
         local_damping = scene.solver.local_damping;
         staged        = scene.solver.staged.stage_duration > 0;
@@ -615,7 +676,7 @@ namespace
       {
         log << "cfm: " << prm_file << (scene.title.empty() ? "" : " — " + scene.title)
             << (ranks > 1 ? " (" + std::to_string(ranks) + " ranks)" : "") << '\n';
-        print_statistics(stats, model->n_interface_points, scene.length_unit, log);
+        print_statistics(stats, model->total_points, scene.length_unit, log);
         for (const auto &line : cohesive_zones)
           log << line << '\n';
         for (const auto &r : rate_checks)
@@ -660,15 +721,16 @@ namespace
       if (local_damping == 0 && stop_hint.empty() && !law->energy_caveat().empty())
         stop_hint = law->energy_caveat() + " ";
     dynamics::Measurements last;
+    // (A per-rank model cannot count bodies: that needs the whole mesh's graph.)
     bool        watch_fragments = !scene.quasi_static && !solver->contact_statistics() &&
-                           model->n_interface_points > 0;
+                           model->n_interface_points > 0 && !model->partitioned;
     std::size_t broken_seen = std::size_t(-1), bodies_at_start = 0;
 
     // Interrupts and expressions that turned NaN, agreed across ranks so that all
     // stop at the same step: every step on one rank, else every ~1e6 cell-steps
     // (one small allreduce) and at every measurement.
     const std::size_t check_every =
-      ranks == 1 ? 1 : std::clamp<std::size_t>((std::size_t(1) << 20) / std::max<std::size_t>(model->n_cells, 1), 1, 1024);
+      ranks == 1 ? 1 : std::clamp<std::size_t>((std::size_t(1) << 20) / std::max<std::size_t>(model->total_cells, 1), 1, 1024);
     bool        interrupted = false, bad_expression = false, last_step = false;
     std::string stop_message;
     std::string finished_by; // a monitor's reason to end the run early (completed)
@@ -793,23 +855,19 @@ namespace
             // doc/reproduction/R6.md "Branching"). Said where and when, and stopped.
             if (const auto inverted = solver->first_inverted_cell())
               {
-                unstable                 = true;
-                const std::size_t c      = inverted->cell;
-                double            cx = 0, cy = 0;
-                for (int j = 0; j < 3; ++j)
-                  cx += model->reference_position[2 * model->cell_nodes[3 * c + j]] / 3,
-                    cy += model->reference_position[2 * model->cell_nodes[3 * c + j] + 1] / 3;
+                unstable = true;
                 char text[700];
                 std::snprintf(text, sizeof text,
-                              "cell %zu (region '%s', reference centroid (%.6g, %.6g) m) is "
+                              "triangle %zu of the mesh (region '%s', reference centroid (%.6g, %.6g) m) is "
                               "inverted at t = %.4g s (signed area %.3g of its reference): "
                               "nothing in the model holds a cell turned inside out, and the "
                               "energy balance after it is meaningless. Its neighbours' closed "
                               "interface penalties (k_t) or contact pressed a corner through "
                               "the cell; in R6's strip a smaller 'Simulation/Safety factor' did not prevent "
                               "it (doc/reproduction/R6.md, \"Branching\")",
-                              c, model->regions[model->cell_region[c]].name.c_str(), cx, cy,
-                              last.time, inverted->area_ratio);
+                              inverted->mesh_triangle, model->regions[inverted->region].name.c_str(),
+                              inverted->centroid[0], inverted->centroid[1], last.time,
+                              inverted->area_ratio);
                 stop_message = text;
                 if (root)
                   std::cerr << "\ncfm: error: " << text << ". Stopped; the time series up to here is in "
@@ -875,7 +933,7 @@ namespace
                           n, staged ? ", loading " : "/", staged ? solver->loading_steps_done() : n_steps,
                           t, 100 * frac,
                           format_duration(frac > 0 ? elapsed / frac - elapsed : 0).c_str(),
-                          last.energy_error, last.broken, model->n_interface_points, stage);
+                          last.energy_error, last.broken, model->total_points, stage);
             log << (terminal ? "\r" : "") << buf << (terminal ? "\033[K" : "\n") << std::flush;
           }
         if (last_step || final_step)
@@ -915,8 +973,10 @@ namespace
         MPI_Barrier(MPI_COMM_WORLD);
         return exit_code;
       }
-    if (model->n_interface_points > 0)
+    if (model->n_interface_points > 0 && !model->partitioned)
       io::write_crack_picture(dir + "/crack.png", *model, *solver);
+    else if (model->partitioned && !quiet)
+      log << "cfm: crack.png is not drawn from a per-rank model (it needs the whole state)\n";
 
     // A stop before the first sample: the monitors see the solver's own record.
     if (row.empty() && !run_monitors.empty())
@@ -946,10 +1006,11 @@ namespace
       .add("time_step_s", dt)
       .add("stable_time_step_bound_s", solver->stable_time_step())
       .add("wall_time_s", wall)
-      .add("cell_steps_per_s", double(model->n_cells) * double(solver->steps_done()) / wall)
+      .add("cell_steps_per_s", double(model->total_cells) * double(solver->steps_done()) / wall)
       .add("energy_balance_error", last.energy_error)
       .add("energy_balance_error_max", monitor.largest_error())
       .add("ranks", (long long)ranks)
+      .add("mpi_model", std::string(model->partitioned ? "per rank" : "replicated"))
       .add_raw("mesh", mesh_json.str());
     for (const auto &[key, json] : measured)
       summary.add_raw(key, json);
@@ -1050,9 +1111,9 @@ namespace
                       "done: %zu steps in %s (%.3g cell-steps/s); energy error %.2e (max %.2e); "
                       "broken %zu of %zu interface points\noutput: %s\n",
                       solver->steps_done(), format_duration(wall).c_str(),
-                      double(model->n_cells) * double(solver->steps_done()) / wall,
+                      double(model->total_cells) * double(solver->steps_done()) / wall,
                       last.energy_error, monitor.largest_error(), last.broken,
-                      model->n_interface_points, dir.c_str());
+                      model->total_points, dir.c_str());
         log << buf;
       }
     MPI_Barrier(MPI_COMM_WORLD);

@@ -38,11 +38,18 @@ namespace cfm::dynamics
   ExplicitSolver::ExplicitSolver(const model::Model &model, SolverSettings s)
     : m(model), settings(std::move(s))
   {
+    partition = make_partition(m);
     // Local damping (Eq 4-23) amplifies the force by (1 + alpha) whenever it opposes
     // the velocity: in those phases the stiffness is effectively (1 + alpha) K, so
     // the bound shrinks by sqrt(1 + alpha) (without it, alpha = 0.8 at 0.8 x the
     // undamped bound diverges: tests/verification/loads_test.cc).
     dt_bound = model::stable_time_step(m);
+    if (m.partitioned) // each part bounds its owned nodes: the whole model's is the least
+      {
+        double negative = -dt_bound;
+        max_over_ranks(&negative, 1, partition);
+        dt_bound = -negative;
+      }
     if (!settings.tools.empty() && !settings.contact)
       throw std::invalid_argument("tools act through contact: set Contact = true");
     if (settings.contact)
@@ -168,7 +175,6 @@ namespace cfm::dynamics
         stage_steps = std::max<std::size_t>(1, std::size_t(std::llround(settings.staged.stage_duration / dt)));
       }
 
-    partition = make_partition(m);
     const std::size_t n_dofs = 2 * m.n_nodes;
     if (n_dofs > std::size_t(std::numeric_limits<int>::max()))
       throw std::invalid_argument("the model has " + std::to_string(n_dofs) +
@@ -339,6 +345,18 @@ namespace cfm::dynamics
     // an initial velocity field must not put energy into supports at t = 0.
     for (const auto &c : constraints)
       v[c.dof] = c.value && c.is_velocity ? (*c.value)(c.x, c.y, 0.0) : 0.0;
+    // A per-rank model's loads on a neighbour's elastic node go to its owner (as
+    // the cells' forces do), every rank taking part whether it has loaded edges
+    // or not; the owner clears what it receives each step.
+    exchange_loads = m.partitioned &&
+                     std::any_of(settings.boundary_conditions.begin(),
+                                 settings.boundary_conditions.end(), [](const BoundaryCondition &bc) {
+                                   return bc.kind == BoundaryKind::traction ||
+                                          bc.kind == BoundaryKind::pressure;
+                                 });
+    if (exchange_loads && partition.shared_force.halo)
+      for (const unsigned dof : partition.shared_force.halo->owned_targets())
+        traction_dofs.push_back(dof);
     std::sort(traction_dofs.begin(), traction_dofs.end());
     traction_dofs.erase(std::unique(traction_dofs.begin(), traction_dofs.end()),
                         traction_dofs.end());
@@ -502,11 +520,21 @@ namespace cfm::dynamics
     // velocity v moves its mass: M v^2/2; a traction s strains it: s^2 V/(2E); a
     // body force g lifts it by L: M g L; a tool's force F compresses the
     // thickness: F^2/(2 E t); an initial velocity: its kinetic energy.
-    double volume = 0, mass = 0, stiffest = 0;
-    for (std::size_t c = 0; c < m.n_cells; ++c)
+    // (Over the owned cells and nodes: a per-rank model's, summed over the ranks.)
+    double volume = 0, mass = 0, stiffest = 0, initial = 0;
+    for (std::size_t c = 0; c < m.owned_cells; ++c)
       volume += m.cell_volume[c];
-    for (const double mn : m.mass)
-      mass += mn / m.mass_scaling; // the physical mass: the floor measures the loading
+    for (std::size_t n = 0; n < m.owned_nodes; ++n)
+      {
+        mass += m.mass[n] / m.mass_scaling; // the physical mass: the floor measures the loading
+        initial += 0.5 * m.mass[n] * (v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1]);
+      }
+    if (m.partitioned)
+      {
+        double sums[3] = {volume, mass, initial};
+        sum_over_ranks(sums, 3, partition);
+        volume = sums[0], mass = sums[1], initial = sums[2];
+      }
     for (const auto &r : m.regions)
       stiffest = std::max(stiffest, r.material.youngs_modulus);
     if (!(volume > 0) || !(stiffest > 0))
@@ -547,12 +575,9 @@ namespace cfm::dynamics
           if (tool.force[d])
             larger(f_max, (*tool.force[d]).probe(0, 0, t));
         });
-    double initial = 0;
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
-      initial += 0.5 * m.mass[n] * (v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1]);
-    double extremes[2] = {u_max, v_max}; // the same floor on every rank
-    max_over_ranks(extremes, 2, partition);
-    u_max = extremes[0], v_max = extremes[1];
+    double extremes[4] = {u_max, v_max, s_max, f_max}; // the same floor on every rank
+    max_over_ranks(extremes, 4, partition);
+    u_max = extremes[0], v_max = extremes[1], s_max = extremes[2], f_max = extremes[3];
     const double g = // the physical acceleration (the settings hold it per scaled mass)
       std::hypot(settings.body_force[0], settings.body_force[1]) * m.mass_scaling;
     const double scene_energy = std::max(
@@ -636,7 +661,12 @@ namespace cfm::dynamics
             const double inv = 1 / std::sqrt(tx * tx + ty * ty);
             const double bx = ty * inv, by = -tx * inv; // the base's unit normal
             const double c = turn[2 * i], s = turn[2 * i + 1];
-            nx = c * bx - s * by, ny = s * bx + c * by;
+            // (GCC 12's vectoriser fuses this rotation, a complex product, into
+            // vfmaddsub despite -ffp-contract=off; the barriers keep each product
+            // rounded, so that an edge's frame does not depend on its SIMD lane:
+            // rank invariance, doc/design.md.)
+            nx = __builtin_assoc_barrier(c * bx) - __builtin_assoc_barrier(s * by);
+            ny = __builtin_assoc_barrier(s * bx) + __builtin_assoc_barrier(c * by);
             normals[2 * i]     = nx;
             normals[2 * i + 1] = ny;
             frame[4 * i]       = inv;
@@ -1169,7 +1199,8 @@ namespace cfm::dynamics
   {
     // Each rank its own cells (their nodes' u is current after the step's exchange);
     // every rank's first one, by rank, in one sum.
-    std::vector<double> found(2 * std::size_t(partition.size), 0.0);
+    constexpr std::size_t per_rank = 6; // cell + 1, area ratio, centroid, region, mesh index
+    std::vector<double> found(per_rank * std::size_t(partition.size), 0.0);
     for (std::size_t c = partition.cells.begin; c < partition.cells.end; ++c)
       {
         const unsigned *cn = &m.cell_nodes[3 * c];
@@ -1183,14 +1214,19 @@ namespace cfm::dynamics
         if (area > 0)
           continue;
         const double reference = (x0[1] - x0[0]) * (y0[2] - y0[0]) - (x0[2] - x0[0]) * (y0[1] - y0[0]);
-        found[2 * partition.rank]     = double(c) + 1; // 0: none
-        found[2 * partition.rank + 1] = area / reference;
+        double *f = &found[per_rank * std::size_t(partition.rank)];
+        f[0] = double(c) + 1; // 0: none
+        f[1] = area / reference;
+        f[2] = (x0[0] + x0[1] + x0[2]) / 3;
+        f[3] = (y0[0] + y0[1] + y0[2]) / 3;
+        f[4] = m.cell_region[c];
+        f[5] = m.cell_mesh_index[c];
         break;
       }
     sum_over_ranks(found.data(), found.size(), partition);
     for (int r = 0; r < partition.size; ++r)
-      if (found[2 * r] > 0)
-        return InvertedCell{std::size_t(found[2 * r]) - 1, found[2 * r + 1]};
+      if (const double *f = &found[per_rank * std::size_t(r)]; f[0] > 0)
+        return InvertedCell{std::size_t(f[5]), f[1], {f[2], f[3]}, int(f[4])};
     return std::nullopt;
   }
 
@@ -1329,9 +1365,11 @@ namespace cfm::dynamics
     for (std::size_t k = 0; k < dashpot_node.size(); ++k) // apply_dashpots reads them
       for (int d = 0; d < 2; ++d)
         dashpot_v_old[2 * k + d] = v[2 * dashpot_node[k] + d];
-    const bool   tractions = !traction_edges.empty();
+    const bool   tractions = !traction_edges.empty() || exchange_loads;
     if (tractions)
       apply_tractions(tau);
+    if (exchange_loads)
+      partition.shared_force.run(external, true);
     double contact_energy = 0;
     if (contact)
       {
@@ -1765,7 +1803,9 @@ namespace cfm::dynamics
 
   void ExplicitSolver::gather_state()
   {
-    if (!partition.parallel())
+    // (A per-rank model has no whole state to gather: what reads it is refused
+    // there, see io::check_per_rank_model.)
+    if (!partition.parallel() || m.partitioned)
       return;
     gather_segments(u, 2, partition.node_begin, partition);
     gather_segments(v, 2, partition.node_begin, partition);

@@ -64,6 +64,17 @@ namespace cfm::dynamics
 
   void restrict_to_this_rank(const bool on) { communicator = on ? MPI_COMM_SELF : MPI_COMM_WORLD; }
 
+  MPI_Comm solver_communicator() { return communicator; }
+
+  void count_over_ranks(model::Model &m)
+  {
+    unsigned long long counts[2] = {m.owned_cells, m.owned_points};
+    if (mpi_active())
+      MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, communicator);
+    m.total_cells  = counts[0];
+    m.total_points = counts[1];
+  }
+
   int mpi_rank()
   {
     int r = 0;
@@ -82,6 +93,8 @@ namespace cfm::dynamics
 
   void Exchange::run(std::vector<double> &data, const bool add) const
   {
+    if (halo)
+      return halo->run(data, add);
     if (peers.empty())
       return;
     std::vector<std::vector<double>> out(peers.size()), in(peers.size());
@@ -112,6 +125,8 @@ namespace cfm::dynamics
 
   Partition make_partition(const model::Model &m)
   {
+    if (m.partitioned)
+      return make_rank_partition(m, mpi_rank(), mpi_size(), communicator);
     Partition p;
     p.rank = mpi_rank();
     p.size = mpi_size();

@@ -62,11 +62,13 @@ namespace cfm::mesh
     }
   } // namespace
 
-  std::vector<unsigned> metis_partition(const Mesh &mesh, const unsigned n_parts)
+  std::vector<unsigned> metis_partition(const Mesh &mesh, const unsigned n_parts,
+                                        const std::vector<unsigned> &cell_weights)
   {
     Triangulation<2> tria;
     make_triangulation(mesh, tria);
-    GridTools::partition_triangulation(n_parts, tria, SparsityTools::Partitioner::metis);
+    GridTools::partition_triangulation(n_parts, cell_weights, tria,
+                                       SparsityTools::Partitioner::metis);
     std::vector<unsigned> part(mesh.triangles.size());
     for (const auto &cell : tria.active_cell_iterators())
       part[cell->index()] = cell->subdomain_id();
@@ -135,14 +137,19 @@ namespace cfm::mesh
     return s;
   }
 
-  LocalPart distribute(const Mesh &mesh, const MPI_Comm comm, const unsigned group_size)
+  LocalPart distribute(const Mesh &mesh, const MPI_Comm comm, const unsigned group_size,
+                       const std::vector<unsigned> &cell_weights)
   {
     const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    if (!cell_weights.empty() && cell_weights.size() != mesh.triangles.size())
+      throw MeshError("distribute: " + std::to_string(cell_weights.size()) + " cell weights for " +
+                      std::to_string(mesh.triangles.size()) + " triangles");
     const auto description =
       TriangulationDescription::Utilities::create_description_from_triangulation_in_groups<2, 2>(
         [&](Triangulation<2> &tria) { make_triangulation(mesh, tria); },
         [&](Triangulation<2> &tria, const MPI_Comm, const unsigned) {
-          GridTools::partition_triangulation(n_ranks, tria, SparsityTools::Partitioner::metis);
+          GridTools::partition_triangulation(n_ranks, cell_weights, tria,
+                                             SparsityTools::Partitioner::metis);
         },
         comm, int(std::max(1u, group_size)));
     parallel::fullydistributed::Triangulation<2> tria(comm);

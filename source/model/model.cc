@@ -58,7 +58,20 @@ namespace cfm::model
     }
   } // namespace
 
-  Model build_model(const mesh::Mesh &file_mesh, const ModelSpec &spec)
+  std::vector<unsigned> partition_weights(const mesh::Mesh &mesh, const ModelSpec &spec)
+  {
+    std::unordered_map<int, unsigned> weight_of_tag;
+    for (const auto &r : spec.regions)
+      if (const auto it = mesh.surface_tags.find(r.name); it != mesh.surface_tags.end())
+        weight_of_tag[it->second] = r.type == RegionType::breakable ? 4 : 1;
+    std::vector<unsigned> weights(mesh.triangles.size(), 1);
+    for (std::size_t c = 0; c < weights.size(); ++c)
+      if (const auto it = weight_of_tag.find(mesh.cell_region[c]); it != weight_of_tag.end())
+        weights[c] = it->second;
+    return weights;
+  }
+
+  Model build_model(const mesh::Mesh &file_mesh, const ModelSpec &spec, const MeshPart *part)
   {
     // The model is canonical: nothing in it depends on how the file numbers its
     // nodes, orders its elements or starts each triangle, so that the results are
@@ -67,7 +80,41 @@ namespace cfm::model
     // kept), cells follow the Morton curve of their centroids with ties broken by
     // the centroid itself, an interface edge's side A is its cell that comes
     // first, its edges in the order of their cells and of the edges in them.
-    mesh::Mesh mesh = file_mesh;
+    // A rank's part (issue 11) keeps the whole mesh's curve, side A and corners:
+    // its owned cells come first, then its ghost cells, each in the curve's order.
+    const std::size_t     n_file = file_mesh.triangles.size();
+    std::vector<unsigned> local_triangles; // mesh triangle of each local one
+    std::vector<unsigned> triangle_owner;  // rank owning each local triangle
+    std::size_t           n_owned = n_file;
+    if (part)
+      {
+        local_triangles = part->owned;
+        local_triangles.insert(local_triangles.end(), part->ghost.begin(), part->ghost.end());
+        n_owned = part->owned.size();
+        triangle_owner.assign(n_owned, part->rank);
+        triangle_owner.insert(triangle_owner.end(), part->ghost_owner.begin(), part->ghost_owner.end());
+        for (const unsigned t : local_triangles)
+          if (t >= n_file)
+            throw ModelError("mesh '" + file_mesh.source + "': a part names triangle " +
+                             std::to_string(t) + " of " + std::to_string(n_file));
+      }
+    mesh::Mesh mesh;
+    mesh.vertices       = file_mesh.vertices;
+    mesh.boundary_edges = file_mesh.boundary_edges;
+    mesh.surface_tags   = file_mesh.surface_tags;
+    mesh.curve_tags     = file_mesh.curve_tags;
+    mesh.source         = file_mesh.source;
+    if (part)
+      for (const unsigned t : local_triangles)
+        {
+          mesh.triangles.push_back(file_mesh.triangles[t]);
+          mesh.cell_region.push_back(file_mesh.cell_region[t]);
+        }
+    else
+      {
+        mesh.triangles   = file_mesh.triangles;
+        mesh.cell_region = file_mesh.cell_region;
+      }
     auto       before = [&](const unsigned a, const unsigned b) {
       return mesh.vertices[a] < mesh.vertices[b]; // lexicographic (x, y)
     };
@@ -100,20 +147,25 @@ namespace cfm::model
           }
         region_of_tag[it->second] = int(r);
       }
+    auto region_of = [&](const int tag) {
+      const auto it = region_of_tag.find(tag);
+      if (it == region_of_tag.end())
+        throw ModelError("mesh '" + mesh.source + "': triangles of " + mesh.surface_name(tag) +
+                         " belong to no region of the parameter file; add a 'subsection Region " +
+                         mesh.surface_name(tag) + "'");
+      return it->second;
+    };
+    // Regions are checked on the whole mesh (a part may not hold every region).
+    std::vector<int> file_region(n_file);
+    for (std::size_t c = 0; c < n_file; ++c)
+      file_region[c] = region_of(file_mesh.cell_region[c]);
     const std::size_t n_triangles = mesh.triangles.size();
     std::vector<int>  triangle_region(n_triangles);
     for (std::size_t c = 0; c < n_triangles; ++c)
-      {
-        const auto it = region_of_tag.find(mesh.cell_region[c]);
-        if (it == region_of_tag.end())
-          throw ModelError("mesh '" + mesh.source + "': triangles of " +
-                           mesh.surface_name(mesh.cell_region[c]) +
-                           " belong to no region of the parameter file; add a 'subsection Region " +
-                           mesh.surface_name(mesh.cell_region[c]) + "'");
-        triangle_region[c] = it->second;
-      }
+      triangle_region[c] = part ? file_region[local_triangles[c]] : file_region[c];
 
-    // Cell order: Morton curve of the centroids (neighbours near in memory).
+    // Cell order: Morton curve of the centroids (neighbours near in memory), in
+    // the whole mesh's bounding box.
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
     for (const auto &v : mesh.vertices)
       for (int d = 0; d < 2; ++d)
@@ -139,19 +191,33 @@ namespace cfm::model
         keyed[c] = {morton_key((centroid[0] - lo[0]) / extent, (centroid[1] - lo[1]) / extent),
                     centroid[0], centroid[1], c};
       }
+    const std::vector<Keyed> key_of_triangle = keyed;
     // (Two triangles of a valid mesh never share a centroid, so the order is total;
     // stable_sort keeps even a degenerate file deterministic.)
-    std::stable_sort(keyed.begin(), keyed.end());
-    if (spec.random_cell_order)
+    std::stable_sort(keyed.begin(), keyed.begin() + std::ptrdiff_t(n_owned));
+    std::stable_sort(keyed.begin() + std::ptrdiff_t(n_owned), keyed.end());
+    if (spec.random_cell_order && !part)
       std::shuffle(keyed.begin(), keyed.end(), std::mt19937(12345));
     std::vector<unsigned> cell_of_triangle(n_triangles);
+    std::vector<unsigned> cell_triangle(n_triangles); // local triangle of each cell
     model.n_cells = n_triangles;
     model.cell_mesh_index.resize(n_triangles);
     for (unsigned c = 0; c < n_triangles; ++c)
       {
-        model.cell_mesh_index[c]            = keyed[c].triangle;
+        cell_triangle[c]                    = keyed[c].triangle;
         cell_of_triangle[keyed[c].triangle] = c;
+        model.cell_mesh_index[c] = part ? local_triangles[keyed[c].triangle] : keyed[c].triangle;
       }
+    // Side A of an interface: the cell that comes first in the model; in a part,
+    // first along the whole mesh's curve (an owned cell is not always that).
+    auto comes_first = [&](const unsigned triangle_a, const unsigned triangle_b) {
+      return part ? key_of_triangle[triangle_a] < key_of_triangle[triangle_b] :
+                    cell_of_triangle[triangle_a] < cell_of_triangle[triangle_b];
+    };
+    auto owner_of_cell = [&](const std::size_t c) {
+      return part ? triangle_owner[cell_triangle[c]] : 0u;
+    };
+    const unsigned my_rank = part ? part->rank : 0;
 
     // Elastic regions joined without an interface share their nodes (one per mesh
     // vertex and group); an `Interface A-B` between two elastic regions puts them
@@ -182,15 +248,16 @@ namespace cfm::model
       // Regions that meet (share a mesh vertex): only those join.
       std::vector<std::vector<char>> meet(n_regions, std::vector<char>(n_regions, 0));
       std::vector<std::vector<int>>  regions_at(mesh.vertices.size());
-      for (std::size_t t = 0; t < n_triangles; ++t)
-        for (const unsigned v : mesh.triangles[t])
+      // (On the whole mesh: two regions may meet outside a rank's part.)
+      for (std::size_t t = 0; t < n_file; ++t)
+        for (const unsigned v : file_mesh.triangles[t])
           {
             auto &list = regions_at[v];
-            if (std::find(list.begin(), list.end(), triangle_region[t]) == list.end())
+            if (std::find(list.begin(), list.end(), file_region[t]) == list.end())
               {
                 for (const int other : list)
-                  meet[other][triangle_region[t]] = meet[triangle_region[t]][other] = 1;
-                list.push_back(triangle_region[t]);
+                  meet[other][file_region[t]] = meet[file_region[t]][other] = 1;
+                list.push_back(file_region[t]);
               }
           }
       for (std::size_t a = 0; a < n_regions; ++a)
@@ -214,9 +281,12 @@ namespace cfm::model
     model.cell_nodes.resize(3 * n_triangles);
     model.cell_region.resize(n_triangles);
     std::unordered_map<std::uint64_t, unsigned> elastic_node;
+    std::vector<std::uint64_t>                  node_key;
+    constexpr std::uint64_t                     elastic_bit = std::uint64_t(1) << 63;
+    auto global_triangle = [&](const unsigned tri) { return part ? local_triangles[tri] : tri; };
     for (unsigned c = 0; c < n_triangles; ++c)
       {
-        const unsigned tri = model.cell_mesh_index[c];
+        const unsigned tri = cell_triangle[c];
         const int      r   = triangle_region[tri];
         model.cell_region[c] = r;
         for (int j = 0; j < 3; ++j)
@@ -224,13 +294,19 @@ namespace cfm::model
             const unsigned v = mesh.triangles[tri][j];
             unsigned       node;
             if (spec.regions[r].type == RegionType::breakable)
-              node = model.n_nodes++;
+              {
+                node = model.n_nodes++;
+                node_key.push_back(3 * std::uint64_t(global_triangle(tri)) + std::uint64_t(j));
+              }
             else
               {
                 const auto key  = (std::uint64_t(v) << 16) | std::uint64_t(root(r));
                 const auto [it, inserted] = elastic_node.emplace(key, model.n_nodes);
                 if (inserted)
-                  ++model.n_nodes;
+                  {
+                    ++model.n_nodes;
+                    node_key.push_back(elastic_bit | key);
+                  }
                 node = it->second;
               }
             model.cell_nodes[3 * c + j] = node;
@@ -240,6 +316,67 @@ namespace cfm::model
     for (unsigned c = 0; c < n_triangles; ++c)
       model.cell_private_nodes[c] =
         spec.regions[model.cell_region[c]].type == RegionType::breakable ? 1 : 0;
+
+    // In a part: who owns each node, and which this rank needs. A breakable node
+    // is its cell's; an elastic node is the owner's of the first of its cells along
+    // the curve. That rule is decided right wherever the rank owns a cell at the
+    // vertex, since the ghost layer then holds every cell there; so are the nodes
+    // this rank reads: those at the vertices of its cells (its cells' and the
+    // interface points' on their edges). The others only complete ghost cells.
+    // Numbering: owned nodes first, then the ghost nodes, then those, each group in
+    // cell order (a whole model: unchanged).
+    std::vector<char> at_owned_vertex; // (a part's)
+    if (part)
+      {
+        std::vector<unsigned> owner(model.n_nodes, 0);
+        std::vector<unsigned> first_cell(model.n_nodes, unsigned(-1));
+        at_owned_vertex.assign(mesh.vertices.size(), 0);
+        for (unsigned c = 0; c < n_owned; ++c)
+          for (const unsigned v : mesh.triangles[cell_triangle[c]])
+            at_owned_vertex[v] = 1;
+        for (unsigned c = 0; c < n_triangles; ++c)
+          for (int j = 0; j < 3; ++j)
+            {
+              const unsigned n = model.cell_nodes[3 * c + j];
+              if (first_cell[n] == unsigned(-1) ||
+                  key_of_triangle[cell_triangle[c]] < key_of_triangle[cell_triangle[first_cell[n]]])
+                first_cell[n] = c, owner[n] = owner_of_cell(c);
+            }
+        std::vector<int> node_class(model.n_nodes); // 0 owned, 1 ghost, 2 neither
+        for (unsigned c = 0; c < n_triangles; ++c)
+          for (int j = 0; j < 3; ++j)
+            {
+              const unsigned n = model.cell_nodes[3 * c + j];
+              node_class[n] = owner[n] == my_rank ? 0 :
+                         at_owned_vertex[mesh.triangles[cell_triangle[c]][j]] ? 1 : 2;
+            }
+        std::vector<unsigned> new_number(model.n_nodes);
+        std::size_t           counts[3] = {0, 0, 0};
+        for (std::size_t n = 0; n < model.n_nodes; ++n)
+          ++counts[node_class[n]];
+        std::size_t next[3] = {0, counts[0], counts[0] + counts[1]};
+        for (std::size_t n = 0; n < model.n_nodes; ++n)
+          new_number[n] = unsigned(next[node_class[n]]++);
+        for (auto &n : model.cell_nodes)
+          n = new_number[n];
+        for (auto &[key, n] : elastic_node)
+          n = new_number[n];
+        model.node_key.resize(model.n_nodes);
+        model.node_owner.resize(model.n_nodes);
+        for (std::size_t n = 0; n < model.n_nodes; ++n)
+          {
+            model.node_key[new_number[n]]   = node_key[n];
+            model.node_owner[new_number[n]] = owner[n];
+          }
+        model.partitioned = true;
+        model.rank        = my_rank;
+        model.owned_nodes = counts[0];
+        model.ghost_nodes = counts[1];
+      }
+    else
+      model.owned_nodes = model.n_nodes;
+    model.owned_cells = n_owned;
+    model.total_cells = part ? 0 : n_triangles;
     for (const auto &[key, node] : elastic_node)
       model.shared_nodes.push_back(node);
     std::sort(model.shared_nodes.begin(), model.shared_nodes.end());
@@ -251,7 +388,7 @@ namespace cfm::model
     model.cell_elasticity.resize(3 * n_triangles);
     for (unsigned c = 0; c < n_triangles; ++c)
       {
-        const auto &t = mesh.triangles[model.cell_mesh_index[c]];
+        const auto &t = mesh.triangles[cell_triangle[c]];
         double      x[3], y[3];
         for (int j = 0; j < 3; ++j)
           {
@@ -327,8 +464,7 @@ namespace cfm::model
     auto all_edges = mesh::edges(mesh);
     // Side A of an inner edge is the cell that comes first in the model.
     for (auto &edge : all_edges)
-      if (edge.cell[1] != mesh::invalid &&
-          cell_of_triangle[edge.cell[1]] < cell_of_triangle[edge.cell[0]])
+      if (edge.cell[1] != mesh::invalid && comes_first(edge.cell[1], edge.cell[0]))
         {
           std::swap(edge.cell[0], edge.cell[1]);
           std::swap(edge.local_edge[0], edge.local_edge[1]);
@@ -348,9 +484,12 @@ namespace cfm::model
       }
     std::sort(ordered_edges.begin(), ordered_edges.end());
     model.cell_point_begin.assign(n_triangles + 1, 0);
+    // Each point's place in the whole model's order (its first cell along the
+    // curve, then the end of the edge in it): a part gathers a node's points in
+    // that order, so that a node sums its forces as on one rank.
+    std::vector<std::pair<Keyed, unsigned>> point_order;
     for (const auto &[first, local, e] : ordered_edges)
       {
-        model.cell_point_begin[first + 1] += 2;
         const auto    &edge = all_edges[e];
         const unsigned ca = cell_of_triangle[edge.cell[0]], cb = cell_of_triangle[edge.cell[1]];
         const int      ra = model.cell_region[ca], rb = model.cell_region[cb];
@@ -365,21 +504,37 @@ namespace cfm::model
         const unsigned j  = edge.local_edge[0];
         const unsigned v0 = mesh.triangles[edge.cell[0]][j];
         const unsigned v1 = mesh.triangles[edge.cell[0]][(j + 1) % 3];
-        const double   dx = mesh.vertices[v1][0] - mesh.vertices[v0][0];
-        const double   dy = mesh.vertices[v1][1] - mesh.vertices[v0][1];
-        const double   L  = std::hypot(dx, dy);
         auto node_at = [&](unsigned cell, unsigned vertex) {
-          const auto &t = mesh.triangles[model.cell_mesh_index[cell]];
+          const auto &t = mesh.triangles[cell_triangle[cell]];
           for (int k = 0; k < 3; ++k)
             if (t[k] == vertex)
               return model.cell_nodes[3 * cell + k];
           throw ModelError("internal: vertex not in cell");
         };
+        // A part keeps the edges of its owned cells, the ones it computes when
+        // side A is its own, and those whose forces its owned nodes gather.
+        const unsigned nodes[4] = {node_at(ca, v0), node_at(cb, v0), node_at(ca, v1), node_at(cb, v1)};
+        const bool     owned    = owner_of_cell(ca) == my_rank;
+        if (!owned && std::none_of(nodes, nodes + 4, [&](unsigned n) { return n < model.owned_nodes; }))
+          continue;
+        model.cell_point_begin[first + 1] += 2;
+        if (owned)
+          model.owned_points += 2;
+        const double   dx = mesh.vertices[v1][0] - mesh.vertices[v0][0];
+        const double   dy = mesh.vertices[v1][1] - mesh.vertices[v0][1];
+        const double   L  = std::hypot(dx, dy);
         const bool broken = precracked.count(edge_key(v0, v1)) > 0;
-        for (const unsigned v : {v0, v1})
+        for (int k = 0; k < 2; ++k)
           {
-            model.point_nodes.push_back(node_at(ca, v));
-            model.point_nodes.push_back(node_at(cb, v));
+            point_order.push_back({key_of_triangle[edge.cell[0]], 2 * j + unsigned(k)});
+            if (part)
+              {
+                model.point_key.push_back(6 * std::uint64_t(global_triangle(cell_triangle[ca])) +
+                                          2 * j + std::uint64_t(k));
+                model.point_owner.push_back(owner_of_cell(ca));
+              }
+            model.point_nodes.push_back(nodes[2 * k]);
+            model.point_nodes.push_back(nodes[2 * k + 1]);
             model.point_normal.push_back(dy / L);
             model.point_normal.push_back(-dx / L);
             model.point_area.push_back(0.5 * L * spec.thickness);
@@ -388,6 +543,8 @@ namespace cfm::model
           }
       }
     model.n_interface_points = model.point_area.size();
+    if (!part)
+      model.owned_points = model.total_points = model.n_interface_points;
     std::partial_sum(model.cell_point_begin.begin(), model.cell_point_begin.end(),
                      model.cell_point_begin.begin());
 
@@ -404,8 +561,18 @@ namespace cfm::model
       for (int side = 0; side < 2; ++side)
         model.node_point_signed[fill[model.point_nodes[2 * p + side]]++] =
           (side == 0 ? -1 : 1) * int(p + 1);
+    if (part)
+      for (std::size_t n = 0; n < model.n_nodes; ++n)
+        std::sort(model.node_point_signed.begin() + model.node_point_offset[n],
+                  model.node_point_signed.begin() + model.node_point_offset[n + 1],
+                  [&](const int a, const int b) {
+                    const auto &pa = point_order[std::size_t(std::abs(a) - 1)];
+                    const auto &pb = point_order[std::size_t(std::abs(b) - 1)];
+                    return pa.first < pb.first || (!(pb.first < pa.first) && pa.second < pb.second);
+                  });
 
     // Named boundaries: the nodes of the cells that own each boundary edge.
+    const std::size_t read_nodes = part ? model.owned_nodes + model.ghost_nodes : model.n_nodes;
     std::unordered_map<std::uint64_t, std::size_t> edge_index;
     for (std::size_t e = 0; e < all_edges.size(); ++e)
       edge_index[edge_key(all_edges[e].vertex[0], all_edges[e].vertex[1])] = e;
@@ -420,8 +587,14 @@ namespace cfm::model
               continue;
             const auto it = edge_index.find(edge_key(be.vertex[0], be.vertex[1]));
             if (it == edge_index.end())
-              throw ModelError("mesh '" + mesh.source + "': a line of physical curve '" + name +
-                               "' is not an edge of any triangle");
+              {
+                // A part holds every cell at the vertices of its own: a line
+                // between two of them that is no edge here is none anywhere.
+                if (part && !(at_owned_vertex[be.vertex[0]] && at_owned_vertex[be.vertex[1]]))
+                  continue;
+                throw ModelError("mesh '" + mesh.source + "': a line of physical curve '" + name +
+                                 "' is not an edge of any triangle");
+              }
             const auto &edge = all_edges[it->second];
             for (int side = 0; side < 2; ++side)
               {
@@ -434,7 +607,14 @@ namespace cfm::model
                   for (int k = 0; k < 3; ++k)
                     if (t[k] == be.vertex[q])
                       en[q] = model.cell_nodes[3 * cell + k];
-                if (edge.cell[1] == mesh::invalid) // tractions only on the outer boundary
+                // (A part's edge with a node it never reads lies on its ghost
+                // layer's far side, where the local mesh ends but the body does not.)
+                if (en[0] >= read_nodes || en[1] >= read_nodes)
+                  continue;
+                // Tractions only on the outer boundary; in a part, on its own cells'
+                // edges (their loads on a neighbour's elastic node go to its owner,
+                // as the cells' forces do).
+                if (edge.cell[1] == mesh::invalid && cell < n_owned)
                   {
                     b.edge_nodes.push_back(en[0]);
                     b.edge_nodes.push_back(en[1]);
@@ -510,8 +690,10 @@ namespace cfm::model
           for (int d = 0; d < 2; ++d)
             row_sum[2 * model.point_nodes[2 * p + side] + d] += 2 * k;
       }
+    // (A part: over its owned nodes, whose rows are complete; the ranks' minimum
+    // step is the whole model's.)
     double lambda_max = 0;
-    for (std::size_t n = 0; n < model.n_nodes; ++n)
+    for (std::size_t n = 0; n < model.owned_nodes; ++n)
       for (int d = 0; d < 2; ++d)
         lambda_max = std::max(lambda_max, row_sum[2 * n + d] / model.mass[n]);
     return 2.0 / std::sqrt(lambda_max);
@@ -532,6 +714,8 @@ namespace cfm::model
       for (int side = 0; side < 2; ++side)
         {
           const auto n  = model.point_nodes[2 * p + side];
+          if (n >= model.owned_nodes) // (a part's ghost: its mass and area are partial)
+            continue;
           const double mu = model.mass[n] / area[n];
           auto &best      = nodes[model.point_law[p]];
           if (best.mass_per_area == 0 || mu < best.mass_per_area)

@@ -378,4 +378,5 @@ CFM_REGISTER_MONITOR(
     {"Speed window [s]", "", "anything",
      "'t0, t1': the time window of the steady speed; empty: where the length grows from 20 % "
      "to 80 % of its final value."}},
-   [](const cfm::monitors::Setup &s) { return std::make_unique<cfm::monitors::CrackTip>(s); }})
+   [](const cfm::monitors::Setup &s) { return std::make_unique<cfm::monitors::CrackTip>(s); },
+   true})

@@ -13,7 +13,7 @@ namespace cfm::monitors
     class Energy : public Monitor
     {
     public:
-      explicit Energy(const Setup &setup) : n_points(setup.model.n_interface_points) {}
+      explicit Energy(const Setup &setup) : n_points(setup.model.total_points) {}
 
       std::vector<std::string> columns() const override
       {

@@ -155,4 +155,5 @@ CFM_REGISTER_MONITOR(fragments,
                         "median (single loose cells are the mesh's, not the rock's)."}},
                       [](const cfm::monitors::Setup &s) {
                         return std::make_unique<cfm::monitors::Fragments>(s);
-                      }})
+                      },
+                      true})

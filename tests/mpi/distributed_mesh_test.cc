@@ -8,15 +8,14 @@
 #include <cfm/mesh/distributed.h>
 #include <cfm/mesh/mesh.h>
 
+#include "two_regions_mesh.h"
+
 #include <mpi.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 using namespace cfm;
@@ -42,24 +41,8 @@ int main(int argc, char **argv)
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   {
     // Two regions (a square and the strip beside it) on an unstructured mesh of
-    // ~5,000 triangles, meshed by each rank in its own directory (Gmsh is
-    // deterministic: every rank gets the same mesh, as a run reads it today).
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("cfm-distributed-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "two.geo")
-      << "Mesh.CharacteristicLengthMax = 0.025; Mesh.Algorithm = 5;\n"
-         "Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0}; Point(4) = {0, 1, 0};\n"
-         "Point(5) = {1.5, 0, 0}; Point(6) = {1.5, 1, 0};\n"
-         "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
-         "Line(5) = {2, 5}; Line(6) = {5, 6}; Line(7) = {6, 3};\n"
-         "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
-         "Curve Loop(2) = {5, 6, 7, -2}; Plane Surface(2) = {2};\n"
-         "Physical Surface(\"rock\") = {1}; Physical Surface(\"strip\") = {2};\n"
-         "Physical Curve(\"left\") = {4}; Physical Curve(\"right\") = {6};\n";
-    const auto msh  = mesh::mesh_geo_file((dir / "two.geo").string(), (dir / "cache").string());
-    const auto mesh = mesh::read_gmsh(msh, 1.0);
-    std::filesystem::remove_all(dir);
+    // ~5,000 triangles.
+    const auto mesh = test::two_regions_mesh(0.025);
     const std::size_t n = mesh.triangles.size();
 
     const auto part = mesh::distribute(mesh, MPI_COMM_WORLD);

@@ -90,7 +90,7 @@ edit good.prm inverted 's/  set End time \[s\] = 1e-5/  set End time [s] = 1e-4\
 code=$?
 status="$(value "$work/out-inverted/summary.json" "['status']")"
 message="$(value "$work/out-inverted/summary.json" "['message']")"
-result inverted_cell_stops_the_run "$([ $code = 3 ] && [ "$status" = unstable ] && echo "$message" | grep -q "^cell [0-9]* (region 'body', reference centroid (.*) m) is inverted at t = " && echo 0 || echo 1)" \
+result inverted_cell_stops_the_run "$([ $code = 3 ] && [ "$status" = unstable ] && echo "$message" | grep -q "^triangle [0-9]* of the mesh (region 'body', reference centroid (.*) m) is inverted at t = " && echo 0 || echo 1)" \
   "exit $code, status $status: $message"
 
 # mesh-stats counts the interface points a run makes.

@@ -1,23 +1,28 @@
 #!/usr/bin/env bash
-# A scene on 2 MPI ranks must give the time series of 1 rank (energies, counts,
-# reactions, displacements) and of its probes to 1e-10 relative.
-# Usage: mpi_equal.sh SOLVER SCENE.prm [--set 'Path/Entry = value' ...]
+# A scene on N MPI ranks (2 unless --ranks) must give the time series of 1 rank
+# (energies, counts, reactions, displacements) and of its probes to 1e-10 relative.
+# Usage: mpi_equal.sh SOLVER SCENE.prm [--ranks N] [--set 'Path/Entry = value' ...]
 set -euo pipefail
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 solver="$1" scene="$2"
 shift 2
+ranks=2
+if [ "${1:-}" = "--ranks" ]; then ranks="$2"; shift 2; fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 "$solver" run "$scene" --output "$work/one" --quiet "$@"
-mpirun -np 2 --oversubscribe "$solver" run "$scene" --output "$work/two" --quiet "$@"
-grep -q '"ranks": 2' "$work/two/summary.json" || { echo "FAIL: the 2-rank run did not run on 2 ranks"; exit 1; }
+mpirun -np "$ranks" --oversubscribe "$solver" run "$scene" --output "$work/two" --quiet "$@"
+grep -q "\"ranks\": $ranks" "$work/two/summary.json" || { echo "FAIL: the $ranks-rank run did not run on $ranks ranks"; exit 1; }
+if [[ " $* " == *"MPI model = per rank"* ]]; then
+  grep -q '"mpi_model": "per rank"' "$work/two/summary.json" || { echo "FAIL: the run did not hold a per-rank model"; exit 1; }
+fi
 # Relative 1e-10; an absolute floor of 1e-12 for entries that are round-off around
 # zero (e.g. 1e-60 m displacements ahead of a wave front) and for the energy error.
 status=0
 for one in "$work"/one/time_series.csv "$work"/one/probe_*.csv; do
   [ -f "$one" ] || continue
   two="$work/two/$(basename "$one")"
-  [ -f "$two" ] || { echo "FAIL: the 2-rank run wrote no $(basename "$one")"; status=1; continue; }
+  [ -f "$two" ] || { echo "FAIL: the $ranks-rank run wrote no $(basename "$one")"; status=1; continue; }
   if [[ "$(basename "$one")" == probe_* ]]; then
     # Probes sample the state itself, not its sums: the state carries round-off
     # that differs with the rank count (the sums over shared nodes run in another
@@ -43,14 +48,14 @@ for i, (ra, rb) in enumerate(zip(rows_a, rows_b)):
 sys.exit(1 if bad else 0)
 PY
     then
-      echo "$(basename "$one"): $(wc -l < "$one") lines equal on 1 and 2 ranks (1e-8 relative or 1e-11 of the column's scale)"
+      echo "$(basename "$one"): $(wc -l < "$one") lines equal on 1 and $ranks ranks (1e-8 relative or 1e-11 of the column's scale)"
     else
       status=1
     fi
     continue
   fi
   if numdiff -q -s ', \n' -r 1e-10 -a 1e-12 "$one" "$two"; then
-    echo "$(basename "$one"): $(wc -l < "$one") lines equal on 1 and 2 ranks"
+    echo "$(basename "$one"): $(wc -l < "$one") lines equal on 1 and $ranks ranks"
   else
     numdiff -s ', \n' -r 1e-10 -a 1e-12 "$one" "$two" | head -20
     status=1

@@ -198,8 +198,10 @@ namespace cfm::dynamics
     /// nothing in the model holds it there, and its energy is meaningless.
     struct InvertedCell
     {
-      std::size_t cell = 0;
-      double      area_ratio = 1; ///< current signed area / reference area
+      std::size_t           mesh_triangle = 0; ///< its index in the mesh
+      double                area_ratio = 1;    ///< current signed area / reference area
+      std::array<double, 2> centroid{};        ///< in the reference configuration [m]
+      int                   region = 0;        ///< index into the model's regions
     };
     /// An inverted cell, if any: the lowest rank's first (collective: every rank calls it).
     std::optional<InvertedCell> first_inverted_cell() const;
@@ -454,6 +456,7 @@ namespace cfm::dynamics
     };
     std::vector<TractionEdge> traction_edges;
     std::vector<unsigned>     traction_dofs;
+    bool                      exchange_loads = false; ///< a per-rank model's, see the constructor
     bool                      has_body_force = false;
 
     double energy_scale = 0; ///< largest |input| or stored + lost measured so far [J]

@@ -1,15 +1,22 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
-// Distribution of a model over MPI ranks. Every rank holds the whole model (as
-// deal.II's parallel::shared triangulation does) and full-length state arrays; it
-// computes only what it owns: a contiguous range of cells in Morton order, and the
-// nodes and interface points whose first cell is in that range (also contiguous,
-// since nodes and points are numbered in cell order, see model.cc). Each step
-// exchanges only what neighbours need: interface forces, partial forces of shared
-// nodes, and displacements.
+// Distribution of a model over MPI ranks, in one of two ways. Replicated: every
+// rank holds the whole model (as deal.II's parallel::shared triangulation does) and
+// full-length state arrays, and computes only what it owns: a contiguous range of
+// cells in Morton order, and the nodes and interface points whose first cell is in
+// that range (also contiguous, since nodes and points are numbered in cell order,
+// see model.cc). Per rank (issue 11): each rank holds the model of its METIS part
+// and one ghost layer (model::build_model with a MeshPart), whose owned cells,
+// nodes and points are prefixes of its arrays, and the exchanges run through
+// deal.II's Utilities::MPI::Partitioner (source/dynamics/halo_exchange.cc). Either
+// way each step exchanges only what neighbours need: interface forces, partial
+// forces of shared nodes, and displacements.
 #pragma once
 
 #include <cfm/model/model.h>
 
+#include <mpi.h>
+
+#include <memory>
 #include <vector>
 
 namespace cfm::dynamics
@@ -20,15 +27,30 @@ namespace cfm::dynamics
     bool        contains(std::size_t i) const { return i >= begin && i < end; }
   };
 
+  /// The exchange of a per-rank model: the owned entries are a prefix of the
+  /// array, the ghost entries anywhere after it.
+  struct HaloExchange
+  {
+    virtual ~HaloExchange() = default;
+    /// add = false: each ghost entry receives its owner's value; add = true: each
+    /// ghost entry is added to its owner's (and left as it was here).
+    virtual void run(std::vector<double> &data, bool add) const = 0;
+    /// Doubles this rank receives (add = false) per run.
+    virtual std::size_t ghost_values() const = 0;
+    /// The owned entries that other ranks hold as ghosts (what add = true adds to).
+    virtual std::vector<unsigned> owned_targets() const = 0;
+  };
+
   /// Point-to-point exchange of 2 doubles per index with every peer.
   struct Exchange
   {
     std::vector<int>                   peers;
     std::vector<std::vector<unsigned>> send, receive; ///< indices, per peer
+    std::shared_ptr<const HaloExchange> halo; ///< a per-rank model's (then the lists are empty)
     /// data[2 i], data[2 i + 1] of the listed indices go to / come from each peer;
     /// received values overwrite (add = false) or are added (add = true).
     void run(std::vector<double> &data, bool add) const;
-    bool empty() const { return peers.empty(); }
+    bool empty() const { return peers.empty() && !halo; }
   };
 
   struct Partition
@@ -45,8 +67,18 @@ namespace cfm::dynamics
   };
 
   /// The partition of `model` over MPI_COMM_WORLD (one rank if MPI is not
-  /// initialised, e.g. in unit tests).
+  /// initialised, e.g. in unit tests): of a per-rank model (model.partitioned)
+  /// through make_rank_partition, else by Morton chunks of the replicated model.
   Partition make_partition(const model::Model &model);
+
+  /// A per-rank model's partition (collective over comm, of which this process
+  /// is `rank` of `size`): the owned prefixes as ranges; the ranks number nodes and
+  /// points globally (owned ones contiguous per rank, in rank order, found by
+  /// their keys) and exchange through deal.II partitioners.
+  Partition make_rank_partition(const model::Model &model, int rank, int size, MPI_Comm comm);
+
+  /// Sets a per-rank model's total_cells and total_points (collective).
+  void count_over_ranks(model::Model &model);
 
   /// Sum over ranks, in place (no-op on one rank).
   void sum_over_ranks(double *values, std::size_t count, const Partition &partition);
@@ -64,6 +96,8 @@ namespace cfm::dynamics
   /// restricted; 0 and 1 when MPI is not initialised).
   int mpi_rank();
   int mpi_size();
+  /// The communicator itself (MPI_COMM_WORLD unless restricted).
+  MPI_Comm solver_communicator();
   /// Makes this process a world of its own (for benchmarks that time 1 rank
   /// inside a 2-rank launch), or undoes it.
   void restrict_to_this_rank(bool on);

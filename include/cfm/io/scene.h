@@ -65,6 +65,9 @@ namespace cfm::io
     /// `subsection Initial state`: rest, static or damped relaxation (dynamics/prestress.h).
     std::string                     initial_state = "rest";
     dynamics::RelaxationSettings    relaxation;
+    /// `Simulation/MPI model = per rank`: each rank builds the model of its METIS
+    /// part (model::MeshPart) instead of the whole one.
+    bool                            per_rank_model = false;
   };
 
   /// One entry set from outside the file (`cfm run --set "Path/Entry = value"`,

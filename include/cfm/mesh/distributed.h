@@ -36,8 +36,10 @@ namespace cfm::mesh
   };
 
   /// The METIS partition of the mesh's cells into n_parts (cell -> part), from
-  /// deal.II's GridTools::partition_triangulation.
-  std::vector<unsigned> metis_partition(const Mesh &mesh, unsigned n_parts);
+  /// deal.II's GridTools::partition_triangulation; cell_weights (per triangle,
+  /// empty: all alike) is what each part's sum balances.
+  std::vector<unsigned> metis_partition(const Mesh &mesh, unsigned n_parts,
+                                        const std::vector<unsigned> &cell_weights = {});
 
   /// The face graph of a mesh's cells (two cells joined where they share an
   /// edge), built once and partitioned by METIS (deal.II's SparsityTools) for as
@@ -81,5 +83,8 @@ namespace cfm::mesh
   /// peak memory is the whole mesh's; only what a rank keeps is its part.) group_size: ranks per group of
   /// which only the first builds the serial triangulation (deal.II's
   /// create_description_from_triangulation_in_groups); 1 = every rank its own.
-  LocalPart distribute(const Mesh &mesh, MPI_Comm comm, unsigned group_size = 1);
+  /// cell_weights: per triangle, the cost METIS balances (empty: all alike;
+  /// model::partition_weights gives a model's).
+  LocalPart distribute(const Mesh &mesh, MPI_Comm comm, unsigned group_size = 1,
+                       const std::vector<unsigned> &cell_weights = {});
 } // namespace cfm::mesh

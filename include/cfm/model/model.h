@@ -6,6 +6,7 @@
 #include <cfm/laws/rate_step_check.h>
 #include <cfm/mesh/mesh.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -115,12 +116,52 @@ namespace cfm::model
 
     std::vector<RegionSpec> regions;
 
+    // Ownership (issue 11). A model built from a MeshPart is one MPI rank's part
+    // of the mesh: cells [0, owned_cells), nodes [0, owned_nodes) and interface
+    // points [0, owned_points) are this rank's to compute and advance; nodes
+    // [owned_nodes, owned_nodes + ghost_nodes) are neighbours' that this rank reads
+    // (their displacements arrive every step); the nodes after them only complete
+    // ghost cells and are never read; points after owned_points are neighbours'
+    // whose forces this rank's nodes gather. Ghost cells are kept for the masses and
+    // the stable step of the owned nodes on the partition boundary (every cell at an
+    // owned node is local) but never computed. A whole model owns everything.
+    bool        partitioned  = false;
+    unsigned    rank         = 0;
+    std::size_t owned_cells  = 0, owned_nodes = 0, ghost_nodes = 0, owned_points = 0;
+    /// Over all ranks (= n_cells, n_interface_points for a whole model; a part's
+    /// are set by whoever distributed it, dynamics::count_over_ranks).
+    std::size_t total_cells = 0, total_points = 0;
+    /// Identities that do not depend on the partition (partitioned only): a node
+    /// of a breakable cell is (mesh triangle, corner), an elastic node (mesh vertex,
+    /// group); a point is (its first cell's mesh triangle, edge, end). What the
+    /// ranks agree on when they number nodes and points globally.
+    std::vector<std::uint64_t> node_key, point_key;
+    std::vector<unsigned>      node_owner, point_owner; ///< rank (partitioned only)
+
     const Boundary &boundary(const std::string &name) const;
   };
 
+  /// The cells of one MPI rank's part of a mesh (issue 11), as mesh::distribute
+  /// hands them out: global indices into Mesh::triangles.
+  struct MeshPart
+  {
+    unsigned              rank = 0;
+    std::vector<unsigned> owned;              ///< this rank's cells
+    std::vector<unsigned> ghost, ghost_owner; ///< the ghost layer and the rank owning each
+  };
+
+  /// Per mesh triangle, what a step costs there, for the partition to balance:
+  /// 4 in a breakable region (its CST, three nodes and about three interface
+  /// points: 1.5 edges per cell), 1 in an elastic one (the CST and half a node).
+  std::vector<unsigned> partition_weights(const mesh::Mesh &mesh, const ModelSpec &spec);
+
   /// Builds the model: cells sorted along a space-filling curve so that neighbours
-  /// are near in memory, then nodes numbered in cell order.
-  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec);
+  /// are near in memory, then nodes numbered in cell order. With a part, the model
+  /// of that rank's cells and ghost layer only (owned cells first, each group in
+  /// the curve's order of the whole mesh, so that side A of every interface and
+  /// each cell's numbering are those of the whole model on any rank count).
+  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec,
+                    const MeshPart *part = nullptr);
 
   /// Stiffness of cell c, K_e = V B^T C B, dofs ordered (x0, y0, x1, y1, x2, y2).
   void cell_stiffness(const Model &model, std::size_t c, double K[6][6]);
@@ -129,12 +170,15 @@ namespace cfm::model
   /// with lambda_max bounded by Gershgorin row sums of M^-1 K, where K holds the
   /// bulk stiffness and, per interface point, max(k_t, k_s) on both dofs (which
   /// dominates the tangent of every branch of the law, see CfmLawParameters).
+  /// A part bounds its owned nodes only: the least over the ranks is the whole
+  /// model's (the solver reduces it).
   double stable_time_step(const Model &model);
 
   /// Per interface material (index into laws): where laws::check_rate_step drives
   /// its point, the node of the material's points with the smallest mass per unit
   /// interface area (every point on the node counted) and the bulk's Gershgorin
   /// stiffness per unit interface area there; {0, 0} for a material with no points.
+  /// (A part: of its owned nodes; the lightest over the ranks is the whole model's.)
   std::vector<laws::RateCheckNode> rate_check_nodes(const Model &model);
   /// The force slot of a node_point_signed entry: 2 p + side (0: face A, 1:
   /// face B), where the solver keeps that face's interface force (laws/law.h).

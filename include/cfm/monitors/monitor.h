@@ -98,6 +98,9 @@ namespace cfm::monitors
     bool                   by_default;  ///< in the default `Monitors` list
     std::vector<Parameter> parameters;
     std::function<std::unique_ptr<Monitor>(const Setup &)> create;
+    /// It reads the whole model or state (all points, the mesh's connectivity),
+    /// which a per-rank model (`MPI model = per rank`) does not have on any rank.
+    bool needs_whole_model = false;
   };
 
   /// Adds a monitor to the registry (at static initialisation); returns true.
