@@ -821,7 +821,9 @@ namespace
                 solver->gather_state(); // collective: every rank takes this branch
                 std::string causes =
                   "Measured at the stop: " +
-                  dynamics::locate_kinetic_energy(*model, *solver, 5 * stats.edge_mean).describe() + ". ";
+                  dynamics::locate_kinetic_energy(*model, *solver, 5 * stats.edge_mean).describe() +
+                  (model->partitioned ? " (within rank 0's part of the mesh: a per-rank model)" : "") +
+                  ". ";
                 for (const auto &r : rate_checks)
                   if (!r.passed)
                     causes += "Interface " + r.interface + ": the step does not integrate its "
