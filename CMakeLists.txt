@@ -24,6 +24,10 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_package(ZLIB REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_path(EIGEN_INCLUDE_DIR Eigen/Sparse PATH_SUFFIXES eigen3 REQUIRED)
+# Parallel HDF5 (field frames written by every rank at once): Debian's OpenMPI
+# build, the one deal.II links.
+find_path(HDF5_MPI_INCLUDE_DIR hdf5.h PATHS /usr/include/hdf5/openmpi NO_DEFAULT_PATH REQUIRED)
+find_library(HDF5_MPI_LIBRARY hdf5 PATHS /usr/lib/x86_64-linux-gnu/hdf5/openmpi NO_DEFAULT_PATH REQUIRED)
 
 # The core: no deal.II header in these sources (fast to compile, hot loop inside).
 add_library(cfm_core STATIC
@@ -50,6 +54,7 @@ add_library(cfm_core STATIC
   source/io/checks.cc
   source/io/probes.cc
   source/io/output.cc
+  source/io/hdf5_output.cc
   source/io/picture.cc
   source/io/plot.cc
   source/mesh/packing.cc
@@ -62,6 +67,7 @@ add_library(cfm_core STATIC
   source/monitors/registry.cc)
 target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
+set_source_files_properties(source/io/hdf5_output.cc PROPERTIES INCLUDE_DIRECTORIES ${HDF5_MPI_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.
 set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # No fused multiply-adds in the time loop: GCC contracts a*b + c differently in a
@@ -70,7 +76,7 @@ set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_
 # 1 and 2 ranks 4e-10 apart). Measured cost: none within the bench's noise
 # (doc/performance.md "Interface pass").
 set_source_files_properties(source/dynamics/explicit_solver.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
+target_link_libraries(cfm_core PUBLIC ${MUPARSER_LIBRARY} ${CHOLMOD_LIBRARY} ${GMSH_LIBRARY} ${HDF5_MPI_LIBRARY} MPI::MPI_CXX ZLIB::ZLIB)
 # What the core calls of deal.II: the static solve's Trilinos path and a per-rank
 # model's exchanges (Utilities::MPI::Partitioner). deal.II units of their own,
 # which need nothing of the core (plain arrays and the model's header in).

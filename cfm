@@ -16,7 +16,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="$root/build"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-packages=(cmake make g++ libdeal.ii-dev libgmsh-dev libgtest-dev libmuparser-dev libeigen3-dev libsuitesparse-dev zlib1g-dev
+packages=(cmake make g++ libdeal.ii-dev libgmsh-dev libgtest-dev libmuparser-dev libeigen3-dev libsuitesparse-dev zlib1g-dev libhdf5-openmpi-dev
           numdiff openmpi-bin libopenmpi-dev python3)
 
 ensure_packages() {

@@ -89,9 +89,21 @@ add_test(NAME held_granite400_potential COMMAND bash ${held} $<TARGET_FILE:cfm-s
 set_tests_properties(held_default_scene held_plate400 held_plate400_contact held_granite400_potential PROPERTIES LABELS verification)
 set_tests_properties(held_plate400_2_ranks PROPERTIES LABELS "verification;mpi" PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# Field frames on several ranks (per-rank model: VTU pieces and .pvtu, parallel
+# HDF5 and .xdmf) hold the values of one rank's frames, cell by cell; ParaView's
+# readers open them where ParaView is installed.
+add_executable(cfm-field-compare io/field_compare.cc)
+target_include_directories(cfm-field-compare SYSTEM PRIVATE ${HDF5_MPI_INCLUDE_DIR})
+target_link_libraries(cfm-field-compare PRIVATE ${HDF5_MPI_LIBRARY} MPI::MPI_CXX)
+find_program(PVBATCH NAMES pvbatch pvbatch3.11)
+add_test(NAME mpi_field_output_2_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/field_output_ranks.sh
+         $<TARGET_FILE:cfm-solver> $<TARGET_FILE:cfm-field-compare> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2 "${PVBATCH}"
+         --set "Simulation/End time [s] = 40e-6" --set "Output/Field output interval [s] = 10e-6")
+set_tests_properties(mpi_field_output_2_ranks PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The Quick-start scene's output opens in ParaView's readers, where ParaView is
 # installed (not a build dependency: apt-get install python3-paraview enables it).
-find_program(PVBATCH NAMES pvbatch pvbatch3.11)
 if(PVBATCH)
   add_test(NAME paraview_open COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/paraview_open.sh
            $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm ${PVBATCH})
@@ -148,7 +160,7 @@ set_tests_properties(mpi_pmma_strip_rate_law PROPERTIES LABELS mpi PROCESSORS 2
 # static start yet). The runs agree with 1 rank as the replicated ones do: the state
 # is the same to the bit (the node sums run in the whole model's order), only
 # the reductions over ranks differ in their last digits.
-set(per_rank --set "Simulation/MPI model = per rank" --set "Output/Write fields = false")
+set(per_rank --set "Simulation/MPI model = per rank")
 foreach(scene wave vibration interface_pull)
   foreach(ranks 2 4)
     add_test(NAME mpi_per_rank_${scene}_${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh

@@ -368,8 +368,6 @@ namespace
     };
     if (scene.solver.contact || !scene.solver.tools.empty())
       refuse("subsection 'Simulation', entry 'Contact'", "contact (and so tools)");
-    if (scene.output.write_fields)
-      refuse("subsection 'Output', entry 'Write fields'", "field output (VTU)");
     for (const auto &bc : scene.solver.boundary_conditions)
       if (bc.kind == dynamics::BoundaryKind::absorbing)
         refuse("subsection 'Boundary " + bc.boundary + "', entry 'Type'", "an absorbing boundary");
@@ -658,6 +656,10 @@ namespace
           {
             std::filesystem::create_directories(dir);
             std::filesystem::remove_all(dir + "/fields");
+            // An earlier run's series records would name frames no longer there.
+            for (const char *series : {"bulk", "interfaces", "tools"})
+              for (const char *record : {".pvd", ".xdmf"})
+                std::filesystem::remove(dir + "/" + series + record);
             std::ofstream(dir + "/used.prm") << scene.used_parameters;
           }
         catch (const std::filesystem::filesystem_error &e)
@@ -704,8 +706,10 @@ namespace
       series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", series_columns);
     std::vector<double> row;
     row.reserve(series_columns.size());
-    if (root && scene.output.write_fields)
-      fields = std::make_unique<io::FieldWriter>(dir, *model, scene.output.fields);
+    if (scene.output.write_fields) // every rank: it writes its part, or takes part in HDF5's calls
+      fields = std::make_unique<io::FieldWriter>(dir, *model, scene.output.fields,
+                                                 scene.output.field_format,
+                                                 dynamics::solver_communicator());
     if (probes)
       probes->start(*solver, dir);
 
@@ -731,7 +735,22 @@ namespace
     // (one small allreduce) and at every measurement.
     const std::size_t check_every =
       ranks == 1 ? 1 : std::clamp<std::size_t>((std::size_t(1) << 20) / std::max<std::size_t>(model->total_cells, 1), 1, 1024);
-    bool        interrupted = false, bad_expression = false, last_step = false;
+    bool        interrupted = false, bad_expression = false, last_step = false, output_failed = false;
+    // Whether some rank failed (collective); `failure` becomes the message of the
+    // lowest rank that did.
+    auto first_failure = [&](std::string &failure) {
+      if (ranks == 1)
+        return !failure.empty();
+      int who = failure.empty() ? ranks : rank;
+      MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+      if (who == ranks)
+        return false;
+      int length = int(failure.size());
+      MPI_Bcast(&length, 1, MPI_INT, who, MPI_COMM_WORLD);
+      failure.resize(std::size_t(length));
+      MPI_Bcast(failure.data(), length, MPI_CHAR, who, MPI_COMM_WORLD);
+      return true;
+    };
     std::string stop_message;
     std::string finished_by; // a monitor's reason to end the run early (completed)
     // Returns true if an expression gave a non-finite value on some rank (and sets
@@ -911,8 +930,28 @@ namespace
             (t >= next_field - 0.5 * dt || final_step || last_step || !finished_by.empty()))
           {
             solver->gather_state(); // collective
-            if (fields)
-              fields->write(*solver, solver->time());
+            // A frame that cannot be written (disk full, no permission) stops the
+            // run on every rank with the reason; the time series so far is kept.
+            std::string failure;
+            try
+              {
+                fields->write(*solver, solver->time());
+              }
+            catch (const std::exception &e)
+              {
+                failure = e.what();
+              }
+            if (first_failure(failure))
+              {
+                char when[64];
+                std::snprintf(when, sizeof when, "%.6g", solver->time());
+                stop_message =
+                  std::string("writing the field frame at t = ") + when + " s failed: " + failure;
+                if (root)
+                  std::cerr << "\ncfm: error: " << stop_message << '\n';
+                output_failed = true;
+                break;
+              }
             next_field += scene.output.field_interval;
           }
         const auto   now     = Clock::now();
@@ -965,7 +1004,7 @@ namespace
     // the first step): the solver's own record, sized for every boundary and tool.
     if (last.boundary_force.size() != model->boundaries.size())
       last = solver->measurements();
-    const int exit_code = bad_expression ? 2 : unstable ? 3 : interrupted ? 130 : 0;
+    const int exit_code = bad_expression ? 2 : unstable ? 3 : output_failed ? 4 : interrupted ? 130 : 0;
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     solver->gather_state(); // collective
     // All ranks leave together: mpirun ends the job once one rank exits non-zero,
@@ -1001,6 +1040,7 @@ namespace
     summary.add("scene", prm_file)
       .add("status", std::string(bad_expression ? "bad_input" :
                                  unstable       ? "unstable" :
+                                 output_failed  ? "output_failed" :
                                  interrupted    ? "interrupted" :
                                                   "completed"))
       .add("steps", (long long)solver->steps_done())

@@ -1803,10 +1803,17 @@ namespace cfm::dynamics
 
   void ExplicitSolver::gather_state()
   {
-    // (A per-rank model has no whole state to gather: what reads it is refused
-    // there, see io::check_per_rank_model.)
-    if (!partition.parallel() || m.partitioned)
+    if (!partition.parallel())
       return;
+    // A per-rank model has no whole state to gather (what needs it is refused
+    // there, see check_per_rank_model in main.cc): its ghost nodes' displacements
+    // are current after every step, their velocities (never read by the step)
+    // come from their owners here, for the field output of the owned cells.
+    if (m.partitioned)
+      {
+        partition.displacement.run(v, false);
+        return;
+      }
     gather_segments(u, 2, partition.node_begin, partition);
     gather_segments(v, 2, partition.node_begin, partition);
     for (unsigned k = 0; k < state.n_fields; ++k)

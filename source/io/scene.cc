@@ -136,6 +136,7 @@ namespace cfm::io
       double      field_interval  = 0;
       bool        write_fields    = true;
       std::string fields          = "bulk, interfaces";
+      std::string field_format    = "vtu";
       std::vector<RegionEntries>    regions;
       std::vector<InterfaceEntries> interfaces;
       std::vector<BoundaryEntries>  boundaries;
@@ -198,7 +199,7 @@ namespace cfm::io
                         "rank holds the whole model and computes its share (every feature). "
                         "per rank: each rank holds only its METIS part of the mesh and one "
                         "ghost layer, so that memory per rank falls with the ranks (issue 11; "
-                        "for now without contact, field output, probes, an initial state, "
+                        "for now without contact, probes, an initial state, "
                         "and the crack_tip and fragments monitors, which are refused). Both "
                         "give the answers of one rank to round-off.",
                         Patterns::Selection("replicated|per rank"));
@@ -330,9 +331,9 @@ namespace cfm::io
                         "Sampling of time_series.csv and the energy balance; 0: End time/200.",
                         Patterns::Double(0, max_double));
       prm.add_parameter("Field output interval [s]", e.field_interval,
-                        "Interval of VTU frames; 0: End time/20.",
+                        "Interval of field frames; 0: End time/20.",
                         Patterns::Double(0, max_double));
-      prm.add_parameter("Write fields", e.write_fields, "Write VTU/PVD fields.");
+      prm.add_parameter("Write fields", e.write_fields, "Write field frames (Field format: VTU or HDF5).");
       prm.add_parameter("Fields", e.fields,
                         "What a field frame holds: bulk (cells: displacement, velocity, "
                         "stress, strain; bulk.pvd), interfaces (every interface point; "
@@ -340,6 +341,14 @@ namespace cfm::io
                         "damaged or broken point: a crack study's frames every 0.5 us hold "
                         "the crack, not the intact edges).",
                         Patterns::MultipleSelection("bulk|interfaces|damaged interfaces"));
+      prm.add_parameter("Field format", e.field_format,
+                        "vtu: a .vtu per frame (bulk_NNNNN.vtu; on a per-rank model a piece per "
+                        "rank, bulk_NNNNN.RRRR.vtu, and a .pvtu record), in series bulk.pvd, "
+                        "interfaces.pvd. hdf5: one HDF5 file per frame (fields/frame_NNNNN.h5, "
+                        "groups bulk, interfaces, tools) written by every rank at once through "
+                        "MPI-IO, in series bulk.xdmf, interfaces.xdmf, tools.xdmf (ParaView's "
+                        "Xdmf3 reader). Both hold the same arrays.",
+                        Patterns::Selection("vtu|hdf5"));
       prm.add_parameter("Monitors", e.monitors,
                         "The measurements written to time_series.csv and summary.json, "
                         "comma-separated, in column order: any of " + monitors::monitor_names() +
@@ -1701,6 +1710,7 @@ namespace cfm::io
     o.series_interval = e.series_interval > 0 ? e.series_interval : e.end_time / 200;
     o.field_interval  = e.field_interval > 0 ? e.field_interval : e.end_time / 20;
     o.write_fields    = e.write_fields;
+    o.field_format    = e.field_format == "hdf5" ? FieldFormat::hdf5 : FieldFormat::vtu;
     {
       const auto chosen = split_list(e.fields);
       auto       has    = [&](const char *f) {

@@ -247,7 +247,8 @@ namespace cfm::dynamics
     bool tool_closed(std::size_t t) const { return settings.tools[t].closed; }
 
     /// Collective: makes u, v and the history complete on every rank (each rank
-    /// advances only its own nodes and points). Call before reading the state.
+    /// advances only its own nodes and points); on a per-rank model, u and v of
+    /// the owned and ghost nodes. Call before reading the state.
     void gather_state();
 
     // State for output: displacement and velocity (2 per node), per-point history.

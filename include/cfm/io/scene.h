@@ -27,9 +27,10 @@ namespace cfm::io
   {
     std::string directory;          ///< where the run writes
     double      series_interval = 0;///< [s] time-series sampling; 0 = end time / 200
-    double      field_interval  = 0;///< [s] VTU frames; 0 = end time / 20
+    double      field_interval  = 0;///< [s] field frames; 0 = end time / 20
     bool        write_fields    = true;
     FieldSelection fields;          ///< what a frame holds (`Fields`)
+    FieldFormat    field_format = FieldFormat::vtu; ///< `Field format`
   };
 
   /// A monitor the scene lists (`subsection Output`, `Monitors`) with its
