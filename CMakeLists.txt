@@ -55,6 +55,7 @@ add_library(cfm_core STATIC
   source/io/probes.cc
   source/io/output.cc
   source/io/hdf5_output.cc
+  source/io/checkpoint_file.cc
   source/io/picture.cc
   source/io/plot.cc
   source/mesh/packing.cc
@@ -67,7 +68,7 @@ add_library(cfm_core STATIC
   source/monitors/registry.cc)
 target_include_directories(cfm_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(cfm_core SYSTEM PRIVATE ${EIGEN_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
-set_source_files_properties(source/io/hdf5_output.cc PROPERTIES INCLUDE_DIRECTORIES ${HDF5_MPI_INCLUDE_DIR})
+set_source_files_properties(source/io/hdf5_output.cc source/io/checkpoint_file.cc PROPERTIES INCLUDE_DIRECTORIES ${HDF5_MPI_INCLUDE_DIR})
 # Eigen's AVX-512 paths trip a false positive of GCC 12.
 set_source_files_properties(source/dynamics/static_solver.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # No fused multiply-adds in the time loop: GCC contracts a*b + c differently in a

@@ -17,7 +17,7 @@ include(GoogleTest)
 gtest_discover_tests(cfm_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Verification against analytical solutions (label verification).
-foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor energy_locator quasi_static prestress absorbing probes fragments)
+foreach(name wave vibration interface_energy time_step patch loads kernels rotation spinning_disc follower impact incline pile tools energy_monitor energy_locator quasi_static prestress absorbing probes fragments checkpoint)
   add_executable(verify_${name} verification/${name}_test.cc)
   target_link_libraries(verify_${name} PRIVATE cfm_core cfm_laws GTest::gtest_main)
   target_compile_definitions(verify_${name} PRIVATE CFM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/verification/data")
@@ -190,6 +190,16 @@ add_executable(verify_distributed_mesh mpi/distributed_mesh_test.cc)
 target_link_libraries(verify_distributed_mesh PRIVATE cfm_distributed)
 add_executable(verify_rank_model mpi/rank_model_test.cc)
 target_link_libraries(verify_rank_model PRIVATE cfm_distributed cfm_laws)
+# A per-rank model's solvers saved into one parallel HDF5 checkpoint continue bit
+# for bit when loaded (issue 11 item 5); the file refused on another rank count.
+add_executable(verify_checkpoint_ranks mpi/checkpoint_ranks_test.cc)
+target_link_libraries(verify_checkpoint_ranks PRIVATE cfm_distributed cfm_laws)
+foreach(ranks 2 4)
+  add_test(NAME checkpoint_${ranks}_ranks
+           COMMAND mpirun -np ${ranks} --oversubscribe $<TARGET_FILE:verify_checkpoint_ranks> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(checkpoint_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
 foreach(check distributed_mesh rank_model)
   foreach(ranks 1 2 4)
     add_test(NAME ${check}_${ranks}_ranks

@@ -527,3 +527,70 @@ namespace cfm::dynamics
     return energy;
   }
 } // namespace cfm::dynamics
+
+namespace cfm::dynamics
+{
+  namespace
+  {
+    /// std::pair is not trivially copyable: pairs go end to end.
+    void pairs(io::StateArchive &archive, const std::string &name,
+               std::vector<std::pair<unsigned, unsigned>> &list)
+    {
+      std::vector<unsigned> flat;
+      for (const auto &[a, b] : list)
+        flat.insert(flat.end(), {a, b});
+      archive.vector(name, flat);
+      if (!archive.saving())
+        {
+          list.clear();
+          for (std::size_t i = 0; i + 1 < flat.size(); i += 2)
+            list.emplace_back(flat[i], flat[i + 1]);
+        }
+    }
+  } // namespace
+
+  void Contact::checkpoint(io::StateArchive &a)
+  {
+    a.enter("contact");
+    // The free surfaces: mesh nodes and tool vertices, edges (broken interfaces'
+    // faces join during the run).
+    a.vector("fe", fe);
+    a.vector("tool_of", tool_of);
+    a.vector("reference", reference);
+    a.vector("vertex_key", vertex_key);
+    a.vector("node_group", node_group);
+    a.vector("local_of_fe", local_of_fe);
+    a.vector("node_cell", node_cell);
+    a.vector("fe_nodes", fe_nodes);
+    a.nested("node_edges", node_edges);
+    a.vector("edges", edges);
+    // Positions and the pairs' history.
+    a.vector("x", x);
+    a.vector("x_previous", x_previous);
+    a.vector("x_at_search", x_at_search);
+    a.vector("tool_displacement", tool_displacement);
+    a.vector("tool_forces", tool_forces);
+    a.vector("last_edge", last_edge);
+    a.vector("last_depth", last_depth);
+    pairs(a, "handed_over", handed_over);
+    a.vector("handover_depth", handover_depth);
+    a.vector("handover", handover);
+    a.vector("handover_edge", handover_edge);
+    a.vector("in_contact", in_contact);
+    a.vector("tangential", tangential);
+    a.vector("best_edge", best_edge);
+    a.vector("best_gap", best_gap);
+    a.vector("best_s", best_s);
+    a.vector("best_rank", best_rank);
+    a.vector("passed", passed);
+    a.vector("force", force);
+    pairs(a, "candidates", candidates);
+    a.value("searched", searched);
+    a.value("needed", needed);
+    a.value("n_known", n_known);
+    a.value("several_bodies", several_bodies);
+    a.value("dissipated", dissipated);
+    a.value("statistics", stats);
+    a.leave();
+  }
+} // namespace cfm::dynamics

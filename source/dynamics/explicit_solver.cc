@@ -1910,3 +1910,131 @@ namespace cfm::dynamics
       }
   }
 } // namespace cfm::dynamics
+
+namespace cfm::dynamics
+{
+  namespace
+  {
+    /// A value the loaded state must share with this solver (its model, its step).
+    template <typename T>
+    void same(io::StateArchive &a, const std::string &name, T mine, const std::string &what)
+    {
+      T saved = mine;
+      a.value(name, saved);
+      if (!(saved == mine))
+        throw std::runtime_error("the checkpoint holds another " + what + " (" +
+                                 std::to_string(saved) + " there, " + std::to_string(mine) +
+                                 " here)");
+    }
+
+    void checkpoint_measurements(io::StateArchive &a, Measurements &x)
+    {
+      a.enter("last");
+      a.value("step", x.step);
+      a.value("time", x.time);
+      a.value("external_work", x.external_work);
+      a.value("initial_energy", x.initial_energy);
+      a.value("bulk_elastic", x.bulk_elastic);
+      a.value("interface_elastic", x.interface_elastic);
+      a.value("contact_elastic", x.contact_elastic);
+      a.value("kinetic", x.kinetic);
+      a.value("interface_dissipated", x.interface_dissipated);
+      a.value("damping_dissipated", x.damping_dissipated);
+      a.value("absorbed", x.absorbed);
+      a.value("energy_error", x.energy_error);
+      a.value("damaged", x.damaged);
+      a.value("broken", x.broken);
+      a.value("broken_in_tension", x.broken_in_tension);
+      a.value("broken_in_shear", x.broken_in_shear);
+      a.vector("boundary_force", x.boundary_force);
+      a.vector("boundary_displacement", x.boundary_displacement);
+      a.vector("tool_force", x.tool_force);
+      a.vector("tool_displacement", x.tool_displacement);
+      a.vector("tool_work", x.tool_work);
+      a.value("loading_time", x.loading_time);
+      a.value("unbalanced_force_ratio", x.unbalanced_force_ratio);
+      a.vector("law_field_summary", x.law_field_summary);
+      a.leave();
+    }
+  } // namespace
+
+  void ExplicitSolver::checkpoint(io::StateArchive &a)
+  {
+    a.enter("solver");
+    // What the state belongs to: the same model (part) and time step.
+    same(a, "n_nodes", std::uint64_t(m.n_nodes), "number of nodes");
+    same(a, "n_interface_points", std::uint64_t(m.n_interface_points), "number of interface points");
+    same(a, "n_cells", std::uint64_t(m.n_cells), "number of cells");
+    same(a, "time_step", dt, "time step [s]");
+    // The clocks.
+    a.value("step_count", step_count);
+    a.value("loading_steps", loading_steps);
+    a.value("relaxation_count", relaxation_count);
+    a.value("staged_statistics", staged_stats);
+    // Fields and loads (force: the last evaluation, which the next half step uses).
+    a.vector("u", u);
+    a.vector("v", v);
+    a.vector("force", force);
+    a.vector("external", external);
+    a.vector("point_force", point_force);
+    // Interfaces: history, release to contact, frames.
+    a.vector("history", state.values);
+    a.vector("broken", state.broken);
+    a.vector("dissipated", state.dissipated);
+    a.vector("released", released);
+    a.vector("contact_handle", contact_handle);
+    a.vector("paired_edges", paired_edges);
+    a.vector("frame_turn", frame_turn);
+    a.vector("frame_kind", frame_kind);
+    a.vector("edge_turned", edge_turned);
+    a.vector("turned_per_chunk", turned_per_chunk);
+    a.value("released_energy", released_energy);
+    a.vector("damage_time", damage_time);
+    a.vector("failure_time", failure_time);
+    // Contact, tools, absorbing boundaries, rigid bodies.
+    if (contact)
+      contact->checkpoint(a);
+    a.vector("contact_force", contact_force);
+    a.vector("tool_state", tool_state);
+    a.vector("dashpot_v_old", dashpot_v_old);
+    a.value("absorbed_work", absorbed_work);
+    a.value("absorbed_power_previous", absorbed_power_previous);
+    std::vector<std::array<double, 2>> body_velocity;
+    for (const auto &body : rigid_bodies)
+      body_velocity.push_back(body.v);
+    a.vector("rigid_body_velocity", body_velocity);
+    std::vector<double> traction_force;
+    for (const auto &edge : traction_edges)
+      traction_force.insert(traction_force.end(), {edge.force[0], edge.force[1]});
+    a.vector("traction_force", traction_force);
+    // Constraints released so far (an impact's end): their dofs are free.
+    a.vector("constrained", constrained);
+    a.value("next_release", next_release);
+    // Energy accumulators and the last measurement.
+    a.value("energy_scale", energy_scale);
+    a.value("floor_energy", floor_energy);
+    a.value("power_previous", power_previous);
+    a.value("external_work", external_work);
+    a.value("damping_power_previous", damping_power_previous);
+    a.value("damping_work", damping_work);
+    a.vector("reaction", reaction);
+    checkpoint_measurements(a, last);
+    a.leave();
+    if (a.saving())
+      return;
+    // Sizes the arrays must have kept (a checkpoint of another scene).
+    if (body_velocity.size() != rigid_bodies.size() || traction_force.size() != 2 * traction_edges.size() ||
+        (!frame_turn.empty() && frame_turn.size() != m.n_interface_points) || u.size() != 2 * m.n_nodes)
+      throw std::runtime_error("the checkpoint holds the state of another scene (its boundaries, "
+                               "tools or interfaces differ)");
+    for (std::size_t b = 0; b < rigid_bodies.size(); ++b)
+      rigid_bodies[b].v = body_velocity[b];
+    for (std::size_t e = 0; e < traction_edges.size(); ++e)
+      traction_edges[e].force[0] = traction_force[2 * e], traction_edges[e].force[1] = traction_force[2 * e + 1];
+    std::vector<Constraint> held;
+    for (auto &c : constraints)
+      if (constrained[c.dof])
+        held.push_back(c);
+    constraints = std::move(held);
+  }
+} // namespace cfm::dynamics

@@ -4,6 +4,8 @@
 // the pairing rules and why they are needed: doc/contact.md.
 #pragma once
 
+#include <cfm/io/state_archive.h>
+
 #include <cfm/model/model.h>
 
 #include <array>
@@ -91,6 +93,11 @@ namespace cfm::dynamics
     /// True while contact cannot happen (one intact body, no released interface, no
     /// tool within reach): add_forces then returns at once, without a search.
     bool idle() const { return !needed; }
+
+    /// Saves or loads what changes during a run (io/state_archive.h): the free
+    /// surfaces (nodes and edges join as interfaces break), the pairs' history,
+    /// the candidate list and where it was searched, the tools' state.
+    void checkpoint(io::StateArchive &archive);
 
   private:
     struct Edge

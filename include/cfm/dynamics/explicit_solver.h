@@ -2,6 +2,8 @@
 // Central-difference time integration on the flat arrays of a Model (thesis Ch. 4).
 #pragma once
 
+#include <cfm/io/state_archive.h>
+
 #include <cfm/dynamics/contact.h>
 #include <cfm/dynamics/expression.h>
 #include <cfm/dynamics/interface_state.h>
@@ -245,6 +247,14 @@ namespace cfm::dynamics
       return outline;
     }
     bool tool_closed(std::size_t t) const { return settings.tools[t].closed; }
+
+    /// Saves or loads this rank's state (io/state_archive.h): everything a step
+    /// changes (fields, interface history and release, frames, contact, tools,
+    /// rigid bodies, released constraints, energy accumulators, the clocks and the
+    /// last measurement), so that a solver built from the same model and settings
+    /// and loaded continues bit for bit as the one saved. Loading throws
+    /// std::runtime_error for a checkpoint of another model or time step.
+    void checkpoint(io::StateArchive &archive);
 
     /// Collective: makes u, v and the history complete on every rank (each rank
     /// advances only its own nodes and points); on a per-rank model, u and v of

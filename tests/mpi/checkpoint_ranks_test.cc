@@ -1,0 +1,145 @@
+// cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
+// Checkpoints of a per-rank model (issue 11 item 5), run on 2 and 4 ranks: a
+// breakable square beside an elastic strip pulled apart at both ends; each rank's solver saved
+// at 40 % into one parallel HDF5 file, loaded by a fresh solver of its part, must
+// continue bit for bit as the uninterrupted solver (every owned node's u and v,
+// every owned point's history, the measurements). A file written on N ranks
+// read on one is refused with the rank counts named.
+// Usage: mpirun -np N checkpoint_ranks_test DIRECTORY
+#include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/parallel.h>
+#include <cfm/io/checkpoint_file.h>
+#include <cfm/mesh/distributed.h>
+#include <cfm/model/model.h>
+
+#include "../support/run_helpers.h"
+#include "two_regions_mesh.h"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+using namespace cfm;
+
+namespace
+{
+  int  failures = 0;
+  int  rank     = 0;
+  void check(const bool ok, const std::string &what)
+  {
+    if (!ok && ++failures <= 20)
+      std::printf("FAIL (rank %d): %s\n", rank, what.c_str());
+  }
+
+  dynamics::SolverSettings pulled(const double end_time)
+  {
+    dynamics::SolverSettings s;
+    s.end_time = end_time;
+    // Both ends pulled out at 20 m/s: the rock's cells at its loaded edge tear
+    // off at once, the waves break more as they cross (~300 MPa against t_c = 10).
+    s.boundary_conditions.push_back(test::condition("left", dynamics::BoundaryKind::velocity, "-20", "0"));
+    s.boundary_conditions.push_back(test::condition("right", dynamics::BoundaryKind::velocity, "20", "0"));
+    return s;
+  }
+
+  void run(dynamics::ExplicitSolver &solver, const std::size_t steps)
+  {
+    for (std::size_t n = 0; n < steps; ++n)
+      solver.step(n % 10 == 9 || n + 1 == steps);
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  int size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::string file = std::string(argc > 1 ? argv[1] : ".") + "/checkpoint_ranks_" +
+                           std::to_string(size) + ".h5";
+  {
+    const auto       mesh = test::two_regions_mesh(0.04);
+    model::ModelSpec spec;
+    spec.regions = {{"rock", model::RegionType::breakable, {50e9, 0.25, 2700}},
+                    {"strip", model::RegionType::elastic, {70e9, 0.3, 2500}}};
+    const auto law = test::cfm_law(1e13, 4e12, 10e6, 30e6, 30, 50);
+    spec.interface_materials = {{"rock", "rock", law}, {"rock", "strip", law}};
+    const auto local =
+      mesh::distribute(mesh, MPI_COMM_WORLD, 1, model::partition_weights(mesh, spec));
+    const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};
+    auto m = model::build_model(mesh, spec, &part);
+    dynamics::count_over_ranks(m);
+
+    const double             end_time = 150e-6;
+    dynamics::ExplicitSolver whole(m, pulled(end_time));
+    const auto steps = std::size_t(end_time / whole.time_step()), saved_at = std::size_t(0.4 * steps);
+    dynamics::ExplicitSolver first(m, pulled(end_time));
+    run(first, saved_at);
+    const auto broken_at_save = first.measurements().broken;
+    io::StateArchive save(io::StateArchive::Mode::save);
+    first.checkpoint(save);
+    io::write_checkpoint(file, save, MPI_COMM_WORLD);
+    auto load = io::read_checkpoint(file, MPI_COMM_WORLD);
+    dynamics::ExplicitSolver restarted(m, pulled(end_time));
+    restarted.checkpoint(load);
+    run(restarted, steps - saved_at);
+    run(whole, steps);
+
+    const auto &a = whole.measurements(), &b = restarted.measurements();
+    if (rank == 0)
+      std::printf("%d ranks: %zu steps, saved at %zu; broken %zu at the save, %zu at the end; "
+                  "%zu items\n",
+                  size, steps, saved_at, broken_at_save, a.broken, save.items().size());
+    check(a.broken > broken_at_save, "nothing broke after the save");
+    check(std::memcmp(whole.displacement().data(), restarted.displacement().data(),
+                      2 * m.owned_nodes * sizeof(double)) == 0,
+          "owned nodes' displacements differ");
+    check(std::memcmp(whole.velocity().data(), restarted.velocity().data(),
+                      2 * m.owned_nodes * sizeof(double)) == 0,
+          "owned nodes' velocities differ");
+    std::size_t differ = 0;
+    for (std::size_t p = 0; p < m.owned_points; ++p)
+      {
+        const auto ha = whole.history(p), hb = restarted.history(p);
+        differ += std::memcmp(&ha, &hb, sizeof ha) != 0;
+      }
+    check(differ == 0, std::to_string(differ) + " owned points' histories differ");
+    for (const auto &[x, y, name] : std::vector<std::tuple<double, double, const char *>>{
+           {a.external_work, b.external_work, "external work"},
+           {a.bulk_elastic, b.bulk_elastic, "bulk elastic energy"},
+           {a.interface_elastic, b.interface_elastic, "interface elastic energy"},
+           {a.kinetic, b.kinetic, "kinetic energy"},
+           {a.interface_dissipated, b.interface_dissipated, "interface dissipation"},
+           {a.boundary_force[0][1], b.boundary_force[0][1], "a reaction"}})
+      check(std::memcmp(&x, &y, sizeof x) == 0, std::string(name) + " differs");
+  }
+  // Read on one rank alone: refused with both rank counts named.
+  if (size > 1)
+    {
+      MPI_Comm alone;
+      MPI_Comm_split(MPI_COMM_WORLD, rank, 0, &alone);
+      std::string message;
+      try
+        {
+          io::read_checkpoint(file, alone);
+        }
+      catch (const std::runtime_error &e)
+        {
+          message = e.what();
+        }
+      check(message.find("written on " + std::to_string(size) + " ranks") != std::string::npos &&
+              message.find("this run has 1") != std::string::npos,
+            "reading on 1 rank: '" + message + "'");
+      MPI_Comm_free(&alone);
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank == 0)
+    std::remove(file.c_str());
+  MPI_Allreduce(MPI_IN_PLACE, &failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (rank == 0)
+    std::printf("%s\n", failures ? "FAILED" : "passed");
+  MPI_Finalize();
+  return failures ? 1 : 0;
+}
