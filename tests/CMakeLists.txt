@@ -191,13 +191,14 @@ target_link_libraries(verify_distributed_mesh PRIVATE cfm_distributed)
 add_executable(verify_rank_model mpi/rank_model_test.cc)
 target_link_libraries(verify_rank_model PRIVATE cfm_distributed cfm_laws)
 # A per-rank model's solvers saved into one parallel HDF5 checkpoint continue bit
-# for bit when loaded (issue 11 item 5); the file refused on another rank count.
-add_executable(verify_checkpoint_ranks mpi/checkpoint_ranks_test.cc)
-target_link_libraries(verify_checkpoint_ranks PRIVATE cfm_distributed cfm_laws)
+# for bit when loaded (issue 11 item 5), the file refused on another rank count;
+# the energy stop's locator over the ranks finds what the whole model's does.
+add_executable(verify_per_rank_solver mpi/per_rank_solver_test.cc)
+target_link_libraries(verify_per_rank_solver PRIVATE cfm_distributed cfm_laws)
 foreach(ranks 2 4)
-  add_test(NAME checkpoint_${ranks}_ranks
-           COMMAND mpirun -np ${ranks} --oversubscribe $<TARGET_FILE:verify_checkpoint_ranks> ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(checkpoint_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
+  add_test(NAME per_rank_solver_${ranks}_ranks
+           COMMAND mpirun -np ${ranks} --oversubscribe $<TARGET_FILE:verify_per_rank_solver> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(per_rank_solver_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 foreach(check distributed_mesh rank_model)

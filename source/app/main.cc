@@ -841,7 +841,6 @@ namespace
                 std::string causes =
                   "Measured at the stop: " +
                   dynamics::locate_kinetic_energy(*model, *solver, 5 * stats.edge_mean).describe() +
-                  (model->partitioned ? " (within rank 0's part of the mesh: a per-rank model)" : "") +
                   ". ";
                 for (const auto &r : rate_checks)
                   if (!r.passed)

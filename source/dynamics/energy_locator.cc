@@ -1,51 +1,111 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 #include <cfm/dynamics/energy_locator.h>
 
+#include <cfm/dynamics/parallel.h>
+
+#include <mpi.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 namespace cfm::dynamics
 {
   KineticHotSpot locate_kinetic_energy(const model::Model &m, const ExplicitSolver &solver,
                                        const double radius)
   {
-    const auto    &v = solver.velocity(), &u = solver.displacement();
-    KineticHotSpot h;
-    double         v2_max = -1;
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
+    // A per-rank model: each rank looks at its owned nodes (their state is
+    // current), the fastest over the ranks wins, and its owner says where it is
+    // and which interfaces meet there (collective).
+    const bool        split = m.partitioned && solver.ranks().parallel();
+    const MPI_Comm    comm  = solver_communicator();
+    const std::size_t nodes = split ? m.owned_nodes : m.n_nodes;
+    const auto       &v = solver.velocity(), &u = solver.displacement();
+    KineticHotSpot    h;
+    double            v2_max = -1;
+    for (std::size_t n = 0; n < nodes; ++n)
       {
         const double v2 = v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1];
         h.total += 0.5 * m.mass[n] * v2;
         if (v2 > v2_max)
           v2_max = v2, h.node = n;
       }
+    int rank = 0, owner = 0;
+    if (split)
+      {
+        MPI_Comm_rank(comm, &rank);
+        MPI_Allreduce(MPI_IN_PLACE, &h.total, 1, MPI_DOUBLE, MPI_SUM, comm);
+        struct
+        {
+          double v2;
+          int    rank;
+        } fastest = {v2_max, rank};
+        MPI_Allreduce(MPI_IN_PLACE, &fastest, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+        v2_max = fastest.v2, owner = fastest.rank;
+      }
     if (!(h.total > 0))
       return h;
     h.speed = std::sqrt(v2_max);
-    h.x     = m.reference_position[2 * h.node] + u[2 * h.node];
-    h.y     = m.reference_position[2 * h.node + 1] + u[2 * h.node + 1];
+    double where[2] = {0, 0};
+    if (rank == owner)
+      {
+        where[0] = m.reference_position[2 * h.node] + u[2 * h.node];
+        where[1] = m.reference_position[2 * h.node + 1] + u[2 * h.node + 1];
+      }
+    if (split)
+      MPI_Bcast(where, 2, MPI_DOUBLE, owner, comm);
+    h.x = where[0], h.y = where[1];
     double near = 0;
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
+    for (std::size_t n = 0; n < nodes; ++n)
       {
         const double dx = m.reference_position[2 * n] + u[2 * n] - h.x,
                      dy = m.reference_position[2 * n + 1] + u[2 * n + 1] - h.y;
         if (dx * dx + dy * dy <= radius * radius)
           near += 0.5 * m.mass[n] * (v[2 * n] * v[2 * n] + v[2 * n + 1] * v[2 * n + 1]);
       }
-    h.share             = near / h.total;
+    if (split)
+      MPI_Allreduce(MPI_IN_PLACE, &near, 1, MPI_DOUBLE, MPI_SUM, comm);
+    h.share = near / h.total;
+    // The node's interface points: their laws from the owner; whether they failed
+    // from each point's owner (a neighbour's point's history is not current here).
+    std::vector<std::uint64_t> keys;
+    if (rank == owner)
+      for (unsigned k = m.node_point_offset[h.node]; k < m.node_point_offset[h.node + 1]; ++k)
+        {
+          const auto p = std::size_t(std::abs(m.node_point_signed[k]) - 1);
+          ++h.points;
+          if (split)
+            keys.push_back(m.point_key[p]);
+          const unsigned    l    = m.point_law[p];
+          const std::string name = (l < m.law_names.size() ? m.law_names[l] : std::to_string(l)) +
+                                   " (" + m.laws[l]->name() + ")";
+          if (h.interfaces.find(name) == std::string::npos)
+            h.interfaces += (h.interfaces.empty() ? "" : ", ") + name;
+        }
     const auto &failure = solver.failure_times();
-    for (unsigned k = m.node_point_offset[h.node]; k < m.node_point_offset[h.node + 1]; ++k)
+    auto        failed  = [&](const std::size_t p) { return p < failure.size() && failure[p] >= 0; };
+    if (!split)
       {
-        const auto p = std::size_t(std::abs(m.node_point_signed[k]) - 1);
-        ++h.points;
-        h.failed += p < failure.size() && failure[p] >= 0 ? 1 : 0;
-        const unsigned l = m.point_law[p];
-        const std::string name =
-          (l < m.law_names.size() ? m.law_names[l] : std::to_string(l)) + " (" + m.laws[l]->name() + ")";
-        if (h.interfaces.find(name) == std::string::npos)
-          h.interfaces += (h.interfaces.empty() ? "" : ", ") + name;
+        for (unsigned k = m.node_point_offset[h.node]; k < m.node_point_offset[h.node + 1]; ++k)
+          h.failed += failed(std::size_t(std::abs(m.node_point_signed[k]) - 1)) ? 1 : 0;
+        return h;
       }
+    unsigned long long counts[2] = {h.points, 0};
+    MPI_Bcast(counts, 1, MPI_UNSIGNED_LONG_LONG, owner, comm);
+    keys.resize(counts[0]);
+    MPI_Bcast(keys.data(), int(keys.size()), MPI_UINT64_T, owner, comm);
+    for (std::size_t p = 0; p < m.owned_points; ++p)
+      if (failed(p) && std::find(keys.begin(), keys.end(), m.point_key[p]) != keys.end())
+        ++counts[1];
+    MPI_Allreduce(MPI_IN_PLACE, &counts[1], 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+    h.points = counts[0], h.failed = counts[1];
+    int length = int(h.interfaces.size());
+    MPI_Bcast(&length, 1, MPI_INT, owner, comm);
+    h.interfaces.resize(std::size_t(length));
+    MPI_Bcast(h.interfaces.data(), length, MPI_CHAR, owner, comm);
     return h;
   }
 

@@ -25,7 +25,9 @@ namespace cfm::dynamics
   };
 
   /// The state's fastest node and the share of the kinetic energy within radius of it
-  /// (the state as the solver holds it: call gather_state first on several ranks).
+  /// (the state as the solver holds it: call gather_state first on a replicated
+  /// model on several ranks). On a per-rank model on several ranks: over every
+  /// rank's owned nodes, collective.
   KineticHotSpot locate_kinetic_energy(const model::Model &m, const ExplicitSolver &solver,
                                        double radius);
 } // namespace cfm::dynamics

@@ -1,11 +1,16 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
-// Checkpoints of a per-rank model (issue 11 item 5), run on 2 and 4 ranks: a
-// breakable square beside an elastic strip pulled apart at both ends; each rank's solver saved
-// at 40 % into one parallel HDF5 file, loaded by a fresh solver of its part, must
-// continue bit for bit as the uninterrupted solver (every owned node's u and v,
-// every owned point's history, the measurements). A file written on N ranks
-// read on one is refused with the rank counts named.
-// Usage: mpirun -np N checkpoint_ranks_test DIRECTORY
+// A per-rank model's solver on 2 and 4 ranks (issue 11): a breakable square
+// beside an elastic strip pulled apart at both ends.
+//  - Checkpoints (item 5): each rank's solver saved at 40 % into one parallel
+//    HDF5 file, loaded by a fresh solver of its part, continues bit for bit as
+//    the uninterrupted solver (every owned node's u and v, every owned point's
+//    history, the measurements). A file written on N ranks read on one is refused
+//    with the rank counts named.
+//  - The energy stop's locator over the ranks: the fastest node, where it is,
+//    the kinetic energy and its share near it, the interfaces there and how many
+//    failed, as the whole model (replicated on the ranks) finds them.
+// Usage: mpirun -np N per_rank_solver_test DIRECTORY
+#include <cfm/dynamics/energy_locator.h>
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/io/checkpoint_file.h>
@@ -17,6 +22,8 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -37,9 +44,9 @@ namespace
   {
     dynamics::SolverSettings s;
     s.end_time = end_time;
-    // Both ends pulled out at 20 m/s: the rock's cells at its loaded edge tear
+    // Both ends pulled out (the rock at 40 m/s, the strip at 20): the rock's cells at its loaded edge tear
     // off at once, the waves break more as they cross (~300 MPa against t_c = 10).
-    s.boundary_conditions.push_back(test::condition("left", dynamics::BoundaryKind::velocity, "-20", "0"));
+    s.boundary_conditions.push_back(test::condition("left", dynamics::BoundaryKind::velocity, "-40", "0"));
     s.boundary_conditions.push_back(test::condition("right", dynamics::BoundaryKind::velocity, "20", "0"));
     return s;
   }
@@ -114,6 +121,30 @@ int main(int argc, char **argv)
            {a.interface_dissipated, b.interface_dissipated, "interface dissipation"},
            {a.boundary_force[0][1], b.boundary_force[0][1], "a reaction"}})
       check(std::memcmp(&x, &y, sizeof x) == 0, std::string(name) + " differs");
+
+    // The locator against the whole model's (replicated on the ranks, gathered):
+    // the states agree to round-off (the replicated sums over shared nodes run in
+    // another order), so 1e-9 relative; counts exactly.
+    const auto whole_model = model::build_model(mesh, spec);
+    dynamics::ExplicitSolver replicated(whole_model, pulled(end_time));
+    run(replicated, steps);
+    replicated.gather_state();
+    const double radius = 0.1;
+    const auto   expected = dynamics::locate_kinetic_energy(whole_model, replicated, radius);
+    const auto   found    = dynamics::locate_kinetic_energy(m, whole, radius);
+    auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), 1e-30); };
+    if (rank == 0)
+      std::printf("locator: %s\n", found.describe().c_str());
+    check(close(found.total, expected.total), "kinetic energy " + std::to_string(found.total) +
+                                                " against " + std::to_string(expected.total));
+    check(close(found.speed, expected.speed), "speed of the fastest node");
+    check(std::abs(found.x - expected.x) < 1e-12 && std::abs(found.y - expected.y) < 1e-12,
+          "where the fastest node is");
+    check(close(found.share, expected.share), "the share near it");
+    check(found.points == expected.points && found.failed == expected.failed &&
+            found.interfaces == expected.interfaces,
+          "its interfaces: " + found.describe() + " against " + expected.describe());
+    check(expected.failed > 0, "the fastest node's points have not failed: pick another scene");
   }
   // Read on one rank alone: refused with both rank counts named.
   if (size > 1)
