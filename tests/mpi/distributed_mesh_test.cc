@@ -8,6 +8,7 @@
 #include <cfm/mesh/distributed.h>
 #include <cfm/mesh/mesh.h>
 
+#include "mpi_checks.h"
 #include "two_regions_mesh.h"
 
 #include <mpi.h>
@@ -19,19 +20,8 @@
 #include <vector>
 
 using namespace cfm;
+using test::check;
 
-namespace
-{
-  int failures = 0;
-  void check(const bool ok, const std::string &what, const int rank)
-  {
-    if (!ok)
-      {
-        std::printf("FAIL (rank %d): %s\n", rank, what.c_str());
-        ++failures;
-      }
-  }
-} // namespace
 
 int main(int argc, char **argv)
 {
@@ -46,13 +36,12 @@ int main(int argc, char **argv)
     const std::size_t n = mesh.triangles.size();
 
     const auto part = mesh::distribute(mesh, MPI_COMM_WORLD);
-    check(part.global_cells == n, "global cells " + std::to_string(part.global_cells), rank);
-    check(std::is_sorted(part.owned_cells.begin(), part.owned_cells.end()), "owned sorted", rank);
+    check(part.global_cells == n, "global cells " + std::to_string(part.global_cells));
+    check(std::is_sorted(part.owned_cells.begin(), part.owned_cells.end()), "owned sorted");
     for (std::size_t k = 0; k < part.owned_cells.size(); ++k)
       check(part.owned_material[k] == mesh.cell_region[part.owned_cells[k]],
             "cell " + std::to_string(part.owned_cells[k]) + " has material " +
-              std::to_string(part.owned_material[k]),
-            rank);
+              std::to_string(part.owned_material[k]));
 
     // Every cell owned by exactly one rank: gather the owners.
     std::vector<int> owner(n, -1), mine(n, -1), count(n, 0), one(n, 0);
@@ -61,7 +50,7 @@ int main(int argc, char **argv)
     MPI_Allreduce(mine.data(), owner.data(), int(n), MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     MPI_Allreduce(one.data(), count.data(), int(n), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
     check(std::all_of(count.begin(), count.end(), [](int k) { return k == 1; }),
-          "a cell is owned by no rank or by two", rank);
+          "a cell is owned by no rank or by two");
 
     // The ghost layer: the other ranks' cells sharing a vertex with an owned cell.
     std::vector<std::vector<unsigned>> cells_at(mesh.vertices.size());
@@ -76,19 +65,17 @@ int main(int argc, char **argv)
             expected.insert(d);
     check(std::vector<unsigned>(expected.begin(), expected.end()) == part.ghost_cells,
           "ghost layer: " + std::to_string(part.ghost_cells.size()) + " cells, expected " +
-            std::to_string(expected.size()),
-          rank);
+            std::to_string(expected.size()));
     for (std::size_t k = 0; k < part.ghost_cells.size(); ++k)
-      check(int(part.ghost_owner[k]) == owner[part.ghost_cells[k]], "ghost owner", rank);
+      check(int(part.ghost_owner[k]) == owner[part.ghost_cells[k]], "ghost owner");
 
     // Balance (METIS's default tolerance is 3 %; 5 % here) and memory.
     const double share = double(part.owned_cells.size()) * size / n;
-    check(share < 1.05 && share > 0.95, "owned share " + std::to_string(share), rank);
+    check(share < 1.05 && share > 0.95, "owned share " + std::to_string(share));
     const double bound = size == 1 ? 1.0 : 0.3 + 0.7 / size;
     check(double(part.local_cells) <= bound * n,
           "the rank's triangulation holds " + std::to_string(part.local_cells) + " of " +
-            std::to_string(n) + " cells, above " + std::to_string(bound),
-          rank);
+            std::to_string(n) + " cells, above " + std::to_string(bound));
     // The serial partition is the one the distribution used.
     if (size > 1)
       {
@@ -96,7 +83,7 @@ int main(int argc, char **argv)
         bool       same  = true;
         for (std::size_t c = 0; c < n; ++c)
           same = same && int(parts[c]) == owner[c];
-        check(same, "metis_partition differs from the distributed owners", rank);
+        check(same, "metis_partition differs from the distributed owners");
       }
     for (int r = 0; r < size; ++r)
       {
@@ -109,10 +96,5 @@ int main(int argc, char **argv)
         MPI_Barrier(MPI_COMM_WORLD);
       }
   }
-  int total = 0;
-  MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (rank == 0)
-    std::printf(total ? "%d checks failed\n" : "all checks passed\n", total);
-  MPI_Finalize();
-  return total ? 1 : 0;
+  return test::finish_checks();
 }

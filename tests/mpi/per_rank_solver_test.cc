@@ -18,6 +18,7 @@
 #include <cfm/model/model.h>
 
 #include "../support/run_helpers.h"
+#include "mpi_checks.h"
 #include "two_regions_mesh.h"
 
 #include <mpi.h>
@@ -32,13 +33,8 @@ using namespace cfm;
 
 namespace
 {
-  int  failures = 0;
-  int  rank     = 0;
-  void check(const bool ok, const std::string &what)
-  {
-    if (!ok && ++failures <= 20)
-      std::printf("FAIL (rank %d): %s\n", rank, what.c_str());
-  }
+  using test::check;
+  int rank = 0;
 
   dynamics::SolverSettings pulled(const double end_time)
   {
@@ -168,9 +164,5 @@ int main(int argc, char **argv)
   MPI_Barrier(MPI_COMM_WORLD);
   if (rank == 0)
     std::remove(file.c_str());
-  MPI_Allreduce(MPI_IN_PLACE, &failures, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (rank == 0)
-    std::printf("%s\n", failures ? "FAILED" : "passed");
-  MPI_Finalize();
-  return failures ? 1 : 0;
+  return test::finish_checks();
 }

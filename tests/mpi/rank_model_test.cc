@@ -18,6 +18,7 @@
 #include <cfm/model/model.h>
 
 #include "../support/run_helpers.h"
+#include "mpi_checks.h"
 #include "two_regions_mesh.h"
 
 #include <mpi.h>
@@ -33,13 +34,8 @@ using namespace cfm;
 
 namespace
 {
-  int  failures = 0;
-  int  rank     = 0;
-  void check(const bool ok, const std::string &what)
-  {
-    if (!ok && ++failures <= 20)
-      std::printf("FAIL (rank %d): %s\n", rank, what.c_str());
-  }
+  using test::check;
+  int rank = 0;
 
   /// A value that identifies a key (for the exchanges): exact in a double.
   double tag(const std::uint64_t key, const int k) { return double(key % 1000003) * 8 + k; }
@@ -210,10 +206,5 @@ int main(int argc, char **argv)
         MPI_Barrier(MPI_COMM_WORLD);
       }
   }
-  int total = 0;
-  MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (rank == 0)
-    std::printf(total ? "%d checks failed\n" : "all checks passed\n", total);
-  MPI_Finalize();
-  return total ? 1 : 0;
+  return test::finish_checks();
 }
