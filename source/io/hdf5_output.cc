@@ -8,11 +8,8 @@
 
 #include <cfm/io/output.h>
 
-#include <hdf5.h>
 
-#include <filesystem>
 
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 

@@ -64,11 +64,7 @@ int main(int argc, char **argv)
                            std::to_string(size) + ".h5";
   {
     const auto       mesh = test::two_regions_mesh(0.04);
-    model::ModelSpec spec;
-    spec.regions = {{"rock", model::RegionType::breakable, {50e9, 0.25, 2700}},
-                    {"strip", model::RegionType::elastic, {70e9, 0.3, 2500}}};
-    const auto law = test::cfm_law(1e13, 4e12, 10e6, 30e6, 30, 50);
-    spec.interface_materials = {{"rock", "rock", law}, {"rock", "strip", law}};
+    const auto spec = test::two_regions_spec();
     const auto local =
       mesh::distribute(mesh, MPI_COMM_WORLD, 1, model::partition_weights(mesh, spec));
     const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};

@@ -6,6 +6,9 @@
 #pragma once
 
 #include <cfm/mesh/mesh.h>
+#include <cfm/model/model.h>
+
+#include "../support/run_helpers.h"
 
 #include <filesystem>
 #include <fstream>
@@ -34,5 +37,17 @@ namespace cfm::test
     auto       mesh = mesh::read_gmsh(msh, 1.0);
     std::filesystem::remove_all(dir);
     return mesh;
+  }
+
+  /// Its materials: a breakable rock (CFM law RI between its cells and towards
+  /// the strip) and an elastic strip.
+  inline model::ModelSpec two_regions_spec()
+  {
+    model::ModelSpec spec;
+    spec.regions = {{"rock", model::RegionType::breakable, {50e9, 0.25, 2700}},
+                    {"strip", model::RegionType::elastic, {70e9, 0.3, 2500}}};
+    const auto law = cfm_law(1e13, 4e12, 10e6, 30e6, 30, 50);
+    spec.interface_materials = {{"rock", "rock", law}, {"rock", "strip", law}};
+    return spec;
   }
 } // namespace cfm::test
