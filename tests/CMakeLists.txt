@@ -110,6 +110,35 @@ if(PVBATCH)
   set_tests_properties(paraview_open PROPERTIES LABELS verification)
 endif()
 
+# Checkpoint and restart (issue 11, item 5): a run continued from its checkpoint
+# equals the uninterrupted run bit for bit (time_series.csv, probes' and monitors'
+# CSVs byte for byte, summary.json, field frames value for value), after a crash
+# (SIGKILL: rows and frames past the checkpoint dropped), an interrupt (SIGINT) and
+# a run to an earlier End time continued to the scene's; another scene or rank
+# count is refused. The fragmenting plate with contact, crack and fragment monitors
+# and a probe; the laboratory specimens with platens (friction, local damping, the
+# guard; the Brazilian disc ends early by its monitor); on 2 ranks the replicated
+# and the per-rank model (HDF5 frames).
+set(restart_check python3 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/restart_check.py $<TARGET_FILE:cfm-solver> $<TARGET_FILE:cfm-field-compare>)
+set(restart_plate ${CMAKE_CURRENT_SOURCE_DIR}/scenes/restart/plate400_contact.prm)
+add_test(NAME restart_after_crash COMMAND ${restart_check} ${restart_plate} 1 250e-6 --kill)
+add_test(NAME restart_after_interrupt COMMAND ${restart_check} ${restart_plate} 1 120e-6 --interrupt)
+add_test(NAME restart_to_later_end_time COMMAND ${restart_check} ${restart_plate} 1 120e-6)
+set(laboratory_restart --set "Output/Checkpoint interval [s] = 0.4e-3" --set "Output/Field output interval [s] = 0.25e-3")
+add_test(NAME restart_compression COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration/small_compression.prm 1 1e-3
+         ${laboratory_restart} --set "Output/Monitors = energy, tool forces, boundary forces, compression, failure modes, quasi-static, law fields")
+add_test(NAME restart_brazilian COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration/small_brazilian.prm 1 0.7e-3 --interrupt
+         ${laboratory_restart} --set "Output/Monitors = energy, tool forces, boundary forces, brazilian, failure modes, quasi-static, law fields")
+set_tests_properties(restart_after_crash restart_after_interrupt restart_to_later_end_time restart_compression restart_brazilian
+  PROPERTIES LABELS verification)
+add_test(NAME mpi_restart_2_ranks COMMAND ${restart_check} ${restart_plate} 2 120e-6 --interrupt --set "Simulation/Contact = false")
+add_test(NAME mpi_restart_per_rank_2_ranks COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2 120e-6 --kill
+         --set "Simulation/MPI model = per rank" --set "Output/Field format = hdf5" --set "Simulation/End time [s] = 300e-6"
+         --set "Output/Checkpoint interval [s] = 50e-6" --set "Output/Field output interval [s] = 30e-6"
+         --set "Output/Monitors = energy, boundary forces, failure modes, law fields")
+set_tests_properties(mpi_restart_2_ranks mpi_restart_per_rank_2_ranks PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # Reference cases of the thesis, small versions (label reference).
 add_test(NAME reproduce_R1_quick COMMAND cfm-solver reproduce R1 --quick --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R1)
 add_test(NAME reproduce_R2 COMMAND cfm-solver reproduce R2 --output ${CMAKE_CURRENT_BINARY_DIR}/reproduce_R2)

@@ -1,6 +1,6 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // The solver executable behind the ./cfm wrapper:
-//   cfm-solver run SCENE.prm [--output DIR] [--quiet] [--strict]
+//   cfm-solver run SCENE.prm [--output DIR] [--quiet] [--strict] [--restart DIR]
 //   cfm-solver --help-parameters
 //   cfm-solver mesh-stats MESH.msh|.geo [--unit mm]
 // Exit codes: 0 success; 2 bad input (found before the run: nothing written; an
@@ -14,6 +14,7 @@
 #include <cfm/dynamics/prestress.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/dynamics/printing.h>
+#include <cfm/io/checkpoint_file.h>
 #include <cfm/io/checks.h>
 #include <cfm/io/output.h>
 #include <cfm/io/picture.h>
@@ -59,6 +60,7 @@ namespace
   int usage()
   {
     std::cerr << "usage: cfm run SCENE.prm [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = value' ...]\n"
+                 "                      [--restart DIR]  (continue from DIR/checkpoint.h5)\n"
                  "       cfm run --help-parameters\n"
                  "       cfm mesh-stats MESH.(msh|geo) [--unit m|cm|mm|um] [--particles D_L [--seed N]]\n"
                  "       cfm reproduce R1|R2|R5 [--quick] [--output DIR] [--prm-dir DIR]\n"
@@ -380,14 +382,82 @@ namespace
         refuse("subsection 'Output', entry 'Monitors'", "monitor '" + request.name + "'");
   }
 
+  /// Where `--restart GIVEN` continues from: GIVEN/checkpoint.h5 (GIVEN an output
+  /// directory) or GIVEN itself (a checkpoint file), and the directory the run
+  /// goes on writing in, the checkpoint's.
+  struct RestartSource
+  {
+    std::string file, directory;
+  };
+
+  RestartSource locate_checkpoint(const std::string &given, const std::string &output_override)
+  {
+    namespace fs = std::filesystem;
+    const fs::path p(given);
+    const bool     directory = fs::is_directory(p);
+    RestartSource  r;
+    if (directory)
+      r = {(p / "checkpoint.h5").string(), p.string()};
+    else
+      r = {p.string(), p.has_parent_path() ? p.parent_path().string() : std::string(".")};
+    if (!fs::is_regular_file(r.file))
+      throw cfm::io::InputError(
+        "--restart '" + given + "': " +
+        (directory ? "there is no checkpoint '" + r.file + "'" : std::string("no such checkpoint file")) +
+        " (a run writes checkpoint.h5 into its output directory when 'Output/Checkpoint "
+        "interval [s]' > 0, and when it is interrupted)");
+    std::error_code error;
+    if (!output_override.empty() &&
+        fs::weakly_canonical(output_override, error) != fs::weakly_canonical(r.directory, error))
+      throw cfm::io::InputError("--restart continues in the directory of its checkpoint ('" +
+                                r.directory + "'); --output '" + output_override +
+                                "' names another: leave --output out (or copy the directory and "
+                                "restart from the copy)");
+    return r;
+  }
+
+  /// A fingerprint of the model a checkpoint belongs to (this rank's part): the
+  /// reference positions and the connectivity, so that a restart on an edited
+  /// mesh of the same size is refused rather than run on another geometry.
+  std::uint64_t model_digest(const cfm::model::Model &m)
+  {
+    std::uint64_t h   = 1469598103934665603ull;
+    auto          mix = [&](const void *data, const std::size_t bytes) {
+      const auto *b = static_cast<const unsigned char *>(data);
+      for (std::size_t i = 0; i < bytes; ++i)
+        h = (h ^ b[i]) * 1099511628211ull;
+    };
+    mix(m.reference_position.data(), m.reference_position.size() * sizeof(double));
+    mix(m.cell_nodes.data(), m.cell_nodes.size() * sizeof(m.cell_nodes[0]));
+    mix(m.point_nodes.data(), m.point_nodes.size() * sizeof(m.point_nodes[0]));
+    mix(m.cell_region.data(), m.cell_region.size() * sizeof(m.cell_region[0]));
+    return h;
+  }
+
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
-          const bool strict, const std::vector<std::string> &set_arguments)
+          const bool strict, const std::vector<std::string> &set_arguments,
+          const std::string &restart_from)
   {
     using namespace cfm;
     const int  rank  = dynamics::mpi_rank();
     const int  ranks = dynamics::mpi_size();
     const bool root  = rank == 0;
     quiet            = quiet || !root; // one voice: rank 0 prints and writes
+    // Whether some rank failed (collective); `failure` becomes the message of the
+    // lowest rank that did.
+    auto first_failure = [&](std::string &failure) {
+      if (ranks == 1)
+        return !failure.empty();
+      int who = failure.empty() ? ranks : rank;
+      MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+      if (who == ranks)
+        return false;
+      int length = int(failure.size());
+      MPI_Bcast(&length, 1, MPI_INT, who, MPI_COMM_WORLD);
+      failure.resize(std::size_t(length));
+      MPI_Bcast(failure.data(), length, MPI_CHAR, who, MPI_COMM_WORLD);
+      return true;
+    };
     install_interrupt_handler(); // a signal during the setup stops before anything is written
     io::Scene                                 scene;
     mesh::Mesh                                mesh;
@@ -404,13 +474,19 @@ namespace
     std::optional<dynamics::InitialState>     initial; // a pre-stressed start
     std::vector<std::unique_ptr<monitors::Monitor>> run_monitors;
     std::vector<std::string>                  series_columns;
+    std::optional<RestartSource>              restart; // --restart: the checkpoint
+    std::optional<io::StateArchive>           restart_state;
     // Everything is read and checked before anything is written.
     try
       {
         std::vector<io::Setting> settings;
         for (const auto &a : set_arguments)
           settings.push_back(io::parse_setting(a));
-        scene = io::read_scene(prm_file, output_override, settings);
+        if (!restart_from.empty())
+          restart = locate_checkpoint(restart_from, output_override);
+        scene = io::read_scene(prm_file, restart && output_override.empty() ? restart->directory :
+                                                                              output_override,
+                               settings);
         // Rank 0 writes: it checks that it can, before anything is written.
         {
           std::string failure;
@@ -648,6 +724,48 @@ namespace
         return 2;
       }
 
+    // A step of a restart (reading, comparing, loading; collective): a failure on
+    // any rank refuses the restart on all, with the lowest failing rank's message.
+    auto restart_refused = [&](auto &&step) {
+      std::string failure;
+      try
+        {
+          step();
+        }
+      catch (const io::InputError &e)
+        {
+          failure = e.what();
+        }
+      catch (const std::exception &e)
+        {
+          failure = "--restart '" + restart->file + "': " + e.what();
+        }
+      if (!first_failure(failure))
+        return false;
+      if (root)
+        std::cerr << "cfm: error: " << failure << '\n';
+      return true;
+    };
+    // --restart: the checkpoint, and the scene it was written by against this
+    // one, before anything is written.
+    if (restart && restart_refused([&] {
+          restart_state.emplace(io::read_checkpoint(restart->file, dynamics::solver_communicator()));
+          std::string written_by;
+          restart_state->text("run/used_parameters", written_by);
+          const auto differences = io::parameter_differences(
+            written_by, scene.used_parameters,
+            {"Simulation/End time [s]", "Output/Checkpoint interval [s]", "Output/Directory"});
+          if (differences.empty())
+            return;
+          std::string text = "'" + prm_file + "' (with its --set) is not the scene that wrote the "
+                             "checkpoint '" + restart->file + "': ";
+          for (std::size_t i = 0; i < differences.size(); ++i)
+            text += (i ? "; " : "") + differences[i];
+          throw io::InputError(text + ". A restart continues the same scene; it may change "
+                                      "'Simulation/End time [s]' and 'Output/Checkpoint interval [s]'");
+        }))
+      return 2;
+
     const std::string dir = scene.output.directory;
     {
       int failed = 0;
@@ -655,11 +773,17 @@ namespace
         try
           {
             std::filesystem::create_directories(dir);
-            std::filesystem::remove_all(dir + "/fields");
-            // An earlier run's series records would name frames no longer there.
-            for (const char *series : {"bulk", "interfaces", "tools"})
-              for (const char *record : {".pvd", ".xdmf"})
-                std::filesystem::remove(dir + "/" + series + record);
+            // A restart keeps the frames up to its checkpoint (FieldWriter::checkpoint
+            // removes the later ones and rewrites the records).
+            if (!restart)
+              {
+                std::filesystem::remove_all(dir + "/fields");
+                // An earlier run's series records would name frames no longer there.
+                for (const char *series : {"bulk", "interfaces", "tools"})
+                  for (const char *record : {".pvd", ".xdmf"})
+                    std::filesystem::remove(dir + "/" + series + record);
+                std::filesystem::remove(dir + "/checkpoint.h5");
+              }
             std::ofstream(dir + "/used.prm") << scene.used_parameters;
           }
         catch (const std::filesystem::filesystem_error &e)
@@ -702,7 +826,7 @@ namespace
 
     std::unique_ptr<io::TimeSeriesWriter> series;
     std::unique_ptr<io::FieldWriter>      fields;
-    if (root)
+    if (root && !restart) // (a restart continues the file: checkpoint_run)
       series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", series_columns);
     std::vector<double> row;
     row.reserve(series_columns.size());
@@ -710,7 +834,7 @@ namespace
       fields = std::make_unique<io::FieldWriter>(dir, *model, scene.output.fields,
                                                  scene.output.field_format,
                                                  dynamics::solver_communicator());
-    if (probes)
+    if (probes && !restart)
       probes->start(*solver, dir);
 
     const bool   terminal = progress_redraws() && !quiet;
@@ -736,21 +860,6 @@ namespace
     const std::size_t check_every =
       ranks == 1 ? 1 : std::clamp<std::size_t>((std::size_t(1) << 20) / std::max<std::size_t>(model->total_cells, 1), 1, 1024);
     bool        interrupted = false, bad_expression = false, last_step = false, output_failed = false;
-    // Whether some rank failed (collective); `failure` becomes the message of the
-    // lowest rank that did.
-    auto first_failure = [&](std::string &failure) {
-      if (ranks == 1)
-        return !failure.empty();
-      int who = failure.empty() ? ranks : rank;
-      MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-      if (who == ranks)
-        return false;
-      int length = int(failure.size());
-      MPI_Bcast(&length, 1, MPI_INT, who, MPI_COMM_WORLD);
-      failure.resize(std::size_t(length));
-      MPI_Bcast(failure.data(), length, MPI_CHAR, who, MPI_COMM_WORLD);
-      return true;
-    };
     std::string stop_message;
     std::string finished_by; // a monitor's reason to end the run early (completed)
     // Returns true if an expression gave a non-finite value on some rank (and sets
@@ -791,9 +900,91 @@ namespace
     // damping work over the external work while the bodies are being loaded.
     dynamics::QuasiStaticGuard quasi_static_guard(scene.kinetic_energy_limit,
                                                   staged ? 0.0 : scene.damping_work_limit);
+
+    // Checkpoints (issue 11, item 5): everything the loop carries from step to
+    // step, in one list that both saves and loads (io/state_archive.h): the
+    // solver (fields, interface and contact history, tools, energy accounts), the
+    // monitors, the energy monitor and the guard, the probes and the writers'
+    // places in their files, the loop's clocks and its warnings.
+    const std::string checkpoint_path = dir + "/checkpoint.h5";
+    const std::size_t warnings_before_loop = warnings.size();
+    double            next_checkpoint      = scene.output.checkpoint_interval;
+    double            wall_before          = 0; // the earlier runs' (a restart)
+    std::size_t       first_n = 0, steps_at_start = 0, checkpoints_written = 0;
+    double            checkpoint_seconds = 0, checkpoint_bytes = 0;
+    // The last checkpoint on disk (its step and time; none: step -1).
+    std::size_t       checkpoint_step = std::size_t(-1);
+    double            checkpoint_time = 0;
+    auto checkpoint_run = [&](io::StateArchive &a, std::size_t &n) {
+      a.enter("run");
+      std::string parameters = scene.used_parameters; // compared before loading
+      a.text("used_parameters", parameters);
+      const std::uint64_t digest = model_digest(*model);
+      std::uint64_t       saved  = digest;
+      a.value("model_digest", saved);
+      if (saved != digest)
+        throw std::runtime_error("its model differs from this scene's (the same entries, but "
+                                 "another mesh: was the mesh file changed?)");
+      a.value("loop_step", n);
+      a.value("next_series", next_series);
+      a.value("next_field", next_field);
+      a.value("next_checkpoint", next_checkpoint);
+      double wall = wall_before + std::chrono::duration<double>(Clock::now() - start).count();
+      a.value("wall_time", wall);
+      a.value("watch_fragments", watch_fragments);
+      a.value("broken_seen", broken_seen);
+      a.value("bodies_at_start", bodies_at_start);
+      std::string run_warnings; // the warnings of the run so far, one per line
+      for (std::size_t i = warnings_before_loop; i < warnings.size(); ++i)
+        run_warnings += warnings[i] + '\n';
+      a.text("warnings", run_warnings);
+      std::uint64_t series_bytes = series ? series->bytes() : 0;
+      a.value("time_series_bytes", series_bytes);
+      a.leave();
+      if (!a.saving())
+        {
+          wall_before = wall;
+          warnings.resize(warnings_before_loop);
+          std::istringstream in(run_warnings);
+          for (std::string w; std::getline(in, w);)
+            warnings.push_back(w);
+        }
+      // The state first, the files last: a checkpoint of another model is refused
+      // before any file is cut back to it.
+      solver->checkpoint(a);
+      monitor.checkpoint(a);
+      quasi_static_guard.checkpoint(a);
+      for (std::size_t i = 0; i < run_monitors.size(); ++i)
+        {
+          a.enter("monitor/" + scene.monitors[i].name);
+          run_monitors[i]->checkpoint(a);
+          a.leave();
+        }
+      if (probes)
+        probes->checkpoint(a, dir);
+      if (fields)
+        fields->checkpoint(a);
+      if (!a.saving() && root)
+        series = std::make_unique<io::TimeSeriesWriter>(dir + "/time_series.csv", series_bytes);
+    };
+    if (restart_state)
+      {
+        if (restart_refused([&] { checkpoint_run(*restart_state, first_n); }))
+          return 2;
+        ++first_n;             // the checkpoint was taken at the end of that pass
+        restart_state.reset(); // (its copy of the state)
+        last            = solver->measurements();
+        steps_at_start  = solver->steps_done();
+        checkpoint_step = steps_at_start, checkpoint_time = solver->time();
+        if (!quiet)
+          log << "restart: from " << restart->file << " at step " << steps_at_start
+              << " (t = " << solver->time() << " s)\n";
+      }
+    const double fraction_at_start = double(solver->loading_steps_done()) / double(n_steps + 1);
+
     // n_steps steps of the loading clock (all steps unless loading is staged, when
     // the relaxations come on top).
-    for (std::size_t n = 0;; ++n)
+    for (std::size_t n = first_n;; ++n)
       {
         const double t       = n * dt;
         const bool   final_step =
@@ -820,15 +1011,22 @@ namespace
               }
             if (series)
               series->write(last.step, last.time, row);
-            next_series += scene.output.series_interval;
+            // (A sample off the grid -- where an interrupt, a monitor or the end
+            // stops the run -- leaves the grid as it is: a restart from its
+            // checkpoint samples where the uninterrupted run does.)
+            if (t >= next_series - 0.5 * dt)
+              next_series += scene.output.series_interval;
             // Every sample is judged, from the first step (the error is measured
             // against the largest energy so far or the scene's energy floor).
             const auto verdict = monitor.update(last);
             if (verdict == dynamics::EnergyMonitor::Verdict::non_finite)
               {
                 unstable = true;
+                solver->gather_state(); // collective: every rank takes this branch
+                stop_message = monitor.message() + ". Where: " +
+                               dynamics::locate_non_finite(*model, *solver).describe();
                 if (root)
-                  std::cerr << "\ncfm: error: " << monitor.message()
+                  std::cerr << "\ncfm: error: " << stop_message
                             << ". The time series up to here is in " << dir << '\n';
                 break;
               }
@@ -951,7 +1149,8 @@ namespace
                 output_failed = true;
                 break;
               }
-            next_field += scene.output.field_interval;
+            if (t >= next_field - 0.5 * dt)
+              next_field += scene.output.field_interval;
           }
         const auto   now     = Clock::now();
         const double elapsed = std::chrono::duration<double>(now - start).count();
@@ -967,14 +1166,65 @@ namespace
               std::snprintf(stage, sizeof stage, "  stage %zu%s  ratio %.1e",
                             solver->staged_statistics().stages,
                             solver->relaxing() ? " relaxing" : "", last.unbalanced_force_ratio);
+            // (A restarted run: the rate of its own steps.)
+            const double done = frac - fraction_at_start;
             std::snprintf(buf, sizeof buf,
                           "step %zu%s%zu  t = %.4g s  %5.1f%%  ETA %s  energy error %.2e  "
                           "broken %zu/%zu%s",
                           n, staged ? ", loading " : "/", staged ? solver->loading_steps_done() : n_steps,
                           t, 100 * frac,
-                          format_duration(frac > 0 ? elapsed / frac - elapsed : 0).c_str(),
+                          format_duration(done > 0 ? elapsed * (1 - frac) / done : 0).c_str(),
                           last.energy_error, last.broken, model->total_points, stage);
             log << (terminal ? "\r" : "") << buf << (terminal ? "\033[K" : "\n") << std::flush;
+          }
+        // A checkpoint at the first sample at or after each multiple of the
+        // interval, and where the run ends (a later End time or a resubmitted
+        // job goes on from there): ended by a monitor (at a sample), or, before
+        // the step that measures the end, completed or interrupted. A measured
+        // step is not bitwise an unmeasured one (the measured path evaluates
+        // every cell in the general code, the other in the vector kernel), so
+        // the state saved is one the uninterrupted run also passes through: a
+        // sample of its grid or an unmeasured step, never the extra measurement
+        // of the end. Only sound states reach here: a stop for NaN, energy or an
+        // inverted cell broke out above, and the previous checkpoint stays.
+        const bool next_is_final = solver->loading_steps_done() >= n_steps && !solver->relaxing();
+        if (scene.output.checkpoint_interval > 0 && !last_step && !final_step &&
+            ((measure && solver->time() >= next_checkpoint - 0.5 * dt) || !finished_by.empty() ||
+             interrupted || next_is_final))
+          {
+            while (next_checkpoint <= solver->time() + 0.5 * dt)
+              next_checkpoint += scene.output.checkpoint_interval;
+            const auto  begun = Clock::now();
+            std::string failure;
+            try
+              {
+                io::StateArchive archive(io::StateArchive::Mode::save);
+                std::size_t      at = n;
+                checkpoint_run(archive, at);
+                io::write_checkpoint(checkpoint_path, archive, dynamics::solver_communicator());
+              }
+            catch (const std::exception &e)
+              {
+                failure = e.what();
+              }
+            if (first_failure(failure))
+              {
+                char when[64];
+                std::snprintf(when, sizeof when, "%.6g", solver->time());
+                stop_message = std::string("writing the checkpoint at t = ") + when + " s failed: " + failure;
+                if (root)
+                  std::cerr << "\ncfm: error: " << stop_message << '\n';
+                output_failed = true;
+                break;
+              }
+            ++checkpoints_written;
+            checkpoint_step = solver->steps_done(), checkpoint_time = solver->time();
+            checkpoint_seconds += std::chrono::duration<double>(Clock::now() - begun).count();
+            if (root)
+              {
+                std::error_code error;
+                checkpoint_bytes = double(std::filesystem::file_size(checkpoint_path, error));
+              }
           }
         if (last_step || final_step)
           break;
@@ -989,6 +1239,18 @@ namespace
       }
     if (terminal)
       log << '\n';
+    // A run stopped for its state: the last sound state is the checkpoint, if any.
+    if ((unstable || bad_expression) && checkpoint_step != std::size_t(-1))
+      {
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "The last good checkpoint is %s (step %zu, t = %.6g s): --restart %s "
+                      "continues from it (the same scene; a smaller step needs a fresh run)",
+                      checkpoint_path.c_str(), checkpoint_step, checkpoint_time, dir.c_str());
+        stop_message += std::string(stop_message.empty() ? "" : ". ") + text;
+        if (root)
+          std::cerr << "cfm: " << text << '\n';
+      }
     if (root && bad_expression)
       std::cerr << "cfm: error: " << stop_message << '\n';
     if (root && interrupted)
@@ -998,7 +1260,12 @@ namespace
                     interrupt_signal == SIGUSR1 ? "SIGUSR1" :
                                                   "a signal to another rank")
                 << ") after step " << solver->steps_done() << " of " << n_steps << " (t = "
-                << solver->time() << " s); the output up to here is in " << dir << '\n';
+                << solver->time() << " s); the output up to here is in " << dir
+                << (checkpoint_step != std::size_t(-1) ?
+                      "; checkpoint.h5 holds step " + std::to_string(checkpoint_step) +
+                        ": --restart " + dir + " continues from it" :
+                      std::string())
+                << '\n';
     // A stop before the first sample was copied (an expression that turned NaN in
     // the first step): the solver's own record, sized for every boundary and tool.
     if (last.boundary_force.size() != model->boundaries.size())
@@ -1046,8 +1313,9 @@ namespace
       .add("simulated_time_s", last.time)
       .add("time_step_s", dt)
       .add("stable_time_step_bound_s", solver->stable_time_step())
-      .add("wall_time_s", wall)
-      .add("cell_steps_per_s", double(model->total_cells) * double(solver->steps_done()) / wall)
+      .add("wall_time_s", wall_before + wall) // (a restarted run: of all its runs)
+      .add("cell_steps_per_s",
+           double(model->total_cells) * double(solver->steps_done() - steps_at_start) / wall)
       .add("energy_balance_error", last.energy_error)
       .add("energy_balance_error_max", monitor.largest_error())
       .add("ranks", (long long)ranks)
@@ -1089,6 +1357,23 @@ namespace
                         .add("note", initial->note)
                         .add_raw("converged", initial->converged ? "true" : "false")
                         .str());
+    if (restart)
+      summary.add_raw("restarted_from", io::JsonObject()
+                                          .add("checkpoint", restart->file)
+                                          .add("step", (long long)steps_at_start)
+                                          .add("steps_this_run", (long long)(solver->steps_done() - steps_at_start))
+                                          .add("wall_time_this_run_s", wall)
+                                          .str());
+    if (scene.output.checkpoint_interval > 0)
+      summary.add_raw("checkpoint", io::JsonObject()
+                                      .add("file", checkpoint_path)
+                                      .add("interval_s", scene.output.checkpoint_interval)
+                                      .add("written", (long long)checkpoints_written)
+                                      .add("last_step", checkpoint_step == std::size_t(-1) ? -1LL : (long long)checkpoint_step)
+                                      .add("last_time_s", checkpoint_time)
+                                      .add("bytes", checkpoint_bytes)
+                                      .add("seconds", checkpoint_seconds)
+                                      .str());
     if (!stop_message.empty())
       summary.add("message", stop_message);
     else if (!finished_by.empty())
@@ -1151,8 +1436,8 @@ namespace
         std::snprintf(buf, sizeof buf,
                       "done: %zu steps in %s (%.3g cell-steps/s); energy error %.2e (max %.2e); "
                       "broken %zu of %zu interface points\noutput: %s\n",
-                      solver->steps_done(), format_duration(wall).c_str(),
-                      double(model->total_cells) * double(solver->steps_done()) / wall,
+                      solver->steps_done() - steps_at_start, format_duration(wall).c_str(),
+                      double(model->total_cells) * double(solver->steps_done() - steps_at_start) / wall,
                       last.energy_error, monitor.largest_error(), last.broken,
                       model->total_points, dir.c_str());
         log << buf;
@@ -1391,13 +1676,15 @@ int main_without_mpi(int argc, char **argv)
     }
   if (command == "run")
     {
-      std::string prm, output;
+      std::string prm, output, restart;
       bool        quiet = false, strict = false;
       std::vector<std::string> settings;
       for (std::size_t i = 1; i < args.size(); ++i)
         {
           if (args[i] == "--output" && i + 1 < args.size())
             output = args[++i];
+          else if (args[i] == "--restart" && i + 1 < args.size())
+            restart = args[++i];
           else if (args[i] == "--set" && i + 1 < args.size())
             settings.push_back(args[++i]);
           else if (args[i] == "--quiet")
@@ -1414,7 +1701,7 @@ int main_without_mpi(int argc, char **argv)
         }
       if (prm.empty())
         return usage();
-      return run(prm, output, quiet, strict, settings);
+      return run(prm, output, quiet, strict, settings, restart);
     }
   if (command == "bench")
     {

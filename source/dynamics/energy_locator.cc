@@ -109,6 +109,98 @@ namespace cfm::dynamics
     return h;
   }
 
+  NonFiniteSpot locate_non_finite(const model::Model &m, const ExplicitSolver &solver)
+  {
+    const bool        split = m.partitioned && solver.ranks().parallel();
+    const MPI_Comm    comm  = solver_communicator();
+    const std::size_t nodes = split ? m.owned_nodes : m.n_nodes;
+    const auto       &u = solver.displacement(), &v = solver.velocity();
+    NonFiniteSpot     s;
+    double            box[4] = {1e300, 1e300, 1e300, 1e300}; // x0, y0, -x1, -y1 (all minima)
+    std::uint64_t     first  = std::uint64_t(-1);
+    int               what   = 0; // 1: displacement, 2: velocity (of the first)
+    for (std::size_t n = 0; n < nodes; ++n)
+      {
+        const bool bad_u = !std::isfinite(u[2 * n]) || !std::isfinite(u[2 * n + 1]);
+        const bool bad_v = !std::isfinite(v[2 * n]) || !std::isfinite(v[2 * n + 1]);
+        if (!bad_u && !bad_v)
+          continue;
+        ++s.nodes;
+        const double x = m.reference_position[2 * n], y = m.reference_position[2 * n + 1];
+        box[0] = std::min(box[0], x), box[1] = std::min(box[1], y);
+        box[2] = std::min(box[2], -x), box[3] = std::min(box[3], -y);
+        const std::uint64_t vertex = m.node_vertex[n];
+        if (vertex < first)
+          first = vertex, what = bad_u ? 1 : 2, s.first[0] = x, s.first[1] = y;
+      }
+    std::vector<unsigned char> bad_law(m.laws.size(), 0);
+    const std::size_t          points = split ? m.owned_points : m.n_interface_points;
+    for (std::size_t p = 0; p < points; ++p)
+      {
+        const auto h  = solver.history(p);
+        bool       ok = std::isfinite(h.dissipated);
+        for (const double f : h.field)
+          ok = ok && std::isfinite(f);
+        if (!ok)
+          ++s.points, bad_law[m.point_law[p]] = 1;
+      }
+    if (split)
+      {
+        unsigned long long counts[2] = {s.nodes, s.points};
+        MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+        s.nodes = counts[0], s.points = counts[1];
+        MPI_Allreduce(MPI_IN_PLACE, box, 4, MPI_DOUBLE, MPI_MIN, comm);
+        MPI_Allreduce(MPI_IN_PLACE, bad_law.data(), int(bad_law.size()), MPI_UNSIGNED_CHAR, MPI_MAX, comm);
+        std::uint64_t lowest = first;
+        MPI_Allreduce(MPI_IN_PLACE, &lowest, 1, MPI_UINT64_T, MPI_MIN, comm);
+        int rank = 0, owner = 0;
+        MPI_Comm_rank(comm, &rank);
+        owner = lowest == first && first != std::uint64_t(-1) ? rank : 1 << 30;
+        MPI_Allreduce(MPI_IN_PLACE, &owner, 1, MPI_INT, MPI_MIN, comm);
+        if (owner < (1 << 30))
+          {
+            double sent[3] = {s.first[0], s.first[1], double(what)};
+            MPI_Bcast(sent, 3, MPI_DOUBLE, owner, comm);
+            s.first[0] = sent[0], s.first[1] = sent[1], what = int(sent[2]);
+          }
+        first = lowest;
+      }
+    if (s.nodes > 0)
+      {
+        s.box[0] = box[0], s.box[1] = box[1], s.box[2] = -box[2], s.box[3] = -box[3];
+        s.first_vertex = first;
+        s.quantity     = what == 1 ? "displacement" : "velocity";
+      }
+    for (std::size_t l = 0; l < bad_law.size(); ++l)
+      if (bad_law[l])
+        s.interfaces += (s.interfaces.empty() ? "" : ", ") +
+                        (l < m.law_names.size() ? m.law_names[l] : std::to_string(l)) + " (" +
+                        m.laws[l]->name() + ")";
+    return s;
+  }
+
+  std::string NonFiniteSpot::describe() const
+  {
+    if (nodes == 0 && points == 0)
+      return "no node and no interface point holds a non-finite value (the energies' sums "
+             "overflowed)";
+    char buf[640];
+    int  at = 0;
+    if (nodes > 0)
+      at = std::snprintf(buf, sizeof buf,
+                         "%zu nodes hold non-finite values, within x %.6g..%.6g m, y %.6g..%.6g m "
+                         "of the reference mesh (the first: the %s of the node at mesh vertex index %llu, "
+                         "(%.6g, %.6g) m)",
+                         nodes, box[0], box[2], box[1], box[3], quantity.c_str(),
+                         (unsigned long long)first_vertex, first[0], first[1]);
+    else
+      at = std::snprintf(buf, sizeof buf, "no node holds a non-finite value");
+    if (points > 0)
+      std::snprintf(buf + at, sizeof buf - std::size_t(at), "; %zu interface points hold non-finite history, on %s",
+                    points, interfaces.c_str());
+    return buf;
+  }
+
   std::string KineticHotSpot::describe() const
   {
     if (!(total > 0))

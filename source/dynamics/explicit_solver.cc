@@ -1927,36 +1927,37 @@ namespace cfm::dynamics
                                  " here)");
     }
 
-    void checkpoint_measurements(io::StateArchive &a, Measurements &x)
-    {
-      a.enter("last");
-      a.value("step", x.step);
-      a.value("time", x.time);
-      a.value("external_work", x.external_work);
-      a.value("initial_energy", x.initial_energy);
-      a.value("bulk_elastic", x.bulk_elastic);
-      a.value("interface_elastic", x.interface_elastic);
-      a.value("contact_elastic", x.contact_elastic);
-      a.value("kinetic", x.kinetic);
-      a.value("interface_dissipated", x.interface_dissipated);
-      a.value("damping_dissipated", x.damping_dissipated);
-      a.value("absorbed", x.absorbed);
-      a.value("energy_error", x.energy_error);
-      a.value("damaged", x.damaged);
-      a.value("broken", x.broken);
-      a.value("broken_in_tension", x.broken_in_tension);
-      a.value("broken_in_shear", x.broken_in_shear);
-      a.vector("boundary_force", x.boundary_force);
-      a.vector("boundary_displacement", x.boundary_displacement);
-      a.vector("tool_force", x.tool_force);
-      a.vector("tool_displacement", x.tool_displacement);
-      a.vector("tool_work", x.tool_work);
-      a.value("loading_time", x.loading_time);
-      a.value("unbalanced_force_ratio", x.unbalanced_force_ratio);
-      a.vector("law_field_summary", x.law_field_summary);
-      a.leave();
-    }
   } // namespace
+
+  void checkpoint_measurements(io::StateArchive &a, const std::string &name, Measurements &x)
+  {
+    a.enter(name);
+    a.value("step", x.step);
+    a.value("time", x.time);
+    a.value("external_work", x.external_work);
+    a.value("initial_energy", x.initial_energy);
+    a.value("bulk_elastic", x.bulk_elastic);
+    a.value("interface_elastic", x.interface_elastic);
+    a.value("contact_elastic", x.contact_elastic);
+    a.value("kinetic", x.kinetic);
+    a.value("interface_dissipated", x.interface_dissipated);
+    a.value("damping_dissipated", x.damping_dissipated);
+    a.value("absorbed", x.absorbed);
+    a.value("energy_error", x.energy_error);
+    a.value("damaged", x.damaged);
+    a.value("broken", x.broken);
+    a.value("broken_in_tension", x.broken_in_tension);
+    a.value("broken_in_shear", x.broken_in_shear);
+    a.vector("boundary_force", x.boundary_force);
+    a.vector("boundary_displacement", x.boundary_displacement);
+    a.vector("tool_force", x.tool_force);
+    a.vector("tool_displacement", x.tool_displacement);
+    a.vector("tool_work", x.tool_work);
+    a.value("loading_time", x.loading_time);
+    a.value("unbalanced_force_ratio", x.unbalanced_force_ratio);
+    a.vector("law_field_summary", x.law_field_summary);
+    a.leave();
+  }
 
   void ExplicitSolver::checkpoint(io::StateArchive &a)
   {
@@ -2018,7 +2019,7 @@ namespace cfm::dynamics
     a.value("damping_power_previous", damping_power_previous);
     a.value("damping_work", damping_work);
     a.vector("reaction", reaction);
-    checkpoint_measurements(a, last);
+    checkpoint_measurements(a, "last", last);
     a.leave();
     if (a.saving())
       return;

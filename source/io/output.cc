@@ -396,6 +396,112 @@ namespace cfm::io
       close_collections();
   }
 
+  namespace
+  {
+    /// Strings as one text item, a line each (names and file names hold no newline).
+    void checkpoint_lines(StateArchive &a, const std::string &name, std::vector<std::string> &lines)
+    {
+      std::string joined;
+      for (const auto &l : lines)
+        joined += l + '\n';
+      a.text(name, joined);
+      if (a.saving())
+        return;
+      lines.clear();
+      std::istringstream in(joined);
+      for (std::string l; std::getline(in, l);)
+        lines.push_back(l);
+    }
+  } // namespace
+
+  void FieldWriter::checkpoint(StateArchive &a)
+  {
+    a.enter("fields");
+    std::uint64_t written = frames;
+    a.value("frames", written);
+    frames = std::size_t(written);
+    // Every rank saves the same items (a replicated model's other ranks hold no
+    // series): the three series by name, present or not.
+    std::vector<Series> loaded;
+    for (const char *name : {"bulk", "interfaces", "tools"})
+      {
+        a.enter(name);
+        Series *s = nullptr;
+        for (auto &candidate : all_series)
+          if (candidate.name == name)
+            s = &candidate;
+        Series empty{name, {}, {}};
+        Series &series = s ? *s : empty;
+        std::uint8_t present = s ? 1 : 0;
+        a.value("present", present);
+        std::vector<double>        times;
+        std::vector<std::string>   files;
+        std::vector<std::uint64_t> points, cells;
+        for (const auto &f : series.frames)
+          times.push_back(f.time), files.push_back(f.file), points.push_back(f.n_points),
+            cells.push_back(f.n_cells);
+        a.vector("times", times);
+        checkpoint_lines(a, "files", files);
+        a.vector("points", points);
+        a.vector("cells", cells);
+        auto &layout = series.layout;
+        std::int32_t nodes_per_cell = layout.nodes_per_cell;
+        a.value("nodes_per_cell", nodes_per_cell);
+        for (auto *arrays : {&layout.point_arrays, &layout.cell_arrays})
+          {
+            const std::string      kind = arrays == &layout.point_arrays ? "point_arrays" : "cell_arrays";
+            std::vector<std::string>  names;
+            std::vector<std::int32_t> components;
+            for (const auto &array : *arrays)
+              names.push_back(array.name), components.push_back(array.components);
+            checkpoint_lines(a, kind + "/names", names);
+            a.vector(kind + "/components", components);
+            if (!a.saving())
+              {
+                arrays->clear();
+                for (std::size_t i = 0; i < names.size() && i < components.size(); ++i)
+                  arrays->push_back({names[i], components[i], {}});
+              }
+          }
+        a.leave();
+        if (a.saving() || !present)
+          continue;
+        if (files.size() != times.size() || points.size() != times.size() || cells.size() != times.size())
+          throw std::runtime_error("the checkpoint's field series '" + std::string(name) + "' is inconsistent");
+        Series restored{name, {}, layout};
+        restored.layout.name           = name;
+        restored.layout.nodes_per_cell = nodes_per_cell;
+        for (std::size_t i = 0; i < times.size(); ++i)
+          restored.frames.push_back({times[i], files[i], points[i], cells[i]});
+        loaded.push_back(std::move(restored));
+      }
+    a.leave();
+    if (a.saving())
+      return;
+    all_series = std::move(loaded);
+    // The earlier run's frames after the checkpoint: gone, and the records
+    // name only the frames kept (the restarted run writes the next ones).
+    if (rank == 0)
+      {
+        const std::filesystem::path fields_directory = directory + "/fields";
+        std::error_code             error;
+        if (std::filesystem::is_directory(fields_directory, error))
+          for (const auto &entry : std::filesystem::directory_iterator(fields_directory))
+            {
+              // <name>_NNNNN.vtu/.pvtu/.RRRR.vtu and frame_NNNNN.h5
+              const std::string file = entry.path().filename().string();
+              const auto        at   = file.find('_');
+              if (at == std::string::npos || at + 6 > file.size())
+                continue;
+              const std::string number = file.substr(at + 1, 5);
+              if (number.find_first_not_of("0123456789") == std::string::npos &&
+                  std::stoul(number) >= frames)
+                std::filesystem::remove(entry.path());
+            }
+        close_collections();
+      }
+  }
+
   void FieldWriter::write_xdmf(const Series &s) const
   {
     // XDMF 3 (ParaView's "Xdmf3 Reader"): a temporal collection of the frames,
@@ -481,6 +587,30 @@ namespace cfm::io
     for (const auto &c : columns)
       out << ',' << c;
     out << '\n' << std::setprecision(15);
+  }
+
+  void continue_file(std::ofstream &out, const std::string &file, const std::uint64_t bytes)
+  {
+    std::error_code error;
+    const auto      size = std::filesystem::file_size(file, error);
+    if (error || size < bytes)
+      throw std::runtime_error(
+        "'" + file + "' " +
+        (error ? "cannot be read (" + error.message() + ")" :
+                 "holds " + std::to_string(size) + " bytes, " + std::to_string(bytes) +
+                   " at the checkpoint") +
+        ": it is not the file of the run the checkpoint belongs to");
+    std::filesystem::resize_file(file, bytes);
+    out.open(file, std::ios::in | std::ios::out | std::ios::binary);
+    out.seekp(0, std::ios::end);
+    if (!out)
+      throw std::runtime_error("cannot write '" + file + "'");
+  }
+
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &file, const std::uint64_t bytes)
+  {
+    continue_file(out, file, bytes);
+    out << std::setprecision(15);
   }
 
   double TimeSeriesWriter::row_bytes(const std::size_t n_columns)

@@ -273,6 +273,36 @@ namespace cfm::io
       }
   }
 
+  void ProbeRecorder::checkpoint(StateArchive &a, const std::string &directory)
+  {
+    for (auto &probe : probes)
+      {
+        a.enter("probe/" + probe.spec.name);
+        a.value("next", probe.next);
+        a.value("samples", probe.samples);
+        for (auto *snapshot : {&probe.previous, &probe.current})
+          {
+            const std::string which = snapshot == &probe.previous ? "previous/" : "current/";
+            a.value(which + "step", snapshot->step);
+            a.value(which + "t_u", snapshot->t_u);
+            a.value(which + "t_v", snapshot->t_v);
+            a.vector(which + "values", snapshot->values);
+          }
+        std::uint64_t bytes = probe.file ? std::uint64_t(probe.file->tellp()) : 0;
+        a.value("file_bytes", bytes);
+        a.leave();
+        if (a.saving())
+          continue;
+        probe.file_name = directory + "/probe_" + probe.spec.name + ".csv";
+        if (root)
+          {
+            probe.file = std::make_unique<std::ofstream>();
+            continue_file(*probe.file, probe.file_name, bytes);
+            probe.file->precision(15);
+          }
+      }
+  }
+
   std::string ProbeRecorder::summary_json() const
   {
     JsonObject all;

@@ -134,6 +134,7 @@ namespace cfm::io
       std::string output_directory;
       double      series_interval = 0;
       double      field_interval  = 0;
+      double      checkpoint_interval = 0;
       bool        write_fields    = true;
       std::string fields          = "bulk, interfaces";
       std::string field_format    = "vtu";
@@ -332,6 +333,14 @@ namespace cfm::io
                         Patterns::Double(0, max_double));
       prm.add_parameter("Field output interval [s]", e.field_interval,
                         "Interval of field frames; 0: End time/20.",
+                        Patterns::Double(0, max_double));
+      prm.add_parameter("Checkpoint interval [s]", e.checkpoint_interval,
+                        "Simulated time between checkpoints (checkpoint.h5 in the output "
+                        "directory: the whole state, parallel HDF5), taken at the first "
+                        "time-series sample at or after each multiple; each replaces the last "
+                        "once complete, and an interrupted run (Ctrl-C, SIGTERM of a batch "
+                        "system) writes one where it stops. './cfm run SCENE.prm --restart "
+                        "DIR' continues from it, bit for bit. 0: none.",
                         Patterns::Double(0, max_double));
       prm.add_parameter("Write fields", e.write_fields, "Write field frames (Field format: VTU or HDF5).");
       prm.add_parameter("Fields", e.fields,
@@ -1710,6 +1719,7 @@ namespace cfm::io
     o.series_interval = e.series_interval > 0 ? e.series_interval : e.end_time / 200;
     o.field_interval  = e.field_interval > 0 ? e.field_interval : e.end_time / 20;
     o.write_fields    = e.write_fields;
+    o.checkpoint_interval = e.checkpoint_interval;
     o.field_format    = e.field_format == "hdf5" ? FieldFormat::hdf5 : FieldFormat::vtu;
     {
       const auto chosen = split_list(e.fields);
@@ -1753,6 +1763,71 @@ namespace cfm::io
     prm.print_parameters(used, ParameterHandler::PRM);
     scene.used_parameters = used.str();
     return scene;
+  }
+
+  namespace
+  {
+    /// (subsection path "A/B", entry) -> value of every `set` in a PRM listing.
+    /// (The pair, not one "A/B/E" string: an entry's unit may hold a '/'.)
+    std::map<std::pair<std::string, std::string>, std::string> listed_entries(const std::string &listing)
+    {
+      std::map<std::pair<std::string, std::string>, std::string> entries;
+      std::vector<std::string>                                    path;
+      std::istringstream                                          in(listing);
+      auto trim = [](std::string s) {
+        const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+        return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+      };
+      for (std::string line; std::getline(in, line);)
+        {
+          const std::string t = trim(line);
+          if (t.rfind("subsection ", 0) == 0)
+            path.push_back(trim(t.substr(11)));
+          else if (t == "end" && !path.empty())
+            path.pop_back();
+          else if (t.rfind("set ", 0) == 0)
+            {
+              const auto equals = t.find('=');
+              if (equals == std::string::npos)
+                continue;
+              std::string value = t.substr(equals + 1);
+              if (const auto note = value.rfind("# default:"); note != std::string::npos)
+                value = value.substr(0, note);
+              std::string joined;
+              for (const auto &p : path)
+                joined += (joined.empty() ? "" : "/") + p;
+              entries[{joined, trim(t.substr(4, equals - 4))}] = trim(value);
+            }
+        }
+      return entries;
+    }
+  } // namespace
+
+  std::vector<std::string> parameter_differences(const std::string &before, const std::string &now,
+                                                 const std::vector<std::string> &allowed)
+  {
+    const auto a = listed_entries(before), b = listed_entries(now);
+    std::set<std::pair<std::string, std::string>> keys;
+    for (const auto &[k, v] : a)
+      keys.insert(k);
+    for (const auto &[k, v] : b)
+      keys.insert(k);
+    std::vector<std::string> out;
+    for (const auto &k : keys)
+      {
+        const std::string full = k.first.empty() ? k.second : k.first + "/" + k.second;
+        if (std::find(allowed.begin(), allowed.end(), full) != allowed.end())
+          continue;
+        const auto x = a.find(k), y = b.find(k);
+        const std::string old_value = x == a.end() ? "(absent)" : "'" + x->second + "'";
+        const std::string new_value = y == b.end() ? "(absent)" : "'" + y->second + "'";
+        if (old_value == new_value)
+          continue;
+        out.push_back((k.first.empty() ? std::string() : "subsection '" + k.first + "', ") +
+                      "entry '" + k.second + "': " + old_value + " at the checkpoint, " +
+                      new_value + " now");
+      }
+    return out;
   }
 
   RockInput read_rock(const std::string &prm_file)

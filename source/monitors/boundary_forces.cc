@@ -63,6 +63,13 @@ namespace cfm::monitors
         out.emplace_back("boundaries", json + "}");
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.vector("peak", peak);
+        a.vector("final_force", final_force);
+        a.vector("final_displacement", final_disp);
+      }
+
     private:
       std::vector<std::string>           names;
       std::vector<std::array<Peak, 2>>   peak;

@@ -85,6 +85,17 @@ namespace cfm::monitors
         out.emplace_back("brazilian", o.str());
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.value("peak_force", peak_force);
+        a.value("peak_time", peak_time);
+        a.value("peak_displacement", peak_disp);
+        a.value("last_force", last_force);
+        a.value("kinetic_at_peak", kinetic_at_peak);
+        a.vector("curve/x", curve.x);
+        a.vector("curve/y", curve.y);
+      }
+
     private:
       double      thickness, diameter;
       std::string name;

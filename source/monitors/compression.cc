@@ -126,6 +126,13 @@ namespace cfm::monitors
                        "strain [%] (lateral < 0 < axial)", "axial stress [MPa]", {axial, lateral});
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.value("peak", peak);
+        a.value("kinetic_at_peak", kinetic_at_peak);
+        a.vector("samples", samples);
+      }
+
     private:
       bool                               plane_strain;
       double                             thickness, width, height, confinement, stop_fraction;

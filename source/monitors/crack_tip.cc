@@ -276,6 +276,26 @@ namespace cfm::monitors
                        "y [mm]", path);
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.value("start", start);
+        a.value("has_start", has_start);
+        a.value("started", started);
+        a.value("most_fronts", most_fronts);
+        a.value("fronts_at_start", fronts_at_start);
+        a.value("most_junctions", most_junctions);
+        a.value("junctions_at_start", junctions_at_start);
+        a.vector("first_damage", first_damage);
+        a.vector("failure", failure);
+        a.vector("mode", mode);
+        a.vector("times", times);
+        a.vector("lengths", lengths);
+        a.vector("tip_x", tip_x);
+        a.vector("tip_y", tip_y);
+        a.vector("speeds", speeds);
+        a.value("dissipated", dissipated);
+      }
+
     private:
       std::vector<std::array<double, 2>> outline;
       std::vector<unsigned char>         on_outline;  ///< per mesh vertex

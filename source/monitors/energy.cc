@@ -52,6 +52,8 @@ namespace cfm::monitors
         out.emplace_back("interfaces", interfaces.str());
       }
 
+      void checkpoint(io::StateArchive &a) override { dynamics::checkpoint_measurements(a, "last", last); }
+
     private:
       std::size_t            n_points;
       dynamics::Measurements last;

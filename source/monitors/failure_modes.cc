@@ -38,6 +38,15 @@ namespace cfm::monitors
         out.emplace_back("failure_modes", o.str());
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.value("started", started);
+        a.value("initial_tension", initial_tension);
+        a.value("initial_shear", initial_shear);
+        a.value("tension", tension);
+        a.value("shear", shear);
+      }
+
     private:
       bool        started = false;
       std::size_t initial_tension = 0, initial_shear = 0, tension = 0, shear = 0;

@@ -92,6 +92,17 @@ namespace cfm::monitors
                        "equivalent diameter [mm]", "mass passing [%]", {passing});
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.value("counted", counted);
+        a.value("broken_seen", broken_seen);
+        a.value("fragments", fragments);
+        a.value("first_count", first_count);
+        a.value("largest_fraction", largest_fraction);
+        a.vector("sizes", sizes);
+        a.vector("counted_sizes", counted_sizes);
+      }
+
     private:
       struct Size
       {

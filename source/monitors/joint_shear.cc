@@ -101,6 +101,23 @@ namespace cfm::monitors
         out.emplace_back("joint_shear", o.str());
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.value("started", started);
+        const std::pair<const char *, double *> values[] = {
+          {"x0", &x0}, {"y0", &y0}, {"peak_tau", &peak_tau}, {"peak_slip", &peak_slip},
+          {"peak_time", &peak_time}, {"max_dilation", &max_dilation},
+          {"residual_sum", &residual_sum}, {"residual_count", &residual_count},
+          {"final_slip", &final_slip}, {"final_dilation", &final_dilation},
+          {"final_sigma", &final_sigma}};
+        for (const auto &[name, x] : values)
+          a.value(name, *x);
+        a.vector("stress/x", stress.x);
+        a.vector("stress/y", stress.y);
+        a.vector("dilation/x", dilation.x);
+        a.vector("dilation/y", dilation.y);
+      }
+
     private:
       std::size_t shearing, held;
       double      area, shear_start, residual_from;

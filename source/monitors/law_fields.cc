@@ -38,6 +38,8 @@ namespace cfm::monitors
         out.emplace_back("law_fields", o.str());
       }
 
+      void checkpoint(io::StateArchive &a) override { a.vector("values", values); }
+
     private:
       std::vector<std::string> names;
       std::vector<double>      values;

@@ -30,6 +30,9 @@ namespace cfm::monitors
                                work > 0 ? m.damping_dissipated / work : 0.0,
                                m.unbalanced_force_ratio, m.loading_time});
       }
+
+      void checkpoint(io::StateArchive &) override {} // no state: every row is the sample's
+
     };
   } // namespace
 } // namespace cfm::monitors

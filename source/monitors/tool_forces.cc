@@ -61,6 +61,12 @@ namespace cfm::monitors
         out.emplace_back("tools", json + "}");
       }
 
+      void checkpoint(io::StateArchive &a) override
+      {
+        a.vector("peak", peak);
+        dynamics::checkpoint_measurements(a, "last", last);
+      }
+
     private:
       std::vector<std::string>                          names;
       std::vector<std::array<Peak, 2>> peak; ///< [tool][direction]

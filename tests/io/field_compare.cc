@@ -276,12 +276,16 @@ int main(int argc, char **argv)
 {
   if (argc < 3)
     {
-      std::cerr << "usage: cfm-field-compare DIR_A DIR_B [SERIES...]\n";
+      std::cerr << "usage: cfm-field-compare DIR_A DIR_B [--exact] [SERIES...]\n";
       return 2;
     }
   std::vector<std::string> series_names;
+  bool                     exact = false; // --exact: equal values (a restart's frames)
   for (int i = 3; i < argc; ++i)
-    series_names.push_back(argv[i]);
+    if (std::string(argv[i]) == "--exact")
+      exact = true;
+    else
+      series_names.push_back(argv[i]);
   if (series_names.empty())
     series_names = {"bulk", "interfaces"};
   // Float32 output of a state that agrees with the other run to round-off (the
@@ -289,7 +293,7 @@ int main(int argc, char **argv)
   // two values may round to neighbouring floats, so each must agree to 2 units
   // in the last place of its array's largest magnitude (2^-22 = 2.4e-7). A cell
   // or point written twice, missed or misplaced is O(1) of that scale.
-  const double tolerance = std::ldexp(1.0, -22);
+  const double tolerance = exact ? 0.0 : std::ldexp(1.0, -22);
   int          failures  = 0;
   try
     {

@@ -8,11 +8,13 @@
 #include "../support/run_helpers.h"
 #include "../support/test_meshes.h"
 
+#include <cfm/dynamics/energy_locator.h>
 #include <cfm/dynamics/energy_monitor.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace cfm;
 
@@ -26,7 +28,8 @@ namespace
     std::string                      message;
   };
 
-  Outcome watch(const double step_over_bound, const std::size_t steps)
+  /// A 50 x 25 mm breakable plate of 400 cells, granite-like.
+  model::Model plate()
   {
     constexpr double E = 25.8e9, L = 0.05;
     const auto       mesh = test::rectangle(20, 10, L, L / 2);
@@ -34,8 +37,13 @@ namespace
     spec.regions = {test::region("body", model::RegionType::breakable, E, 0.23, 2650)};
     spec.interface_materials = {{"body", "body", test::cfm_law(100 * E / (L / 20), 100 * E / (L / 20),
                                                                12e6, 12e6, 30, 20)}};
-    spec.thickness   = 0.01;
-    const auto model = model::build_model(mesh, spec);
+    spec.thickness = 0.01;
+    return model::build_model(mesh, spec);
+  }
+
+  Outcome watch(const double step_over_bound, const std::size_t steps)
+  {
+    const auto model = plate();
     auto settings = [] {
       dynamics::SolverSettings s;
       s.end_time = 10e-3; // meant to run 10 ms
@@ -99,4 +107,57 @@ TEST(EnergyMonitor, ASoundRunIsNotFlaggedFromItsFirstStep)
   // A smooth ramp: the start-up error relative to the floor is tiny; the largest
   // error of the sound run stays below the 1 % the held tests demand.
   EXPECT_LT(o.largest, 0.01);
+}
+
+// Where a run that went non-finite holds its bad values (the message of the stop,
+// dynamics::locate_non_finite): NaN put into two nodes' state through a checkpoint
+// (the solver's own load path) must be found at exactly those nodes, the first
+// being the one of lower mesh vertex index, and nothing else reported.
+TEST(EnergyMonitor, NamesTheNodesThatHoldNonFiniteValues)
+{
+  const auto               model = plate();
+  dynamics::SolverSettings s;
+  s.end_time = 1e-3;
+  s.boundary_conditions.push_back(test::condition("bottom", dynamics::BoundaryKind::fixed));
+  s.boundary_conditions.push_back(test::condition("top", dynamics::BoundaryKind::displacement, "", "1e-3 * t"));
+  dynamics::ExplicitSolver solver(model, std::move(s));
+  for (int n = 0; n < 50; ++n)
+    solver.step(false);
+  EXPECT_EQ(dynamics::locate_non_finite(model, solver).nodes, 0u) << "a sound state";
+
+  io::StateArchive saved(io::StateArchive::Mode::save);
+  solver.checkpoint(saved);
+  // Two nodes far apart: u of the one of the higher vertex index, v of the other.
+  std::size_t a = 0, b = 0;
+  for (std::size_t n = 0; n < model.n_nodes; ++n)
+    {
+      if (model.node_vertex[n] < model.node_vertex[a])
+        a = n;
+      if (model.node_vertex[n] > model.node_vertex[b])
+        b = n;
+    }
+  auto poison = [&](const char *item, const std::size_t node) {
+    auto &data = saved.items().at(std::string("solver/") + item).data;
+    const double nan = std::nan("");
+    std::memcpy(data.data() + 2 * node * sizeof(double) + sizeof(double), &nan, sizeof nan);
+  };
+  poison("u", b);
+  poison("v", a);
+  io::StateArchive loading(saved.items());
+  solver.checkpoint(loading);
+  const auto spot = dynamics::locate_non_finite(model, solver);
+  test::report("%s", spot.describe().c_str());
+  EXPECT_EQ(spot.nodes, 2u);
+  EXPECT_EQ(spot.points, 0u);
+  EXPECT_EQ(spot.first_vertex, model.node_vertex[a]);
+  EXPECT_EQ(spot.quantity, "velocity");
+  EXPECT_EQ(spot.first[0], model.reference_position[2 * a]);
+  EXPECT_EQ(spot.first[1], model.reference_position[2 * a + 1]);
+  const double xa = model.reference_position[2 * a], xb = model.reference_position[2 * b];
+  const double ya = model.reference_position[2 * a + 1], yb = model.reference_position[2 * b + 1];
+  EXPECT_EQ(spot.box[0], std::min(xa, xb));
+  EXPECT_EQ(spot.box[2], std::max(xa, xb));
+  EXPECT_EQ(spot.box[1], std::min(ya, yb));
+  EXPECT_EQ(spot.box[3], std::max(ya, yb));
+  EXPECT_NE(spot.describe().find("2 nodes hold non-finite values"), std::string::npos);
 }

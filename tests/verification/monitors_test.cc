@@ -36,6 +36,7 @@ namespace
     {
       out.emplace_back("probe", "{\"calls\": " + std::to_string(calls) + "}");
     }
+    void checkpoint(io::StateArchive &a) override { a.value("calls", calls); }
     double      scale;
     std::size_t boundary, calls = 0;
   };

@@ -107,3 +107,26 @@ TEST(Settings, AWrongNameIsRefusedWithTheEntry)
       EXPECT_NE(std::string(e.what()).find("Cohesion [GPa]"), std::string::npos) << e.what();
     }
 }
+
+// What a restart compares (io::parameter_differences): the scene as used at the
+// checkpoint against the scene now, entry by entry of deal.II's PRM listing; the
+// allowed entries (End time) pass, a unit's '/' does not split the entry, an entry
+// only one side lists is named as absent.
+TEST(Settings, ARestartNamesTheEntriesThatDiffer)
+{
+  const auto before = io::read_scene(disc, out).used_parameters;
+  const auto same   = io::read_scene(disc, out, {io::parse_setting("Simulation/End time [s] = 1")}).used_parameters;
+  EXPECT_TRUE(io::parameter_differences(before, same, {"Simulation/End time [s]"}).empty());
+  const auto one = io::parameter_differences(before, same, {});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NE(one[0].find("subsection 'Simulation', entry 'End time [s]': '"), std::string::npos) << one[0];
+  EXPECT_NE(one[0].find("' at the checkpoint, '1' now"), std::string::npos) << one[0];
+  const auto dense = io::read_scene(disc, out, {io::parse_setting("Region rock/Density [kg/m^3] = 2700")})
+                       .used_parameters;
+  const auto two = io::parameter_differences(before, dense, {"Simulation/End time [s]"});
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_NE(two[0].find("subsection 'Region rock', entry 'Density [kg/m^3]'"), std::string::npos) << two[0];
+  const auto gauge = io::parameter_differences(before, before + "subsection Probe gauge\n  set Points = 1, 2\nend\n", {});
+  ASSERT_EQ(gauge.size(), 1u);
+  EXPECT_NE(gauge[0].find("entry 'Points': (absent) at the checkpoint, '1, 2' now"), std::string::npos) << gauge[0];
+}

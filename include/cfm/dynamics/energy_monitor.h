@@ -74,6 +74,15 @@ namespace cfm::dynamics
     /// The largest error of any sample so far; NaN once the run went non-finite.
     double largest_error() const { return largest; }
 
+    /// Saves or loads its state (a checkpoint, io/state_archive.h).
+    void checkpoint(io::StateArchive &a)
+    {
+      checkpoint_measurements(a, "energy_monitor/sound", sound);
+      a.value("energy_monitor/warned", warned);
+      a.value("energy_monitor/largest", largest);
+      a.text("energy_monitor/message", text);
+    }
+
   private:
     static std::string number(const double x)
     {
@@ -168,6 +177,13 @@ namespace cfm::dynamics
       return v;
     }
     double limit_of(const int ratio) const { return limit[ratio]; }
+
+    /// Saves or loads its samples (a checkpoint, io/state_archive.h).
+    void checkpoint(io::StateArchive &a)
+    {
+      a.value("quasi_static_guard/stored_max", stored_max);
+      a.vector("quasi_static_guard/samples", samples);
+    }
 
     /// One warning per ratio past its limit, with when and by how much.
     std::vector<std::string> warnings() const

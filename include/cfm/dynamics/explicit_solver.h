@@ -169,6 +169,9 @@ namespace cfm::dynamics
     std::vector<double> law_field_summary;
   };
 
+  /// Saves or loads `m` as the items under `name` (a checkpoint: io/state_archive.h).
+  void checkpoint_measurements(io::StateArchive &archive, const std::string &name, Measurements &m);
+
   /// One entry of Measurements::law_field_summary: interface material, field.
   struct LawFieldSummary
   {

@@ -68,6 +68,10 @@ namespace cfm::io
                 FieldFormat format = FieldFormat::vtu, MPI_Comm comm = MPI_COMM_NULL);
     void write(const dynamics::ExplicitSolver &solver, double time);
     ~FieldWriter();
+    /// Saves or loads the frames written so far (a checkpoint). Loading, rank 0
+    /// removes the frames the earlier run wrote after the checkpoint and rewrites
+    /// the series records (.pvd, .xdmf) to the frames kept.
+    void checkpoint(StateArchive &archive);
 
     /// Bytes of one frame of `model` at most (every interface point, when only
     /// damaged ones are written), for the size of a run's output before it starts.
@@ -122,6 +126,11 @@ namespace cfm::io
   {
   public:
     TimeSeriesWriter(const std::string &file, const std::vector<std::string> &columns);
+    /// Continues `file` after its first `bytes` bytes (a restart drops the rows
+    /// the earlier run wrote after its checkpoint; continue_file).
+    TimeSeriesWriter(const std::string &file, std::uint64_t bytes);
+    /// The bytes written so far (every row is flushed).
+    std::uint64_t bytes() { return std::uint64_t(out.tellp()); }
     /// One row: the step, the time and a value per column.
     void write(std::size_t step, double time, const std::vector<double> &values);
 
@@ -131,6 +140,12 @@ namespace cfm::io
   private:
     std::ofstream out;
   };
+
+  /// Opens `file` to write on after its first `bytes` bytes, cutting off the rest
+  /// (a restart continues a CSV where its checkpoint was taken). Throws
+  /// std::runtime_error naming the file if it is missing or shorter: not the file
+  /// the checkpoint's run wrote.
+  void continue_file(std::ofstream &out, const std::string &file, std::uint64_t bytes);
 
   /// Minimal JSON object writer, enough for summary.json and reports.
   class JsonObject

@@ -43,6 +43,10 @@ namespace cfm::io
     /// After each step: writes the samples whose times the step passed.
     /// Collective on several ranks (each sample is a sum over the ranks' parts).
     void after_step(const dynamics::ExplicitSolver &solver);
+    /// Saves or loads the probes' clocks and snapshots (a checkpoint). Loading
+    /// continues probe_<name>.csv in `directory` after the rows of the checkpoint
+    /// (instead of start()).
+    void checkpoint(StateArchive &archive, const std::string &directory);
     /// For summary.json: per probe its file, point count and samples written.
     std::string summary_json() const;
 

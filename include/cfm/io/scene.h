@@ -28,6 +28,7 @@ namespace cfm::io
     std::string directory;          ///< where the run writes
     double      series_interval = 0;///< [s] time-series sampling; 0 = end time / 200
     double      field_interval  = 0;///< [s] field frames; 0 = end time / 20
+    double      checkpoint_interval = 0; ///< [s] between checkpoints; 0 = none
     bool        write_fields    = true;
     FieldSelection fields;          ///< what a frame holds (`Fields`)
     FieldFormat    field_format = FieldFormat::vtu; ///< `Field format`
@@ -116,4 +117,11 @@ namespace cfm::io
   /// The whole documented parameter file, with example Region/Interface/Boundary
   /// subsections.
   std::string documented_parameters();
+
+  /// The entries whose values differ between two parameter listings as
+  /// Scene::used_parameters holds them (deal.II's PRM format), each as
+  /// "subsection 'A/B', entry 'E': 'old' here 'new'", leaving out the paths in
+  /// `allowed` ("Simulation/End time [s]"): what a restart must refuse.
+  std::vector<std::string> parameter_differences(const std::string &before, const std::string &now,
+                                                 const std::vector<std::string> &allowed);
 } // namespace cfm::io

@@ -89,6 +89,12 @@ namespace cfm::monitors
     /// this reason in summary.json (a specimen past its peak). Asked after every
     /// measurement; every rank measures the same values, so all stop together.
     virtual std::string finished() const { return {}; }
+    /// Saves or loads everything measure() changes (a checkpoint; the one list
+    /// serves both, io/state_archive.h), so that a restarted run writes the rows,
+    /// summary entries and pictures of the run it continues. Item names are the
+    /// monitor's own (the run puts them under "monitor/<name>/"). Pure virtual: a
+    /// monitor without state says so with an empty body.
+    virtual void checkpoint(io::StateArchive &archive) = 0;
   };
 
   struct Registration

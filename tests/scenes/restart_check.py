@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Restart from a checkpoint (issue 11, item 5): a run continued from a checkpoint
+equals the uninterrupted run, bit for bit, on the same rank count.
+
+  restart_check.py SOLVER COMPARE SCENE.prm RANKS STOP [--interrupt|--kill] [--set 'P = v' ...]
+
+1. The whole run, to the scene's End time, writing checkpoints every
+   'Output/Checkpoint interval [s]' (they must not change what it computes).
+2. The run stopped at STOP [s]: by default a run to End time = STOP (its last
+   checkpoint is the step before its end); --interrupt: the whole run signalled
+   (SIGINT; SIGUSR1 to mpirun) once its time series passes STOP, the checkpoint
+   of an interrupted job (the step where the signal was seen); --kill: killed
+   (SIGKILL) once its series passes STOP, a crash: the checkpoint is the last of
+   the interval, and the rows and frames written after it must go.
+3. Restarts that must be refused, leaving the directory as it was: another scene
+   (a changed 'Safety factor'), and on N > 1 ranks another rank count.
+4. `--restart DIR` to the End time, then compared with 1.: time_series.csv, the
+   probes' CSVs and the monitors' CSVs byte for byte; summary.json key for key
+   (leaving out wall-clock times and the restart's own records); the field
+   frames value for value (COMPARE --exact).
+"""
+import json, os, shutil, signal, subprocess, sys, tempfile, time
+
+solver, compare, scene, ranks, stop = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5])
+rest = sys.argv[6:]
+mode = "stop"
+for m in ("--interrupt", "--kill"):
+    if m in rest:
+        rest.remove(m)
+        mode = m[2:]
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+work = tempfile.mkdtemp()
+failures = []
+
+
+def check(name, ok, detail=""):
+    print(("ok   " if ok else "FAIL ") + name + (": " + detail if detail else ""))
+    if not ok:
+        failures.append(name)
+
+
+def command(out_args, extra=(), on_ranks=None):
+    n = ranks if on_ranks is None else on_ranks
+    launch = ["mpirun", "-np", str(n), "--oversubscribe"] if n > 1 else []
+    return launch + [solver, "run", scene, "--quiet"] + list(out_args) + rest + list(extra)
+
+
+def run(out_args, extra=(), on_ranks=None, expect=0):
+    p = subprocess.run(command(out_args, extra, on_ranks), env=env, capture_output=True, text=True)
+    if p.returncode != expect:
+        print(p.stdout + p.stderr)
+    return p
+
+
+def summary(directory):
+    return json.load(open(os.path.join(directory, "summary.json")))
+
+
+def continued_step(directory):
+    try:
+        return summary(directory)["restarted_from"]["step"]
+    except (OSError, KeyError, ValueError):
+        return "?"
+
+
+def without_clock(x):
+    """summary.json without what the wall clock or the restart itself writes."""
+    if isinstance(x, dict):
+        return {k: without_clock(v) for k, v in x.items()
+                if k not in ("wall_time_s", "seconds", "check_wall_time_s", "cell_steps_per_s",
+                             "restarted_from", "checkpoint", "scene")}
+    if isinstance(x, list):
+        return [without_clock(v) for v in x]
+    return x
+
+
+try:
+    full, part = os.path.join(work, "full"), os.path.join(work, "part")
+    started = time.time()
+    p = run(["--output", full])
+    check("the whole run", p.returncode == 0, "exit %d in %.1f s" % (p.returncode, time.time() - started))
+    whole = summary(full)
+    check("the whole run wrote checkpoints", whole.get("checkpoint", {}).get("written", 0) >= 2,
+          json.dumps(whole.get("checkpoint")))
+
+    if mode in ("interrupt", "kill"):
+        proc = subprocess.Popen(command(["--output", part]), env=env, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, start_new_session=True)
+        series = os.path.join(part, "time_series.csv")
+        deadline = time.time() + 600
+        while time.time() < deadline and proc.poll() is None:
+            try:
+                last = open(series).read().splitlines()[-1].split(",")
+                if len(last) > 1 and last[1] != "time_s" and float(last[1]) >= stop:
+                    break
+            except (OSError, IndexError, ValueError):
+                pass
+            time.sleep(0.02)
+        if mode == "kill":
+            # The ranks at once, then the launcher (Open MPI puts the ranks in
+            # process groups of their own: killing mpirun alone leaves them running).
+            def descendants(pid):
+                found = subprocess.run(["ps", "-o", "pid=", "--ppid", str(pid)], capture_output=True,
+                                       text=True).stdout.split()
+                return [int(c) for c in found] + [g for c in found for g in descendants(int(c))]
+            for child in descendants(proc.pid):
+                try:
+                    os.kill(child, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.communicate()
+            import glob
+            s = {"steps": -1}
+            check("killed", proc.returncode == -signal.SIGKILL and not os.path.exists(os.path.join(part, "summary.json"))
+                  and os.path.exists(os.path.join(part, "checkpoint.h5")),
+                  "exit %d; %d rows, %d frames written, checkpoint.h5 %s" % (
+                      proc.returncode, len(open(series).read().splitlines()) - 1,
+                      len(glob.glob(os.path.join(part, "fields", "bulk_*"))),
+                      "there" if os.path.exists(os.path.join(part, "checkpoint.h5")) else "missing"))
+        else:
+            proc.send_signal(signal.SIGINT if ranks == 1 else signal.SIGUSR1)
+            proc.communicate()
+            s = summary(part)
+            check("interrupted", proc.returncode == 130 and s["status"] == "interrupted",
+                  "exit %d, status %s at t = %.4g s" % (proc.returncode, s["status"], s["simulated_time_s"]))
+            check("a checkpoint the step before the one that measures the stop",
+                  s["checkpoint"]["last_step"] == s["steps"] - 1,
+                  "checkpoint at step %d, stopped at %d" % (s["checkpoint"]["last_step"], s["steps"]))
+    else:
+        p = run(["--output", part], ["--set", "Simulation/End time [s] = %.17g" % stop])
+        s = summary(part)
+        check("the run to %.3g s" % stop, p.returncode == 0 and s["checkpoint"]["last_step"] == s["steps"] - 1,
+              "exit %d, %d steps, checkpoint at step %d" % (p.returncode, s["steps"], s["checkpoint"]["last_step"]))
+    stopped_at = s["checkpoint"]["last_step"] if "checkpoint" in s else None
+
+    # Refused restarts leave everything as it was.
+    before = {f: os.path.getsize(os.path.join(part, f)) for f in os.listdir(part)
+              if os.path.isfile(os.path.join(part, f))}
+    p = run(["--restart", part], ["--set", "Simulation/Safety factor = 0.123"], expect=2)
+    check("another scene is refused", p.returncode == 2 and "is not the scene that wrote the checkpoint" in p.stderr
+          and "Safety factor" in p.stderr, p.stderr.strip().splitlines()[-1][:300] if p.stderr.strip() else "")
+    if ranks > 1:
+        p = run(["--restart", part], on_ranks=1, expect=2)
+        check("another rank count is refused", p.returncode == 2 and "written on %d ranks" % ranks in p.stderr,
+              p.stderr.strip().splitlines()[-1][:300] if p.stderr.strip() else "")
+    after = {f: os.path.getsize(os.path.join(part, f)) for f in os.listdir(part)
+             if os.path.isfile(os.path.join(part, f))}
+    check("refused restarts wrote nothing", before == after,
+          ", ".join("%s %s -> %s" % (f, before.get(f), after.get(f))
+                    for f in sorted(set(before) | set(after)) if before.get(f) != after.get(f)))
+
+    end_time = [l for l in open(os.path.join(full, "used.prm")) if "set End time [s]" in l][0]
+    end_time = end_time.split("=")[1].split("#")[0].strip()
+    started = time.time()
+    p = run(["--restart", part], ["--set", "Simulation/End time [s] = " + end_time])
+    check("the restart", p.returncode == 0, "exit %d in %.1f s, from step %s" % (p.returncode, time.time() - started, continued_step(part)))
+    continued = summary(part)
+    check("restarted_from", stopped_at is None or continued.get("restarted_from", {}).get("step") == stopped_at,
+          json.dumps(continued.get("restarted_from")))
+
+    # time_series.csv
+    a = open(os.path.join(full, "time_series.csv")).read().splitlines()
+    b = open(os.path.join(part, "time_series.csv")).read().splitlines()
+    check("time_series.csv byte for byte", a == b, "%d rows against %d" % (len(b) - 1, len(a) - 1))
+    # Other CSVs: probes (sampled at exact times, so an interrupt changes nothing) and monitors'.
+    for f in sorted(os.listdir(full)):
+        if f.endswith(".csv") and f != "time_series.csv":
+            same = open(os.path.join(full, f)).read() == open(os.path.join(part, f)).read()
+            check(f + " byte for byte", same)
+    # summary.json
+    x, y = without_clock(whole), without_clock(continued)
+    differing = [k for k in sorted(set(x) | set(y)) if x.get(k) != y.get(k)]
+    check("summary.json key for key", not differing,
+          "differing: " + ", ".join(differing) if differing else "%d entries; broken %s, energy error %.3g"
+          % (len(x), whole.get("interfaces", {}).get("broken"), whole["energy_balance_error"]))
+    if "contact" in whole:
+        print("     contact: %d searches, %d active pairs at most, friction work %.4g J"
+              % (whole["contact"]["searches"], whole["contact"]["active_pairs_max"], whole["contact"]["friction_work_J"]))
+    print("     checkpoint: %.0f kB, %.3f s to write (%d written in the whole run)"
+          % (whole["checkpoint"]["bytes"] / 1e3, whole["checkpoint"]["seconds"] / max(whole["checkpoint"]["written"], 1),
+             whole["checkpoint"]["written"]))
+    # Field frames.
+    if (os.path.exists(os.path.join(full, "bulk.pvd")) or os.path.exists(os.path.join(full, "bulk.xdmf"))):
+        p = subprocess.run([compare, full, part, "--exact"], capture_output=True, text=True)
+        check("field frames value for value", p.returncode == 0, (p.stdout + p.stderr).strip().replace("\n", "; "))
+finally:
+    if not os.environ.get("RESTART_CHECK_KEEP"):
+        shutil.rmtree(work, ignore_errors=True)
+    else:
+        print("kept " + work)
+print("%d checks failed" % len(failures) if failures else "all checks passed")
+sys.exit(1 if failures else 0)
