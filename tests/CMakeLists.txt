@@ -185,8 +185,8 @@ set_tests_properties(mpi_pmma_strip_rate_law PROPERTIES LABELS mpi PROCESSORS 2
 # The same with each rank holding only its METIS part of the model (issue 11):
 # 2 and 4 ranks, the default scene on 3 (the issue's), and R6's strip (elastic
 # halves with shared nodes on the partition boundary, breakable interfaces
-# between them; from rest, pulled apart over 10 us, as a per-rank model has no
-# static start yet). The runs agree with 1 rank as the replicated ones do: the state
+# between them; from rest, pulled apart over 10 us: the static start on ranks is
+# mpi_static_start_*). The runs agree with 1 rank as the replicated ones do: the state
 # is the same to the bit (the node sums run in the whole model's order), only
 # the reductions over ranks differ in their last digits.
 set(per_rank --set "Simulation/MPI model = per rank")
@@ -205,6 +205,22 @@ add_test(NAME mpi_per_rank_pmma_strip_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
          --set "Initial state/Type = rest" --set "Output/Monitors = energy, boundary forces, law fields"
          --set "Boundary top/y = 0.14e-3 * min(t / 10e-6, 1)" --set "Boundary bottom/y = -0.14e-3 * min(t / 10e-6, 1)")
 set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
+  LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The static start on ranks (issue 11, item 6): a per-rank model solves K u = f on
+# the distributed model with Trilinos (Amesos KLU by default, CG + ML chosen) and
+# holds the state 1 rank finds with CHOLMOD: two blocks pre-pulled 2 um and held
+# (fully supported) on 2 and 4 ranks, and R6's pre-strained strip, free in x (its
+# rigid translation pinned at the node 1 rank pins), 30 us of its crack.
+set(static_ranks bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/static_ranks.sh $<TARGET_FILE:cfm-solver>)
+set(pulled_and_held --set "Initial state/Type = static" --set "Boundary right/Type = displacement"
+    --set "Boundary right/x = 2e-6" --set "Simulation/End time [s] = 4e-4")
+add_test(NAME mpi_static_start_2_ranks COMMAND ${static_ranks} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/interface_pull.prm 2 ${pulled_and_held})
+add_test(NAME mpi_static_start_4_ranks_cg_ml COMMAND ${static_ranks} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/interface_pull.prm 4 ${pulled_and_held}
+         --set "Initial state/Linear solver = cg-ml")
+add_test(NAME mpi_static_start_pmma_strip_2 COMMAND ${static_ranks} ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm 2
+         --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
+         --set "Output/Monitors = energy, boundary forces, law fields" --set "Output/Write fields = false")
+set_tests_properties(mpi_static_start_2_ranks mpi_static_start_4_ranks_cg_ml mpi_static_start_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_test(NAME mpi_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2)

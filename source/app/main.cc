@@ -375,7 +375,7 @@ namespace
         refuse("subsection 'Boundary " + bc.boundary + "', entry 'Type'", "an absorbing boundary");
     if (!scene.probes.empty())
       refuse("subsection 'Probe " + scene.probes.front().name + "'", "a probe");
-    if (scene.initial_state != "rest")
+    if (scene.initial_state == "damped relaxation")
       refuse("subsection 'Initial state', entry 'Type'", "a '" + scene.initial_state + "' initial state");
     for (const auto &request : scene.monitors)
       if (const auto *r = monitors::find_monitor(request.name); r && r->needs_whole_model)
@@ -564,10 +564,19 @@ namespace
           {
             if (!quiet)
               std::printf("initial state: %s ...\n", scene.initial_state.c_str());
+            dynamics::StaticOptions options;
+            const bool              on_ranks = model->partitioned && ranks > 1;
+            if (scene.static_solver == "cholmod" && on_ranks)
+              throw io::InputError("'" + prm_file + "', subsection 'Initial state', entry "
+                                   "'Linear solver': cholmod runs in one process; a per-rank "
+                                   "model on " + std::to_string(ranks) + " ranks solves with "
+                                   "amesos-klu or cg-ml (or auto)");
+            options.method = scene.static_solver == "auto" ? (on_ranks ? "amesos-klu" : "cholmod") :
+                                                             scene.static_solver;
             try
               {
                 initial = scene.initial_state == "static" ?
-                            dynamics::static_initial_state(*model, scene.solver) :
+                            dynamics::static_initial_state(*model, scene.solver, options) :
                             dynamics::relaxed_initial_state(*model, scene.solver, scene.relaxation);
               }
             catch (const std::exception &e)
@@ -580,7 +589,11 @@ namespace
               std::printf("initial state: %s in %.2f s%s: stored %.4e J (bulk %.4e, "
                           "interfaces %.4e), residual %.2e, kinetic energy dropped %.2e J\n",
                           initial->method.c_str(), initial->seconds,
-                          initial->steps ? (" (" + std::to_string(initial->steps) + " steps)").c_str() : "",
+                          initial->steps ? (" (" + std::to_string(initial->steps) + " steps)").c_str() :
+                          initial->linear_solver.empty() ? "" :
+                          (" (" + initial->linear_solver +
+                           (initial->iterations ? ", " + std::to_string(initial->iterations) + " iterations" : std::string()) +
+                           ")").c_str(),
                           initial->bulk_energy + initial->interface_energy, initial->bulk_energy,
                           initial->interface_energy, initial->residual, initial->residual_kinetic);
             if (!initial->note.empty() && !quiet)
@@ -1355,6 +1368,8 @@ namespace
                         .add("kinetic_energy_dropped_J", initial->residual_kinetic)
                         .add("relaxation_steps", (long long)initial->steps)
                         .add("note", initial->note)
+                        .add("linear_solver", initial->linear_solver)
+                        .add("iterations", (long long)initial->iterations)
                         .add_raw("converged", initial->converged ? "true" : "false")
                         .str());
     if (restart)

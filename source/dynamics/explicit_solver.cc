@@ -1162,6 +1162,8 @@ namespace cfm::dynamics
       throw std::invalid_argument("a static initial state cannot hold tools: use 'Type = "
                                   "damped relaxation'");
     apply_tractions(0.0); // traction edges are on every rank
+    if (exchange_loads) // a per-rank model: neighbours' parts to the owned nodes (collective)
+      partition.shared_force.run(external, true);
     load.assign(2 * m.n_nodes, 0.0);
     for (const unsigned dof : traction_dofs)
       load[dof] = external[dof];

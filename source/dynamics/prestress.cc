@@ -51,7 +51,8 @@ namespace cfm::dynamics
     return held;
   }
 
-  InitialState static_initial_state(const model::Model &model, const SolverSettings &settings)
+  InitialState static_initial_state(const model::Model &model, const SolverSettings &settings,
+                                    const StaticOptions &options)
   {
     const auto   start = std::chrono::steady_clock::now();
     InitialState out;
@@ -63,10 +64,12 @@ namespace cfm::dynamics
       ExplicitSolver setup(held, held_settings(settings));
       setup.loads_at_start(load, prescribed);
     }
-    const StaticSolution solution = solve_linear_static(held, load, prescribed);
+    const StaticSolution solution = solve_linear_static(held, load, prescribed, options);
     out.displacement = solution.displacement;
     out.residual     = solution.residual;
     out.note         = solution.note;
+    out.linear_solver = solution.method;
+    out.iterations    = solution.iterations;
     out.seconds      = seconds_since(start);
     measure_energies(held, settings, out.displacement, out);
     return out;

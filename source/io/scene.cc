@@ -124,6 +124,7 @@ namespace cfm::io
       double      relaxation_tolerance = 1e-6;
       double      relaxation_damping   = 0.8;
       long        relaxation_steps     = 2000000;
+      std::string static_solver        = "auto";
       std::string mesh_file;
       std::string geometry_parameters;
       std::string length_unit    = "m";
@@ -200,8 +201,9 @@ namespace cfm::io
                         "rank holds the whole model and computes its share (every feature). "
                         "per rank: each rank holds only its METIS part of the mesh and one "
                         "ghost layer, so that memory per rank falls with the ranks (issue 11; "
-                        "for now without contact, probes, an initial state, "
-                        "and the crack_tip and fragments monitors, which are refused). Both "
+                        "for now without contact, probes, absorbing boundaries, a damped-"
+                        "relaxation start, and the crack_tip and fragments monitors, which are "
+                        "refused; a static start solves on the ranks with Trilinos). Both "
                         "give the answers of one rank to round-off.",
                         Patterns::Selection("replicated|per rank"));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
@@ -277,6 +279,15 @@ namespace cfm::io
         "(initial_state) has the wall time, stored energy and the kinetic energy dropped, "
         "to compare the two.",
         Patterns::Selection("rest|static|damped relaxation"));
+      prm.add_parameter("Linear solver", e.static_solver,
+                        "static: the solver of K u = f. auto: cholmod on one process (or a "
+                        "replicated model), amesos-klu on a per-rank model on several ranks. "
+                        "cholmod: supernodal Cholesky (one process; fastest, exact). "
+                        "amesos-klu: Trilinos's direct KLU (on a per-rank model each rank "
+                        "assembles its rows). cg-ml: Trilinos CG with ML's algebraic multigrid "
+                        "(to a relative residual of 1e-10; it breaks down when the interface "
+                        "springs are ~1000x stiffer than the bulk, R1: doc/performance.md).",
+                        Patterns::Selection("auto|cholmod|amesos-klu|cg-ml"));
       prm.add_parameter("Relaxation tolerance", e.relaxation_tolerance,
                         "damped relaxation: it ends when the root mean square of the "
                         "unbalanced nodal force is below this fraction of that of the cells' "
@@ -1315,6 +1326,7 @@ namespace cfm::io
     s.local_damping = e.local_damping;
     scene.initial_state        = e.initial_state;
     scene.relaxation.tolerance = e.relaxation_tolerance;
+    scene.static_solver        = e.static_solver;
     scene.relaxation.damping   = e.relaxation_damping;
     scene.relaxation.max_steps = std::size_t(e.relaxation_steps);
     scene.model.mass_scaling = e.mass_scaling;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cfm/dynamics/explicit_solver.h>
+#include <cfm/dynamics/static_solver.h>
 #include <cfm/model/model.h>
 
 #include <string>
@@ -33,14 +34,19 @@ namespace cfm::dynamics
     std::size_t steps    = 0; ///< relaxation steps (static: 0)
     bool        converged = true;
     std::string note; ///< static: rigid motions no constraint stops, pinned (else empty)
+    std::string linear_solver; ///< static: StaticOptions::method that ran
+    unsigned    iterations = 0; ///< static: its iterations (0: a direct solver)
   };
 
   /// The model with every interface law replaced by linear springs (k_t, k_s of
   /// its properties) that never break: the held problem.
   model::Model held_model(const model::Model &model);
 
-  /// `settings` are the scene's (boundary conditions, loads at t = 0).
-  InitialState static_initial_state(const model::Model &model, const SolverSettings &settings);
+  /// `settings` are the scene's (boundary conditions, loads at t = 0). On a
+  /// per-rank model on several ranks the solve is distributed (Trilinos;
+  /// `options.method` "cholmod" becomes "amesos-klu"), collective.
+  InitialState static_initial_state(const model::Model &model, const SolverSettings &settings,
+                                    const StaticOptions &options = {});
 
   struct RelaxationSettings
   {

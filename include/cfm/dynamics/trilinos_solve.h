@@ -5,6 +5,8 @@
 // hand each rank its rows. No deal.II or Trilinos type in this header.
 #pragma once
 
+#include <mpi.h>
+
 #include <string>
 #include <vector>
 
@@ -25,4 +27,21 @@ namespace cfm::dynamics
   std::vector<double> trilinos_solve(int n, const int *start, const int *rows, const double *values,
                                      const std::vector<double> &b, const std::string &method,
                                      double tolerance, TrilinosReport &report);
+
+  /// The distributed system of a per-rank model (collective over comm): this rank
+  /// owns the global rows [first_row, first_row + owned_rows) of `global_rows`, and
+  /// adds entries (rows[k], columns[k], values[k]) anywhere, also to rows another
+  /// rank owns (a cell's stiffness on a neighbour's node); entries of the same
+  /// place add up. K must be symmetric positive definite with rows interleaved
+  /// (x, y) from an even first row. b: the owned rows' right-hand side. Returns
+  /// the owned rows' solution; `residual` |K x - b| / |b| over all rows.
+  std::vector<double> trilinos_solve_distributed(MPI_Comm comm, unsigned long long first_row,
+                                                 unsigned long long owned_rows,
+                                                 unsigned long long global_rows,
+                                                 const std::vector<unsigned long long> &rows,
+                                                 const std::vector<unsigned long long> &columns,
+                                                 const std::vector<double> &values,
+                                                 const std::vector<double> &b,
+                                                 const std::string &method, double tolerance,
+                                                 TrilinosReport &report, double &residual);
 } // namespace cfm::dynamics

@@ -67,6 +67,9 @@ namespace cfm::io
     /// `subsection Initial state`: rest, static or damped relaxation (dynamics/prestress.h).
     std::string                     initial_state = "rest";
     dynamics::RelaxationSettings    relaxation;
+    /// `Linear solver` of a static start: "auto" (CHOLMOD on one process, Amesos
+    /// KLU on a per-rank model on several ranks), cholmod, amesos-klu or cg-ml.
+    std::string                     static_solver = "auto";
     /// `Simulation/MPI model = per rank`: each rank builds the model of its METIS
     /// part (model::MeshPart) instead of the whole one.
     bool                            per_rank_model = false;
