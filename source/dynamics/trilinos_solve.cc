@@ -70,8 +70,10 @@ namespace cfm::dynamics
           throw std::runtime_error("static solve (cg-ml): CG stopped after " +
                                    std::to_string(control.last_step()) +
                                    " iterations short of the relative residual " +
-                                   std::to_string(tolerance) +
-                                   "; choose a larger tolerance or a direct solver (amesos-klu)\n" +
+                                   std::to_string(tolerance) + " (AztecOO: " +
+                                   (std::string(e.what()).find("loss of precision") != std::string::npos ?
+                                      "loss of precision" : "see below") +
+                                   "); choose a larger tolerance or a direct solver (amesos-klu)\n" +
                                    e.what());
         }
       report.solve_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
