@@ -19,7 +19,7 @@ equals the uninterrupted run, bit for bit, on the same rank count.
    (leaving out wall-clock times and the restart's own records); the field
    frames value for value (COMPARE --exact).
 """
-import json, os, shutil, signal, subprocess, sys, tempfile, time
+import glob, json, os, shutil, signal, subprocess, sys, tempfile, time
 
 solver, compare, scene, ranks, stop = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5])
 rest = sys.argv[6:]
@@ -110,7 +110,6 @@ try:
                     pass
             os.killpg(proc.pid, signal.SIGKILL)
             proc.communicate()
-            import glob
             s = {"steps": -1}
             check("killed", proc.returncode == -signal.SIGKILL and not os.path.exists(os.path.join(part, "summary.json"))
                   and os.path.exists(os.path.join(part, "checkpoint.h5")),
