@@ -222,6 +222,45 @@ add_test(NAME mpi_static_start_pmma_strip_2 COMMAND ${static_ranks} ${CMAKE_SOUR
          --set "Output/Monitors = energy, boundary forces, law fields" --set "Output/Write fields = false")
 set_tests_properties(mpi_static_start_2_ranks mpi_static_start_4_ranks_cg_ml mpi_static_start_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# Contact across ranks (issue 11, item 3): each rank pairs its own nodes with its
+# own edges and the edges its neighbours send it at each search; N ranks give the
+# answers of 1 rank within the scene's own round-off band (mpi_contact.py: 10x
+# the distance of a 1-rank run whose friction angle differs by 1e-14 relative,
+# or 1e-10 of each column's scale), with the same contact and failure counters.
+# Two blocks thrown at each other (each on its own ranks: every pair across the
+# partition) on 2, 3 and 4 ranks; the fragmenting plate; a platen curve with
+# friction and the elastic uniaxial test's two platens (shared nodes on the
+# partition boundary, tool forces summed over the ranks); the sliding joint
+# (faces handed from the law to contact, handovers sent to the rank that pairs
+# their nodes). And the plate stopped at 40 % and restarted on 2 ranks.
+set(mpi_contact python3 ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_contact.py $<TARGET_FILE:cfm-solver>)
+foreach(ranks 2 3 4)
+  add_test(NAME mpi_contact_blocks_${ranks}_ranks COMMAND ${mpi_contact}
+           ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/blocks_collide.prm ${ranks}
+           "Simulation/Contact friction angle [deg] = 20.0000000000002")
+  list(APPEND mpi_contact_tests mpi_contact_blocks_${ranks}_ranks)
+endforeach()
+foreach(ranks 2 4)
+  add_test(NAME mpi_contact_plate_${ranks}_ranks COMMAND ${mpi_contact}
+           ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/plate_contact.prm ${ranks}
+           "Simulation/Contact friction angle [deg] = 30.0000000000003")
+  list(APPEND mpi_contact_tests mpi_contact_plate_${ranks}_ranks)
+endforeach()
+add_test(NAME mpi_contact_tool_curve_2_ranks COMMAND ${mpi_contact}
+         ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tool_curve.prm 2
+         "Tool platen/Friction angles by region [deg] = body: 5.00000000000005")
+add_test(NAME mpi_contact_platens_2_ranks COMMAND ${mpi_contact}
+         ${CMAKE_CURRENT_SOURCE_DIR}/scenes/elastic_uniaxial.prm 2 "Tool top_platen/Friction angle [deg] = 1e-12")
+add_test(NAME mpi_contact_sliding_joint_2_ranks COMMAND ${mpi_contact}
+         ${CMAKE_CURRENT_SOURCE_DIR}/scenes/sliding_joint.prm 2
+         "Simulation/Contact friction angle [deg] = 30.0000000000003")
+add_test(NAME mpi_restart_contact_per_rank_2_ranks COMMAND ${restart_check}
+         ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/plate_contact.prm 2 120e-6 --kill
+         --set "Simulation/MPI model = per rank" --set "Output/Field format = hdf5")
+list(APPEND mpi_contact_tests mpi_contact_tool_curve_2_ranks mpi_contact_platens_2_ranks
+     mpi_contact_sliding_joint_2_ranks mpi_restart_contact_per_rank_2_ranks)
+set_tests_properties(${mpi_contact_tests} PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_test(NAME mpi_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/interrupt.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm 2)
 set_tests_properties(mpi_wave mpi_vibration mpi_interface_pull mpi_default_scene mpi_interrupt

@@ -368,8 +368,6 @@ namespace
                            " does not run with 'Simulation/MPI model = per rank' yet; use "
                            "'MPI model = replicated'");
     };
-    if (scene.solver.contact || !scene.solver.tools.empty())
-      refuse("subsection 'Simulation', entry 'Contact'", "contact (and so tools)");
     for (const auto &bc : scene.solver.boundary_conditions)
       if (bc.kind == dynamics::BoundaryKind::absorbing)
         refuse("subsection 'Boundary " + bc.boundary + "', entry 'Type'", "an absorbing boundary");
@@ -1442,6 +1440,7 @@ namespace
                                    .add("friction_work_J", cs->friction_work)
                                    .add("released_interface_edges", (long long)cs->released_edges)
                                    .add("released_interface_energy_J", solver->released_interface_energy())
+                                   .add("imported_edges_total", (long long)cs->imported_edges)
                                    .add("seconds", cs->seconds)
                                    .str());
     std::ofstream(dir + "/summary.json") << summary.str() << '\n';

@@ -1,13 +1,19 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 #include <cfm/dynamics/contact.h>
+#include <cfm/dynamics/parallel.h>
+
+#include <mpi.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace cfm::dynamics
 {
@@ -29,6 +35,15 @@ namespace cfm::dynamics
   {
     if (mu.size() != std::size_t(n_groups) * std::size_t(n_groups))
       throw std::invalid_argument("contact: the friction table must be n_groups x n_groups");
+    // A per-rank model on several ranks: each rank holds the free surfaces of its
+    // own cells (and the faces of the interfaces it owns), pairs the nodes it owns
+    // and imports its neighbours' surfaces near them at each search.
+    across_ranks = m.partitioned && mpi_size() > 1;
+    rank         = mpi_rank();
+    n_ranks      = mpi_size();
+    if (across_ranks)
+      for (std::size_t n = 0; n < m.owned_nodes + m.ghost_nodes; ++n)
+        live_node_of_key.emplace(m.node_key[n], unsigned(n));
     local_of_fe.assign(m.n_nodes, -1);
     node_region.assign(m.n_nodes, 0);
     private_cell.assign(m.n_nodes, -1);
@@ -48,7 +63,10 @@ namespace cfm::dynamics
     for (std::size_t c = 0; c < m.n_cells; ++c)
       for (int j = 0; j < 3; ++j)
         ++count[key(m.cell_nodes[3 * c + j], m.cell_nodes[3 * c + (j + 1) % 3])];
-    for (std::size_t c = 0; c < m.n_cells; ++c)
+    // (Of a part: the edges of its own cells; the ghost layer holds every cell
+    // across them, so the count is right there.)
+    const std::size_t held_cells = m.partitioned ? m.owned_cells : m.n_cells;
+    for (std::size_t c = 0; c < held_cells; ++c)
       for (int j = 0; j < 3; ++j)
         {
           const unsigned a = m.cell_nodes[3 * c + j], b = m.cell_nodes[3 * c + (j + 1) % 3];
@@ -62,9 +80,10 @@ namespace cfm::dynamics
     // Bodies: cells joined through mesh vertices. Outer edges of one body cannot
     // meet in the scenes cfm runs (no self-contact of an intact body), so with one
     // body, no released interface and no tool in reach, nothing is searched.
-    unsigned n_vertices = 0;
     for (const unsigned v : m.node_vertex)
       n_vertices = std::max(n_vertices, v + 1);
+    if (across_ranks)
+      MPI_Allreduce(MPI_IN_PLACE, &n_vertices, 1, MPI_UNSIGNED, MPI_MAX, solver_communicator());
     std::vector<unsigned> parent(n_vertices);
     std::iota(parent.begin(), parent.end(), 0u);
     for (std::size_t c = 0; c < m.n_cells; ++c)
@@ -77,7 +96,7 @@ namespace cfm::dynamics
       used[v] = 1;
     for (unsigned v = 0; v < n_vertices; ++v)
       bodies += used[v] && root(parent, v) == v;
-    several_bodies = bodies > 1;
+    several_bodies = (m.partitioned ? m.bodies : bodies) > 1;
     // Tool vertices, after the mesh nodes.
     tool_displacement.assign(tools.size(), {0, 0});
     tool_forces.assign(tools.size(), {0, 0});
@@ -96,6 +115,10 @@ namespace cfm::dynamics
             node_group.push_back(group);
             node_edges.emplace_back();
             node_cell.push_back(-1);
+            node_key.push_back((std::uint64_t(1) << 63) | (std::uint64_t(t) << 32) | j);
+            node_owner.push_back(0);
+            node_mass.push_back(0.0);
+            pairs_here.push_back(!across_ranks || rank == 0);
           }
         const std::size_t n_edges = tools[t].closed ? tv.size() : tv.size() - 1;
         for (std::size_t j = 0; j < n_edges; ++j)
@@ -116,7 +139,13 @@ namespace cfm::dynamics
     vertex_key.push_back(m.node_vertex[n]);
     node_group.push_back(group);
     node_edges.emplace_back();
-    node_cell.push_back(private_cell[n]);
+    node_cell.push_back(private_cell[n] >= 0 ? int(m.cell_mesh_index[std::size_t(private_cell[n])]) : -1);
+    node_key.push_back(m.partitioned ? m.node_key[n] : n);
+    node_owner.push_back(m.partitioned ? int(m.node_owner[n]) : 0);
+    node_mass.push_back(m.mass[n]);
+    pairs_here.push_back(!across_ranks || node_owner.back() == rank);
+    if (across_ranks)
+      local_of_key.emplace(node_key.back(), i);
     fe_nodes.push_back(n);
     return i;
   }
@@ -130,7 +159,8 @@ namespace cfm::dynamics
     // third node). A tool is rigid: half its edge.
     const double reach =
       cell >= 0 ? 0.5 * 2 * m.cell_volume[cell] / m.thickness / len : 0.5 * len;
-    edges.push_back({a, b, outward, group, cell, reach, -1});
+    edges.push_back({a, b, outward, group, cell >= 0 ? int(m.cell_mesh_index[std::size_t(cell)]) : -1,
+                     reach, -1, -1, -1, 1, 1});
     node_edges[a].push_back(unsigned(edges.size() - 1));
     node_edges[b].push_back(unsigned(edges.size() - 1));
   }
@@ -144,29 +174,48 @@ namespace cfm::dynamics
       const unsigned i0 = add_mesh_node(n0, group), i1 = add_mesh_node(n1, group);
       const double   dx = m.reference_position[2 * n1] - m.reference_position[2 * n0];
       const double   dy = m.reference_position[2 * n1 + 1] - m.reference_position[2 * n0 + 1];
-      add_edge(i0, i1, dy * ox - dx * oy > 0 ? 1.0 : -1.0, group, node_cell[i0]);
+      add_edge(i0, i1, dy * ox - dx * oy > 0 ? 1.0 : -1.0, group, private_cell[n0]);
     };
     const int first = int(edges.size());
     face(a0, a1, nx, ny);
     face(b0, b1, -nx, -ny);
     // While the faces are paired the law acts between them, not contact.
-    edges[first].partner     = first + 1;
-    edges[first + 1].partner = first;
-    searched = false; // the new edges need a search
-    needed   = true;
+    for (const int e : {first, first + 1})
+      {
+        const int other    = e == first ? first + 1 : first;
+        edges[e].partner   = other;
+        edges[e].partner_a = int(edges[other].a);
+        edges[e].partner_b = int(edges[other].b);
+      }
+    searched         = false; // the new edges need a search
+    edges_added_here = true;
+    if (!across_ranks) // (across ranks every rank learns it in needed_over_ranks)
+      needed = true;
     return std::size_t(first);
   }
 
   void Contact::release_interface_edge(const std::size_t handle)
   {
     for (const std::size_t e : {handle, handle + 1})
-      edges[e].partner = -1;
+      edges[e].partner = edges[e].partner_a = edges[e].partner_b = -1;
     // The search left out the pairs between the two faces; they are candidates now.
+    // (Across ranks the faces' nodes may be paired elsewhere, and the neighbours
+    // that imported the faces still see them paired: the next evaluation searches
+    // again everywhere, and sends each handover to the rank that pairs its node.)
     const unsigned ea = unsigned(handle), eb = unsigned(handle + 1);
     for (const unsigned n : {edges[ea].a, edges[ea].b})
-      candidates.push_back({n, eb}), handed_over.push_back({n, eb});
+      {
+        if (!across_ranks)
+          candidates.push_back({n, eb});
+        handed_over.push_back({n, eb});
+      }
     for (const unsigned n : {edges[eb].a, edges[eb].b})
-      candidates.push_back({n, ea}), handed_over.push_back({n, ea});
+      {
+        if (!across_ranks)
+          candidates.push_back({n, ea});
+        handed_over.push_back({n, ea});
+      }
+    released_since_search = true;
     ++stats.released_edges;
   }
 
@@ -176,6 +225,8 @@ namespace cfm::dynamics
     x.resize(2 * n);
     for (std::size_t i = 0; i < n; ++i)
       {
+        if (fe[i] < 0 && tool_of[i] < 0)
+          continue; // an imported node: its positions arrive (refresh_imported_positions)
         const double dx = fe[i] >= 0 ? u[2 * fe[i]] : tool_displacement[tool_of[i]][0];
         const double dy = fe[i] >= 0 ? u[2 * fe[i] + 1] : tool_displacement[tool_of[i]][1];
         x[2 * i]     = reference[2 * i] + dx;
@@ -193,7 +244,7 @@ namespace cfm::dynamics
       for (int d = 0; d < 2; ++d)
         {
           const double v = x[2 * i + d];
-          if (fe[i] >= 0)
+          if (tool_of[i] < 0)
             lo[d] = std::min(lo[d], v), hi[d] = std::max(hi[d], v);
           else
             tlo[d] = std::min(tlo[d], v), thi[d] = std::max(thi[d], v);
@@ -208,20 +259,24 @@ namespace cfm::dynamics
     candidates.clear();
     double longest = 0;
     for (const auto &e : edges)
-      longest = std::max(longest, std::hypot(x[2 * e.b] - x[2 * e.a], x[2 * e.b + 1] - x[2 * e.a + 1]));
+      if (e.active)
+        longest = std::max(longest, std::hypot(x[2 * e.b] - x[2 * e.a], x[2 * e.b + 1] - x[2 * e.a + 1]));
     const double bin = longest + 2 * skin;
     std::unordered_map<long long, std::vector<unsigned>> bins;
     auto cell_of = [&](const double v) { return (long long)std::floor(v / bin); };
     auto bin_key = [](const long long i, const long long j) { return i * 1000003LL + j; };
     for (unsigned i = 0; i < fe.size(); ++i)
-      bins[bin_key(cell_of(x[2 * i]), cell_of(x[2 * i + 1]))].push_back(i);
+      if (pairs_here[i])
+        bins[bin_key(cell_of(x[2 * i]), cell_of(x[2 * i + 1]))].push_back(i);
     for (unsigned ei = 0; ei < edges.size(); ++ei)
       {
-        const auto  &e  = edges[ei];
+        const auto &e = edges[ei];
+        if (!e.active)
+          continue;
         const double x0 = std::min(x[2 * e.a], x[2 * e.b]) - skin, x1 = std::max(x[2 * e.a], x[2 * e.b]) + skin;
         const double y0 = std::min(x[2 * e.a + 1], x[2 * e.b + 1]) - skin,
                      y1 = std::max(x[2 * e.a + 1], x[2 * e.b + 1]) + skin;
-        const bool tool_edge = fe[e.a] < 0;
+        const bool tool_edge = tool_of[e.a] >= 0;
         for (long long i = cell_of(x0); i <= cell_of(x1); ++i)
           for (long long j = cell_of(y0); j <= cell_of(y1); ++j)
             {
@@ -233,9 +288,9 @@ namespace cfm::dynamics
                   // Not the edge's own vertices, nor a tool's vertex against a tool.
                   // Nor a node of the edge's own cell, nor one of its paired face
                   // (until released; a release searches again).
-                  if (n == e.a || n == e.b || (tool_edge && fe[n] < 0) ||
-                      (e.cell >= 0 && node_cell[n] == e.cell) ||
-                      (e.partner >= 0 && (edges[e.partner].a == n || edges[e.partner].b == n)))
+                  if (n == e.a || n == e.b || (tool_edge && tool_of[n] >= 0) ||
+                      (e.cell >= 0 && node_cell[n] == e.cell) || e.partner_a == int(n) ||
+                      e.partner_b == int(n))
                     continue;
                   if (x[2 * n] < x0 || x[2 * n] > x1 || x[2 * n + 1] < y0 || x[2 * n + 1] > y1)
                     continue;
@@ -248,6 +303,457 @@ namespace cfm::dynamics
     stats.candidates = candidates.size();
   }
 
+  void Contact::extend_history()
+  {
+    const std::size_t n_local = fe.size();
+    if (n_known >= n_local) // nodes that joined since (released faces): no history yet
+      return;
+    x_previous.resize(2 * n_local);
+    std::copy(x.begin() + 2 * n_known, x.end(), x_previous.begin() + 2 * n_known);
+    last_edge.resize(n_local, -1);
+    last_depth.resize(n_local, 0.0);
+    in_contact.resize(n_local, 0);
+    tangential.resize(n_local, 0.0);
+    n_known = n_local;
+  }
+
+  // Contact on several ranks (a per-rank model; doc/contact.md, "Contact on
+  // several ranks"). Each rank holds the free edges of its own cells and the
+  // faces of the interfaces it owns, and pairs the nodes it owns (rank 0 the tool
+  // vertices) with every edge near them: at each search, every rank sends each
+  // other rank whose nodes' box its edges' boxes (widened by the skin) overlap
+  // those edges with their nodes; between searches the positions of the nodes
+  // sent go the same way every step, and the reactions of the pairs on them come
+  // back. A search is global (any rank's stale list, new faces or a release
+  // anywhere), so that the pairs found are those of one rank.
+  namespace
+  {
+    constexpr std::uint64_t no_key = ~std::uint64_t(0);
+    constexpr int           surface_tag = 0x4353, position_tag = 0x4354, reaction_tag = 0x4355;
+
+    struct NodeRecord
+    {
+      std::uint64_t key;
+      std::int32_t  owner;
+      std::uint32_t vertex;
+      std::int32_t  cell, group;
+      double        x[2], x_previous[2], reference[2], mass;
+    };
+    struct EdgeRecord
+    {
+      std::uint32_t a, b; ///< indices into the message's nodes
+      std::int32_t  group, cell;
+      double        outward, reach;
+      std::uint64_t partner_a, partner_b; ///< keys of the paired face's nodes (no_key: none)
+    };
+    struct HandoverRecord
+    {
+      std::uint64_t node, edge_a, edge_b; ///< keys
+    };
+
+    template <typename T>
+    void put(std::vector<char> &buffer, const T &value)
+    {
+      const char *p = reinterpret_cast<const char *>(&value);
+      buffer.insert(buffer.end(), p, p + sizeof(T));
+    }
+    template <typename T>
+    T take(const char *&p)
+    {
+      T value;
+      std::memcpy(&value, p, sizeof(T));
+      p += sizeof(T);
+      return value;
+    }
+  } // namespace
+
+  bool Contact::needed_over_ranks()
+  {
+    // Several bodies in the whole mesh, faces joined on any rank, or a tool within
+    // reach of the box of every rank's surface nodes.
+    double v[5] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY,
+                   several_bodies || edges_added_here ? 1.0 : 0.0};
+    if (!tools.empty())
+      for (std::size_t i = 0; i < fe.size(); ++i)
+        if (fe[i] >= 0)
+          for (int d = 0; d < 2; ++d)
+            v[d] = std::max(v[d], -x[2 * i + d]), v[2 + d] = std::max(v[2 + d], x[2 * i + d]);
+    MPI_Allreduce(MPI_IN_PLACE, v, 5, MPI_DOUBLE, MPI_MAX, solver_communicator());
+    if (v[4] > 0)
+      return true;
+    if (tools.empty())
+      return false;
+    double tlo[2] = {INFINITY, INFINITY}, thi[2] = {-INFINITY, -INFINITY};
+    for (std::size_t i = 0; i < fe.size(); ++i)
+      if (tool_of[i] >= 0)
+        for (int d = 0; d < 2; ++d)
+          tlo[d] = std::min(tlo[d], x[2 * i + d]), thi[d] = std::max(thi[d], x[2 * i + d]);
+    return tlo[0] <= v[2] + skin && thi[0] >= -v[0] - skin && tlo[1] <= v[3] + skin &&
+           thi[1] >= -v[1] - skin;
+  }
+
+  bool Contact::search_needed_over_ranks(const bool stale)
+  {
+    int any = stale || !searched || released_since_search;
+    MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, solver_communicator());
+    return any != 0;
+  }
+
+  unsigned Contact::add_imported_node(const std::uint64_t key, const int owner, const unsigned vertex,
+                                      const int cell, const int group, const double ref[2],
+                                      const double mass)
+  {
+    const unsigned i = unsigned(fe.size());
+    fe.push_back(-1);
+    tool_of.push_back(-1);
+    reference.push_back(ref[0]);
+    reference.push_back(ref[1]);
+    vertex_key.push_back(vertex);
+    node_group.push_back(group);
+    node_edges.emplace_back();
+    node_cell.push_back(cell);
+    node_key.push_back(key);
+    node_owner.push_back(owner);
+    node_mass.push_back(mass);
+    pairs_here.push_back(0);
+    local_of_key.emplace(key, i);
+    return i;
+  }
+
+  void Contact::import_neighbours_surfaces(const std::vector<double> &u)
+  {
+    const MPI_Comm    comm  = solver_communicator();
+    const std::size_t ranks = std::size_t(n_ranks);
+    released_since_search = edges_added_here = false;
+
+    // The boxes this rank pairs in: its owned nodes (any may be a node of a face
+    // a neighbour holds), and on rank 0 each tool.
+    std::vector<double> mine;
+    if (m.owned_nodes > 0)
+      {
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (std::size_t n = 0; n < m.owned_nodes; ++n)
+          for (int d = 0; d < 2; ++d)
+            {
+              const double v = m.reference_position[2 * n + d] + u[2 * n + d];
+              lo[d] = std::min(lo[d], v), hi[d] = std::max(hi[d], v);
+            }
+        mine.insert(mine.end(), {lo[0], lo[1], hi[0], hi[1]});
+      }
+    if (rank == 0)
+      for (std::size_t t = 0; t < tools.size(); ++t)
+        {
+          double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+          for (std::size_t i = 0; i < fe.size(); ++i)
+            if (tool_of[i] == int(t))
+              for (int d = 0; d < 2; ++d)
+                lo[d] = std::min(lo[d], x[2 * i + d]), hi[d] = std::max(hi[d], x[2 * i + d]);
+          mine.insert(mine.end(), {lo[0], lo[1], hi[0], hi[1]});
+        }
+    const int        n_mine = int(mine.size());
+    std::vector<int> box_count(ranks), box_offset(ranks + 1, 0);
+    MPI_Allgather(&n_mine, 1, MPI_INT, box_count.data(), 1, MPI_INT, comm);
+    for (int r = 0; r < n_ranks; ++r)
+      box_offset[r + 1] = box_offset[r] + box_count[r];
+    std::vector<double> boxes(std::size_t(box_offset[n_ranks]));
+    MPI_Allgatherv(mine.data(), n_mine, MPI_DOUBLE, boxes.data(), box_count.data(), box_offset.data(),
+                   MPI_DOUBLE, comm);
+
+    // Handovers of faces released here whose nodes another rank pairs.
+    std::vector<std::vector<HandoverRecord>> handovers(ranks);
+    {
+      std::vector<std::pair<unsigned, unsigned>> kept;
+      for (const auto &[n, ei] : handed_over)
+        if (pairs_here[n])
+          kept.emplace_back(n, ei);
+        else
+          handovers[std::size_t(node_owner[n])].push_back(
+            {node_key[n], node_key[edges[ei].a], node_key[edges[ei].b]});
+      handed_over = std::move(kept);
+    }
+
+    // What goes to each rank: my edges (not the tools': every rank has those)
+    // whose box, widened by the skin, overlaps one of its boxes.
+    std::vector<std::vector<char>>     out(ranks);
+    std::vector<std::vector<unsigned>> out_nodes(ranks);
+    for (int q = 0; q < n_ranks; ++q)
+      {
+        if (q == rank)
+          continue;
+        std::vector<EdgeRecord>               edge_records;
+        std::vector<NodeRecord>               node_records;
+        std::unordered_map<unsigned, unsigned> index;
+        auto record_of = [&](const unsigned i) {
+          const auto [it, added] = index.emplace(i, unsigned(node_records.size()));
+          if (added)
+            {
+              NodeRecord r{};
+              r.key    = node_key[i];
+              r.owner  = node_owner[i];
+              r.vertex = vertex_key[i];
+              r.cell   = node_cell[i];
+              r.group  = node_group[i];
+              for (int d = 0; d < 2; ++d)
+                r.x[d] = x[2 * i + d], r.x_previous[d] = x_previous[2 * i + d],
+                r.reference[d] = reference[2 * i + d];
+              r.mass = node_mass[i];
+              node_records.push_back(r);
+              out_nodes[std::size_t(q)].push_back(i);
+            }
+          return it->second;
+        };
+        for (const auto &e : edges)
+          {
+            if (!e.held || tool_of[e.a] >= 0)
+              continue;
+            const double x0 = std::min(x[2 * e.a], x[2 * e.b]) - skin, x1 = std::max(x[2 * e.a], x[2 * e.b]) + skin;
+            const double y0 = std::min(x[2 * e.a + 1], x[2 * e.b + 1]) - skin,
+                         y1 = std::max(x[2 * e.a + 1], x[2 * e.b + 1]) + skin;
+            bool near = false;
+            for (int b = box_offset[q]; b < box_offset[q + 1] && !near; b += 4)
+              near = x0 <= boxes[b + 2] && x1 >= boxes[b] && y0 <= boxes[b + 3] && y1 >= boxes[b + 1];
+            if (!near)
+              continue;
+            EdgeRecord r{};
+            r.a         = record_of(e.a);
+            r.b         = record_of(e.b);
+            r.group     = e.group;
+            r.cell      = e.cell;
+            r.outward   = e.outward;
+            r.reach     = e.reach;
+            r.partner_a = e.partner_a >= 0 ? node_key[std::size_t(e.partner_a)] : no_key;
+            r.partner_b = e.partner_b >= 0 ? node_key[std::size_t(e.partner_b)] : no_key;
+            edge_records.push_back(r);
+          }
+        const auto &h = handovers[std::size_t(q)];
+        if (edge_records.empty() && h.empty())
+          continue;
+        auto &buffer = out[std::size_t(q)];
+        put(buffer, std::uint32_t(node_records.size()));
+        put(buffer, std::uint32_t(edge_records.size()));
+        put(buffer, std::uint32_t(h.size()));
+        for (const auto &r : node_records)
+          put(buffer, r);
+        for (const auto &r : edge_records)
+          put(buffer, r);
+        for (const auto &r : h)
+          put(buffer, r);
+      }
+    std::vector<int> send_bytes(ranks), receive_bytes(ranks);
+    for (int q = 0; q < n_ranks; ++q)
+      send_bytes[q] = int(out[q].size());
+    MPI_Alltoall(send_bytes.data(), 1, MPI_INT, receive_bytes.data(), 1, MPI_INT, comm);
+    std::vector<std::vector<char>> in(ranks);
+    std::vector<MPI_Request>       requests;
+    for (int q = 0; q < n_ranks; ++q)
+      if (receive_bytes[q] > 0)
+        {
+          in[q].resize(std::size_t(receive_bytes[q]));
+          requests.emplace_back();
+          MPI_Irecv(in[q].data(), receive_bytes[q], MPI_BYTE, q, surface_tag, comm, &requests.back());
+        }
+    for (int q = 0; q < n_ranks; ++q)
+      if (send_bytes[q] > 0)
+        {
+          requests.emplace_back();
+          MPI_Isend(out[q].data(), send_bytes[q], MPI_BYTE, q, surface_tag, comm, &requests.back());
+        }
+    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+
+    send_peers.clear(), sent_nodes.clear();
+    for (int q = 0; q < n_ranks; ++q)
+      if (!out_nodes[q].empty())
+        send_peers.push_back(q), sent_nodes.push_back(std::move(out_nodes[q]));
+
+    // What came in, in rank order: nodes (mine, or imported), then edges (new
+    // ones appended: indices in pairs' histories stay), then handovers.
+    for (auto &e : edges)
+      if (!e.held)
+        e.active = 0;
+    receive_peers.clear(), received_nodes.clear(), received_from_source.clear();
+    const std::size_t                       known = fe.size();
+    std::unordered_set<unsigned>            sourced;
+    std::vector<std::pair<unsigned, NodeRecord>> imported_states; ///< first sender's record
+    for (int q = 0; q < n_ranks; ++q)
+      {
+        if (in[q].empty())
+          continue;
+        const char    *p  = in[q].data();
+        const unsigned nn = take<std::uint32_t>(p), ne = take<std::uint32_t>(p), nh = take<std::uint32_t>(p);
+        std::vector<unsigned>      local(nn);
+        std::vector<unsigned char> source(nn, 0);
+        for (unsigned k = 0; k < nn; ++k)
+          {
+            const NodeRecord r = take<NodeRecord>(p);
+            unsigned         i;
+            if (const auto it = local_of_key.find(r.key); it != local_of_key.end())
+              i = it->second;
+            else if (const auto jt = live_node_of_key.find(r.key); jt != live_node_of_key.end())
+              i = add_mesh_node(jt->second, r.group);
+            else
+              i = add_imported_node(r.key, r.owner, r.vertex, r.cell, r.group, r.reference, r.mass);
+            local[k] = i;
+            if (fe[i] < 0 && tool_of[i] < 0 && sourced.insert(i).second)
+              {
+                source[k] = 1;
+                imported_states.emplace_back(i, r);
+              }
+          }
+        for (unsigned k = 0; k < ne; ++k)
+          {
+            const EdgeRecord r = take<EdgeRecord>(p);
+            const unsigned   a = local[r.a], b = local[r.b];
+            auto partner = [&](const std::uint64_t key) {
+              if (key == no_key)
+                return -1;
+              const auto it = local_of_key.find(key);
+              return it == local_of_key.end() ? -1 : int(it->second);
+            };
+            const auto key = std::make_pair(node_key[a], node_key[b]);
+            const auto it  = imported_edge.find(key);
+            unsigned   ei;
+            if (it != imported_edge.end())
+              ei = it->second;
+            else
+              {
+                ei = unsigned(edges.size());
+                edges.push_back({a, b, r.outward, r.group, r.cell, r.reach, -1, -1, -1, 0, 1});
+                node_edges[a].push_back(ei);
+                node_edges[b].push_back(ei);
+                imported_edge.emplace(key, ei);
+              }
+            edges[ei].active    = 1;
+            edges[ei].partner_a = partner(r.partner_a);
+            edges[ei].partner_b = partner(r.partner_b);
+          }
+        for (unsigned k = 0; k < nh; ++k)
+          {
+            const HandoverRecord r  = take<HandoverRecord>(p);
+            const auto           it = local_of_key.find(r.node);
+            const auto           jt = imported_edge.find({r.edge_a, r.edge_b});
+            if (it != local_of_key.end() && pairs_here[it->second] && jt != imported_edge.end())
+              handed_over.emplace_back(it->second, jt->second);
+          }
+        if (nn > 0)
+          {
+            receive_peers.push_back(q);
+            received_nodes.push_back(std::move(local));
+            received_from_source.push_back(std::move(source));
+          }
+      }
+    // Positions: of mesh nodes that joined from this rank's u, of imported ones as
+    // sent (their previous positions too: what the pairs' steps are measured from).
+    x.resize(2 * fe.size());
+    for (std::size_t i = known; i < fe.size(); ++i)
+      if (fe[i] >= 0)
+        for (int d = 0; d < 2; ++d)
+          x[2 * i + d] = reference[2 * i + d] + u[2 * std::size_t(fe[i]) + d];
+    for (const auto &[i, r] : imported_states)
+      for (int d = 0; d < 2; ++d)
+        x[2 * i + d] = r.x[d];
+    extend_history();
+    for (const auto &[i, r] : imported_states)
+      for (int d = 0; d < 2; ++d)
+        x_previous[2 * i + d] = r.x_previous[d];
+    for (const auto &e : edges)
+      stats.imported_edges += !e.held && e.active;
+    size_exchange_buffers();
+  }
+
+  void Contact::size_exchange_buffers()
+  {
+    inbox.resize(receive_peers.size());
+    for (std::size_t r = 0; r < receive_peers.size(); ++r)
+      inbox[r].resize(2 * received_nodes[r].size());
+    outbox.resize(send_peers.size());
+    for (std::size_t s = 0; s < send_peers.size(); ++s)
+      outbox[s].resize(2 * sent_nodes[s].size());
+  }
+
+  namespace
+  {
+    /// Sends each buffer of `out` to its peer and receives each of `in` from its,
+    /// sizes known on both sides.
+    void exchange(std::vector<std::vector<double>> &out, const std::vector<int> &out_peers,
+                  std::vector<std::vector<double>> &in, const std::vector<int> &in_peers, const int tag)
+    {
+      const MPI_Comm           comm = solver_communicator();
+      std::vector<MPI_Request> requests(in.size() + out.size());
+      for (std::size_t r = 0; r < in.size(); ++r)
+        MPI_Irecv(in[r].data(), int(in[r].size()), MPI_DOUBLE, in_peers[r], tag, comm, &requests[r]);
+      for (std::size_t s = 0; s < out.size(); ++s)
+        MPI_Isend(out[s].data(), int(out[s].size()), MPI_DOUBLE, out_peers[s], tag, comm,
+                  &requests[in.size() + s]);
+      MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    }
+  } // namespace
+
+  void Contact::refresh_imported_positions()
+  {
+    for (std::size_t s = 0; s < send_peers.size(); ++s)
+      for (std::size_t k = 0; k < sent_nodes[s].size(); ++k)
+        for (int d = 0; d < 2; ++d)
+          outbox[s][2 * k + d] = x[2 * sent_nodes[s][k] + d];
+    exchange(outbox, send_peers, inbox, receive_peers, position_tag);
+    for (std::size_t r = 0; r < receive_peers.size(); ++r)
+      for (std::size_t k = 0; k < received_nodes[r].size(); ++k)
+        if (received_from_source[r][k])
+          for (int d = 0; d < 2; ++d)
+            x[2 * received_nodes[r][k] + d] = inbox[r][2 * k + d];
+  }
+
+  void Contact::return_imported_forces()
+  {
+    for (std::size_t r = 0; r < receive_peers.size(); ++r)
+      for (std::size_t k = 0; k < received_nodes[r].size(); ++k)
+        for (int d = 0; d < 2; ++d)
+          inbox[r][2 * k + d] = received_from_source[r][k] ? force[2 * received_nodes[r][k] + d] : 0.0;
+    exchange(inbox, receive_peers, outbox, send_peers, reaction_tag);
+    for (std::size_t s = 0; s < send_peers.size(); ++s)
+      for (std::size_t k = 0; k < sent_nodes[s].size(); ++k)
+        for (int d = 0; d < 2; ++d)
+          force[2 * sent_nodes[s][k] + d] += outbox[s][2 * k + d];
+  }
+
+  void Contact::sum_tool_forces_over_ranks()
+  {
+    std::vector<double> sums;
+    for (const auto &tf : tool_forces)
+      sums.insert(sums.end(), {tf[0], tf[1]});
+    sums.push_back(double(stats.active));
+    MPI_Allreduce(MPI_IN_PLACE, sums.data(), int(sums.size()), MPI_DOUBLE, MPI_SUM, solver_communicator());
+    for (std::size_t t = 0; t < tool_forces.size(); ++t)
+      tool_forces[t] = {sums[2 * t], sums[2 * t + 1]};
+    most_active_over_ranks = std::max(most_active_over_ranks, std::size_t(sums.back() + 0.5));
+  }
+
+  ContactStatistics Contact::statistics_over_ranks() const
+  {
+    ContactStatistics g = stats;
+    if (!across_ranks)
+      return g;
+    double sums[7] = {double(stats.candidates), double(stats.active), double(stats.released_edges),
+                      stats.friction_work, stats.normal_sum, stats.tangential_sum,
+                      double(stats.imported_edges)};
+    double most[4] = {double(stats.searches), stats.max_penetration, stats.max_penetration_per_edge,
+                      stats.seconds};
+    MPI_Allreduce(MPI_IN_PLACE, sums, 7, MPI_DOUBLE, MPI_SUM, solver_communicator());
+    MPI_Allreduce(MPI_IN_PLACE, most, 4, MPI_DOUBLE, MPI_MAX, solver_communicator());
+    g.candidates     = std::size_t(sums[0] + 0.5);
+    g.active         = std::size_t(sums[1] + 0.5);
+    g.released_edges = std::size_t(sums[2] + 0.5);
+    g.friction_work  = sums[3];
+    g.normal_sum     = sums[4];
+    g.tangential_sum = sums[5];
+    g.imported_edges = std::size_t(sums[6] + 0.5);
+    g.searches       = std::size_t(most[0] + 0.5);
+    g.max_penetration = most[1];
+    g.max_penetration_per_edge = most[2];
+    g.seconds        = most[3];
+    g.max_active     = most_active_over_ranks;
+    return g;
+  }
+
   double Contact::add_forces(const std::vector<double> &u, std::vector<double> &f, const double dt)
   {
     const auto t0 = std::chrono::steady_clock::now();
@@ -257,22 +763,35 @@ namespace cfm::dynamics
       {
         if (!tools.empty())
           update_positions(u);
-        needed = several_bodies || tools_within_reach();
+        needed = across_ranks ? needed_over_ranks() : several_bodies || tools_within_reach();
         if (!needed)
           return 0.0;
       }
-    const std::size_t n_local = fe.size();
     update_positions(u);
-    if (n_known < n_local) // nodes that joined since (released faces): no history yet
+    extend_history();
+    // Verlet list: search again once any node has moved skin/2 since.
+    bool stale = !searched;
+    for (std::size_t i = 0; i < fe.size() && !stale; ++i)
       {
-        x_previous.resize(2 * n_local);
-        std::copy(x.begin() + 2 * n_known, x.end(), x_previous.begin() + 2 * n_known);
-        last_edge.resize(n_local, -1);
-        last_depth.resize(n_local, 0.0);
-        in_contact.resize(n_local, 0);
-        tangential.resize(n_local, 0.0);
-        n_known = n_local;
+        const double dx = x[2 * i] - x_at_search[2 * i], dy = x[2 * i + 1] - x_at_search[2 * i + 1];
+        stale = dx * dx + dy * dy > 0.25 * skin * skin;
       }
+    if (across_ranks)
+      {
+        // Every rank searches when any must: its neighbours' surfaces come in again.
+        if (search_needed_over_ranks(stale))
+          {
+            import_neighbours_surfaces(u);
+            extend_history();
+            search();
+          }
+        else
+          refresh_imported_positions();
+      }
+    else if (stale)
+      search();
+    const std::size_t n_local = fe.size();
+
     // Faces released while pressed together (the law's penalty held them a little
     // inside each other): each node may start a contact pair as deep as it lies
     // behind its former partner face now, or it would pass through that face.
@@ -281,6 +800,8 @@ namespace cfm::dynamics
     handover.assign(n_local, 0);
     for (const auto &[n, ei] : handed_over)
       {
+        if (!pairs_here[n]) // (its rank had it with the search)
+          continue;
         const auto  &e  = edges[ei];
         const double tx = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
         const double len = std::hypot(tx, ty);
@@ -292,15 +813,6 @@ namespace cfm::dynamics
           handover_depth[n] = -g, handover_edge[n] = int(ei);
       }
     handed_over.clear();
-    // Verlet list: search again once any node has moved skin/2 since.
-    bool stale = !searched;
-    for (std::size_t i = 0; i < n_local && !stale; ++i)
-      {
-        const double dx = x[2 * i] - x_at_search[2 * i], dy = x[2 * i + 1] - x_at_search[2 * i + 1];
-        stale = dx * dx + dy * dy > 0.25 * skin * skin;
-      }
-    if (stale)
-      search();
 
     // Which edge each node pairs with (doc/contact.md, "Pairing"). A node may pair
     // with an edge it lies behind (g < 0) and projects onto (0 <= s <= 1): the one it
@@ -317,7 +829,7 @@ namespace cfm::dynamics
     constexpr double end_tolerance = 1e-9;
     passed.assign(n_local, 0);
     for (std::size_t i = 0; i < n_local; ++i)
-      if (last_edge[i] >= 0)
+      if (last_edge[i] >= 0 && pairs_here[i])
         {
           const auto  &e  = edges[last_edge[i]];
           const double tx = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
@@ -332,8 +844,7 @@ namespace cfm::dynamics
         // the paired face's own nodes): integer tests, then the sign of the cross
         // product, before any square root.
         const auto &e = edges[ei];
-        if ((e.cell >= 0 && node_cell[n] == e.cell) ||
-            (e.partner >= 0 && (edges[e.partner].a == n || edges[e.partner].b == n)))
+        if ((e.cell >= 0 && node_cell[n] == e.cell) || e.partner_a == int(n) || e.partner_b == int(n))
           continue;
         const double tx = x[2 * e.b] - x[2 * e.a], ty = x[2 * e.b + 1] - x[2 * e.a + 1];
         const double rx = x[2 * n] - x[2 * e.a], ry = x[2 * n + 1] - x[2 * e.a + 1];
@@ -444,6 +955,8 @@ namespace cfm::dynamics
     force.assign(2 * n_local, 0.0);
     for (std::size_t i = 0; i < n_local; ++i)
       {
+        if (!pairs_here[i])
+          continue;
         const int ei = best_edge[i];
         // A pair that ends, or moves to an edge that does not continue it, lets its
         // friction spring go (|T| <= mu F = 0 out of contact): its energy is booked
@@ -480,7 +993,8 @@ namespace cfm::dynamics
                                        (x_previous[2 * i + 1] - x_previous[2 * e.a + 1]) * ptx) *
                                       e.outward / std::hypot(ptx, pty);
             const double rate = (g - g_previous) / dt;
-            const double mass = fe[i] >= 0 ? m.mass[fe[i]] : m.mass[fe[e.a] >= 0 ? fe[e.a] : fe[e.b]];
+            const double mass = node_mass[i] > 0 ? node_mass[i] :
+                                node_mass[e.a] > 0 ? node_mass[e.a] : node_mass[e.b];
             F                 = std::max(0.0, F - 2 * damping_ratio * std::sqrt(k * mass) * rate);
             dissipated -= (F + k * g) * (g - g_previous);
           }
@@ -515,11 +1029,15 @@ namespace cfm::dynamics
         stats.max_penetration          = std::max(stats.max_penetration, -g);
         stats.max_penetration_per_edge = std::max(stats.max_penetration_per_edge, -g / len);
       }
+    if (across_ranks) // the reactions on imported nodes go back to their ranks
+      return_imported_forces();
     for (std::size_t i = 0; i < n_local; ++i)
       if (fe[i] >= 0)
         f[2 * fe[i]] += force[2 * i], f[2 * fe[i] + 1] += force[2 * i + 1];
-      else
+      else if (tool_of[i] >= 0)
         tool_forces[tool_of[i]][0] += force[2 * i], tool_forces[tool_of[i]][1] += force[2 * i + 1];
+    if (across_ranks)
+      sum_tool_forces_over_ranks();
     x_previous = x;
     stats.max_active    = std::max(stats.max_active, stats.active);
     stats.friction_work = dissipated;
@@ -591,6 +1109,31 @@ namespace cfm::dynamics
     a.value("several_bodies", several_bodies);
     a.value("dissipated", dissipated);
     a.value("statistics", stats);
+    // Identities, and across ranks what was imported and the exchange lists.
+    a.vector("node_key", node_key);
+    a.vector("node_owner", node_owner);
+    a.vector("node_mass", node_mass);
+    a.vector("pairs_here", pairs_here);
+    a.vector("send_peers", send_peers);
+    a.vector("receive_peers", receive_peers);
+    a.nested("sent_nodes", sent_nodes);
+    a.nested("received_nodes", received_nodes);
+    a.nested("received_from_source", received_from_source);
+    a.value("released_since_search", released_since_search);
+    a.value("edges_added_here", edges_added_here);
+    a.value("most_active_over_ranks", most_active_over_ranks);
+    if (!a.saving())
+      {
+        local_of_key.clear(), imported_edge.clear();
+        if (across_ranks)
+          for (std::size_t i = 0; i < node_key.size(); ++i)
+            if (tool_of[i] < 0)
+              local_of_key.emplace(node_key[i], unsigned(i));
+        for (std::size_t e = 0; e < edges.size(); ++e)
+          if (!edges[e].held)
+            imported_edge.emplace(std::make_pair(node_key[edges[e].a], node_key[edges[e].b]), unsigned(e));
+        size_exchange_buffers();
+      }
     a.leave();
   }
 } // namespace cfm::dynamics

@@ -54,15 +54,21 @@ namespace cfm::dynamics
       throw std::invalid_argument("tools act through contact: set Contact = true");
     if (settings.contact)
       {
-        if (mpi_size() > 1)
-          throw std::invalid_argument("contact runs on one MPI rank for now");
+        if (mpi_size() > 1 && !m.partitioned)
+          throw std::invalid_argument("contact on several MPI ranks runs on the per-rank model "
+                                      "(set 'Simulation/MPI model = per rank')");
         double k = settings.contact_stiffness;
         if (k <= 0)
           for (const auto &r : m.regions)
             k = std::max(k, r.material.youngs_modulus * m.thickness);
         double skin = settings.contact_skin, mean = 0;
-        for (std::size_t c = 0; c < m.n_cells; ++c)
-          mean += std::sqrt(2 * m.cell_volume[c] / m.thickness) / m.n_cells;
+        // (Of a part: its owned cells' share of the whole mesh's mean.)
+        const std::size_t counted = m.partitioned ? m.owned_cells : m.n_cells;
+        const double      all     = double(m.partitioned ? m.total_cells : m.n_cells);
+        for (std::size_t c = 0; c < counted; ++c)
+          mean += std::sqrt(2 * m.cell_volume[c] / m.thickness) / all;
+        if (m.partitioned)
+          sum_over_ranks(&mean, 1, partition);
         if (skin <= 0)
           skin = 0.25 * mean;
         // Coulomb coefficients between groups: regions among themselves the contact
@@ -124,6 +130,7 @@ namespace cfm::dynamics
           if (m.cell_private_nodes[c])
             for (int j = 0; j < 3; ++j)
               extra = std::max(extra, 4 * k / m.mass[m.cell_nodes[3 * c + j]]);
+        max_over_ranks(&extra, 1, partition);
         dt_bound = 2 / std::sqrt(4 / (dt_bound * dt_bound) + extra);
         // A damped oscillator under central differences is stable for
         // omega dt <= 2 (sqrt(1 + zeta^2) - zeta).
@@ -1249,7 +1256,8 @@ namespace cfm::dynamics
     // (update_frame_turns): a hinge's faces may have turned far apart about its
     // intact point, and their bare mid-plane could read an opening as closure.
     constexpr double release_opening = 0.05;
-    const std::size_t n_edges = m.n_interface_points / 2;
+    // (A part: the edges of its own points; both points of an edge have one owner.)
+    const std::size_t n_edges = (m.partitioned ? m.owned_points : m.n_interface_points) / 2;
     const unsigned char *broken = state.broken.data();
     for (std::size_t e = 0; e < n_edges; ++e)
       if (released[2 * e] == 0 && broken[2 * e] && broken[2 * e + 1])
@@ -1378,6 +1386,8 @@ namespace cfm::dynamics
         for (const unsigned n : contact->mesh_nodes())
           contact_force[2 * n] = contact_force[2 * n + 1] = 0.0;
         contact_energy = contact->add_forces(u, contact_force, dt);
+        if (contact->distributed()) // the forces on ghost nodes go to their owners
+          partition.displacement.run(contact_force, true);
       }
     const double    alpha = settings.local_damping;
     double          power = 0, damping_power = 0, absorbed_power = 0, kinetic = 0;
@@ -1567,6 +1577,8 @@ namespace cfm::dynamics
       advance_rigid_bodies(tau, rate, first, dt_v, power, damping_power, kinetic, unbalanced, n_unbalanced);
 
     // Tools: the bodies pushed them with the contact forces of this step's start;
+    // (across ranks every rank moves every tool with the summed push, and rank 0
+    // alone books its power, so that the sum over ranks counts it once);
     // they move to t + dt (velocity: prescribed at t + dt/2; force: a rigid body of
     // its mass under F(t) and the bodies' push). Their work on the bodies is the
     // power -F_on_tool . v_mid, integrated like that of loads and supports.
@@ -1585,7 +1597,8 @@ namespace cfm::dynamics
                 const double applied = tool.force[d] ? (*tool.force[d])(0, 0, tau) : 0.0;
                 v_new[d]             = ts.v[d] + dt_v * (applied + push[d]) / ts.mass;
                 if constexpr (measure)
-                  unbalanced += (applied + push[d]) * (applied + push[d]), n_unbalanced += 1;
+                  if (partition.rank == 0)
+                    unbalanced += (applied + push[d]) * (applied + push[d]), n_unbalanced += 1;
               }
           }
         double tool_power = 0;
@@ -1596,7 +1609,8 @@ namespace cfm::dynamics
             ts.v[d] = v_new[d];
             ts.d[d] += dt * v_new[d];
           }
-        power += tool_power;
+        if (partition.rank == 0)
+          power += tool_power;
         if (!first)
           ts.work += 0.5 * dt * (ts.power_previous + tool_power);
         ts.power_previous = tool_power;
@@ -1628,8 +1642,12 @@ namespace cfm::dynamics
         // Sums over this rank's cells, points and nodes, then over ranks in one call.
         const std::size_t nb = m.boundaries.size();
         // + broken in tension, in shear; + the unbalanced-force sums
-        std::vector<double> sums(8 + 5 * nb + 2 + 4 + 1, 0.0);
-        const std::size_t   absorbed_sum = sums.size() - 1;
+        // + contact: stored energy, dissipated (friction, released faces)
+        std::vector<double> sums(8 + 5 * nb + 2 + 4 + 1 + 2, 0.0);
+        const std::size_t   absorbed_sum = sums.size() - 3, contact_sum = sums.size() - 2;
+        if (contact)
+          sums[contact_sum]     = contact_energy,
+          sums[contact_sum + 1] = contact->friction_work() + released_energy;
         sums[absorbed_sum] = -absorbed_work;
         const std::size_t   by_mode = 8 + 5 * nb, forces = by_mode + 2;
         sums[forces] = unbalanced, sums[forces + 1] = n_unbalanced;
@@ -1671,6 +1689,12 @@ namespace cfm::dynamics
                 }
           }
         sum_over_ranks(sums.data(), sums.size(), partition);
+        if (contact && contact->distributed()) // what the summary reports, of the whole model
+          {
+            contact_totals          = contact->statistics_over_ranks();
+            released_energy_overall = released_energy;
+            sum_over_ranks(&released_energy_overall, 1, partition);
+          }
         // The fields the laws summarise: sums, then largest values, over my points.
         std::vector<double> field_sum(law_summary_list.size(), 0.0),
           field_max(law_summary_list.size(), -std::numeric_limits<double>::infinity());
@@ -1703,12 +1727,12 @@ namespace cfm::dynamics
           r.initial_energy = sums[0] + sums[1] + sums[2] + sums[5];
         r.bulk_elastic         = sums[1];
         r.interface_elastic    = sums[2];
-        r.contact_elastic      = contact_energy; // one rank
+        r.contact_elastic      = sums[contact_sum];
         r.external_work        = sums[3];
         r.damping_dissipated   = sums[4];
         r.absorbed             = sums[absorbed_sum];
         r.interface_dissipated = sums[5] +
-                                 (contact ? contact->friction_work() + released_energy : 0.0);
+                                 sums[contact_sum + 1];
         r.damaged              = std::size_t(sums[6] + 0.5);
         r.broken               = std::size_t(sums[7] + 0.5);
         r.broken_in_tension    = std::size_t(sums[by_mode] + 0.5);

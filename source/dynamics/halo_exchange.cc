@@ -215,8 +215,11 @@ namespace cfm::dynamics
       std::make_shared<PartitionerHalo>(2 * total[0], nodes_begin, nodes_end, node_values, comm);
     p.shared_force.halo =
       std::make_shared<PartitionerHalo>(2 * total[0], nodes_begin, nodes_end, shared_values, comm);
-    p.point_force.halo = std::make_shared<PartitionerHalo>(
-      4 * total[1], 4 * offset[1], 4 * (offset[1] + m.owned_points), point_values, comm);
+    // (deal.II's index owner dictionary divides by the size of the index space: a
+    // model without interface points has no point exchange at all.)
+    if (total[1] > 0)
+      p.point_force.halo = std::make_shared<PartitionerHalo>(
+        4 * total[1], 4 * offset[1], 4 * (offset[1] + m.owned_points), point_values, comm);
     return p;
   }
 } // namespace cfm::dynamics

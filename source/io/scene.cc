@@ -184,7 +184,8 @@ namespace cfm::io
       prm.add_parameter("Contact", e.contact,
                         "Penalty contact with Coulomb friction between free edges: the outer "
                         "edges of the mesh and the faces of interfaces that have separated "
-                        "(node to edge, both ways; one MPI rank). Off: no search at all.");
+                        "(node to edge, both ways; on several MPI ranks with the per-rank model). "
+                        "Off: no search at all.");
       prm.add_parameter("Contact stiffness [N/m]", e.contact_stiffness,
                         "Penalty per node; 0: E x thickness of the stiffest region.",
                         Patterns::Double(0, max_double));
@@ -198,13 +199,14 @@ namespace cfm::io
                         Patterns::Double(0, 1));
       prm.add_parameter("MPI model", e.mpi_model,
                         "How a run on several MPI ranks holds the model. replicated: every "
-                        "rank holds the whole model and computes its share (every feature). "
-                        "per rank: each rank holds only its METIS part of the mesh and one "
-                        "ghost layer, so that memory per rank falls with the ranks (issue 11; "
-                        "for now without contact, probes, absorbing boundaries, a damped-"
-                        "relaxation start, and the crack_tip and fragments monitors, which are "
-                        "refused; a static start solves on the ranks with Trilinos). Both "
-                        "give the answers of one rank to round-off.",
+                        "rank holds the whole model and computes its share (every feature but "
+                        "contact). per rank: each rank holds only its METIS part of the mesh "
+                        "and one ghost layer, so that memory per rank falls with the ranks, "
+                        "and contact runs across the ranks (issue 11; for now without probes, "
+                        "absorbing boundaries, a damped-relaxation start, and the crack_tip "
+                        "and fragments monitors, which are refused; a static start solves on "
+                        "the ranks with Trilinos). Both give the answers of one rank to "
+                        "round-off.",
                         Patterns::Selection("replicated|per rank"));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
       prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");

@@ -637,6 +637,28 @@ namespace cfm::model
           b.edge_nodes.insert(b.edge_nodes.end(), e.begin(), e.end());
         model.boundaries.push_back(std::move(b));
       }
+    // Bodies of the whole mesh (union-find over its vertices), so that every
+    // rank's part knows whether separate bodies can meet.
+    {
+      std::vector<unsigned> parent(file_mesh.vertices.size());
+      std::iota(parent.begin(), parent.end(), 0u);
+      auto root = [&](unsigned i) {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      };
+      std::vector<unsigned char> used(parent.size(), 0);
+      for (const auto &t : file_mesh.triangles)
+        for (int j = 0; j < 3; ++j)
+          {
+            used[t[j]] = 1;
+            if (j > 0)
+              parent[root(t[j])] = root(t[0]);
+          }
+      model.bodies = 0;
+      for (unsigned v = 0; v < parent.size(); ++v)
+        model.bodies += used[v] && root(v) == v;
+    }
     return model;
   }
 

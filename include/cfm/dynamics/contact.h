@@ -10,7 +10,11 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace cfm::dynamics
@@ -22,6 +26,7 @@ namespace cfm::dynamics
     std::size_t active = 0;                ///< pairs in contact at the last evaluation
     std::size_t max_active = 0;
     std::size_t released_edges = 0;        ///< interface edges handed to contact
+    std::size_t imported_edges = 0;        ///< neighbours' edges imported, summed over the searches
     double      max_penetration = 0;       ///< [m]
     double      max_penetration_per_edge = 0; ///< penetration / edge length
     double      seconds = 0;               ///< wall time in search and forces
@@ -84,12 +89,21 @@ namespace cfm::dynamics
     std::size_t n_tools() const { return tools.size(); }
     const ContactTool &tool(std::size_t t) const { return tools[t]; }
 
-    /// Energy dissipated by friction so far [J].
+    /// Energy dissipated by friction so far [J] (a per-rank model on several
+    /// ranks: this rank's share; the solver sums them).
     double friction_work() const { return dissipated; }
     /// Mesh nodes that contact may push now (free-edge nodes).
     const std::vector<unsigned> &mesh_nodes() const { return fe_nodes; }
     double stiffness() const { return k; }
+    /// This rank's statistics (the whole model's on one rank).
     const ContactStatistics &statistics() const { return stats; }
+    /// The statistics of the whole model: this rank's summed (counts, forces) or
+    /// maximised (penetrations, wall time) over the ranks. Collective.
+    ContactStatistics statistics_over_ranks() const;
+    /// True for a per-rank model on several ranks: every rank holds the free
+    /// surfaces of its own cells and imports its neighbours' near its nodes at
+    /// each search (doc/contact.md, "Contact on several ranks").
+    bool distributed() const { return across_ranks; }
     /// True while contact cannot happen (one intact body, no released interface, no
     /// tool within reach): add_forces then returns at once, without a search.
     bool idle() const { return !needed; }
@@ -105,15 +119,29 @@ namespace cfm::dynamics
       unsigned a, b;    ///< local nodes, a -> b
       double   outward; ///< +1 if (dy, -dx) of a -> b points out of its body
       int      group;
-      int      cell;    ///< its cell (-1: a tool's edge)
+      int      cell;    ///< its cell, as a mesh triangle (-1: a tool's edge)
       double   reach;   ///< deepest penetration it pairs with: half its cell's height [m]
       int      partner; ///< the paired face of a broken, not yet released interface, or -1
+      /// The local nodes of that paired face (-1: none, or not known here): a node
+      /// of it is not this edge's contact until the release.
+      int           partner_a, partner_b;
+      unsigned char held;   ///< this rank's own (1), or a neighbour's imported at a search (0)
+      unsigned char active; ///< searched: every own edge, the imported ones of the last search
     };
     unsigned add_mesh_node(unsigned fe_node, int group);
     void     add_edge(unsigned a, unsigned b, double outward, int group, int cell);
     void     update_positions(const std::vector<double> &u);
+    void     extend_history();
     void     search();
     bool     tools_within_reach() const;
+    // Across ranks (contact.cc, "Contact on several ranks").
+    bool needed_over_ranks();
+    bool search_needed_over_ranks(bool stale);
+    void import_neighbours_surfaces(const std::vector<double> &u);
+    void size_exchange_buffers();
+    void refresh_imported_positions();
+    void return_imported_forces();
+    void sum_tool_forces_over_ranks();
 
     const model::Model      &m;
     double                   k, skin, damping_ratio;
@@ -159,6 +187,39 @@ namespace cfm::dynamics
     std::vector<double>        force; ///< 2 per local node, this evaluation
 
     std::vector<std::pair<unsigned, unsigned>> candidates; ///< (local node, edge)
+
+    // Identities and ownership, per local node: a key that every rank gives the
+    // same node (a mesh node's Model::node_key, a tool vertex's tool and index),
+    // the rank that pairs it with edges (a mesh node's owner; a tool vertex:
+    // rank 0), its mass (a tool vertex: 0). A local node is a mesh node of this
+    // rank's model (fe >= 0), a tool vertex (tool_of >= 0), or an imported one
+    // that only a neighbour's model holds (both -1): its positions arrive.
+    std::vector<std::uint64_t> node_key;
+    std::vector<int>           node_owner;
+    std::vector<double>        node_mass;
+    std::vector<unsigned char> pairs_here; ///< this rank pairs the node with edges
+
+    // Across ranks.
+    bool     across_ranks = false;
+    int      rank = 0, n_ranks = 1;
+    unsigned n_vertices = 0; ///< of the whole mesh: tool vertices' keys follow
+    std::unordered_map<std::uint64_t, unsigned> local_of_key;      ///< local node by key
+    std::unordered_map<std::uint64_t, unsigned> live_node_of_key; ///< owned and ghost model nodes
+    std::map<std::pair<std::uint64_t, std::uint64_t>, unsigned> imported_edge; ///< by its nodes' keys
+    /// Per neighbour this rank sends surfaces to: the local nodes whose positions
+    /// go there each step (and whose forces come back); per neighbour it imports
+    /// from: the local node of each node it sent, and whether this rank takes that
+    /// node's positions from it (an imported node, from its first sender).
+    std::vector<int>                        send_peers, receive_peers;
+    std::vector<std::vector<unsigned>>      sent_nodes, received_nodes;
+    std::vector<std::vector<unsigned char>> received_from_source;
+    std::vector<std::vector<double>>        inbox, outbox; ///< per receive / send peer
+    std::size_t most_active_over_ranks = 0; ///< the most pairs at one evaluation, all ranks
+    unsigned add_imported_node(std::uint64_t key, int owner, unsigned vertex, int cell, int group,
+                               const double reference[2], double mass);
+    bool released_since_search = false; ///< a face pair released here since the last search
+    bool edges_added_here      = false; ///< faces joined here (before contact was needed)
+
     bool   searched = false, needed = false;
     std::size_t n_known = 0; ///< local nodes with a history (x_previous, pair)
     bool   several_bodies = false;

@@ -233,13 +233,18 @@ namespace cfm::dynamics
     /// What Measurements::law_field_summary holds, entry by entry.
     const std::vector<LawFieldSummary> &law_summaries() const { return law_summary_list; }
     /// Contact counters (null without contact).
+    /// (Across ranks: of the whole model at the last measured step.)
     const ContactStatistics *contact_statistics() const
     {
-      return contact ? &contact->statistics() : nullptr;
+      return !contact ? nullptr : contact->distributed() ? &contact_totals : &contact->statistics();
     }
     /// Energy the law still held in interface edges when they were handed to
-    /// contact, booked as dissipated [J] (this rank's edges).
-    double released_interface_energy() const { return released_energy; }
+    /// contact, booked as dissipated [J] (across ranks: of the whole model at the
+    /// last measured step).
+    double released_interface_energy() const
+    {
+      return contact && contact->distributed() ? released_energy_overall : released_energy;
+    }
     std::size_t n_tools() const { return tool_state.size(); }
     /// Tool t's outline where it is now [m] (closed: the last vertex joins the first).
     std::vector<std::array<double, 2>> tool_outline(std::size_t t) const
@@ -395,6 +400,8 @@ namespace cfm::dynamics
     std::vector<double>                dashpot_v_old; ///< 2 per dashpot: v at the step's start
     double absorbed_work = 0, absorbed_power_previous = 0;
     double                     released_energy = 0; ///< stored in them when released [J]
+    double            released_energy_overall = 0; ///< over the ranks, last measured step
+    ContactStatistics contact_totals;              ///< over the ranks, last measured step
     std::vector<double>        damage_time, failure_time; ///< per point [s], -1: not yet
     void release_separated_interfaces();
     InterfaceState      state;

@@ -131,6 +131,10 @@ namespace cfm::model
     /// Over all ranks (= n_cells, n_interface_points for a whole model; a part's
     /// are set by whoever distributed it, dynamics::count_over_ranks).
     std::size_t total_cells = 0, total_points = 0;
+    /// Bodies of the whole mesh: its cells joined through shared vertices (a
+    /// part's, from the whole mesh it was cut from; contact searches only where
+    /// there are several, or released interfaces, or tools).
+    std::size_t bodies = 0;
     /// Identities that do not depend on the partition (partitioned only): a node
     /// of a breakable cell is (mesh triangle, corner), an elastic node (mesh vertex,
     /// group); a point is (its first cell's mesh triangle, edge, end). What the
