@@ -204,6 +204,29 @@ add_test(NAME mpi_per_rank_pmma_strip_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
          --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
          --set "Initial state/Type = rest" --set "Output/Monitors = energy, boundary forces, law fields"
          --set "Boundary top/y = 0.14e-3 * min(t / 10e-6, 1)" --set "Boundary bottom/y = -0.14e-3 * min(t / 10e-6, 1)")
+# Absorbing boundaries on a part (a part holds its own cells' boundary edges; an
+# elastic node on the partition boundary gets the rest of its dashpot through the
+# shared-force exchange): the strip's wave, elastic, into dashpots on its right
+# end and along its bottom (3.6 J of 4.9 J absorbed by 1.2 ms; leaving the
+# exchange out puts the 2-rank run 7e-10 off). Probes on a part: a point and the
+# vertices of the strip's right side (both halves' copies of a vertex: the
+# cell of the whole model's choice), on 3 ranks.
+foreach(ranks 2 4)
+  add_test(NAME mpi_per_rank_absorbing_${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+           $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/wave.prm --ranks ${ranks} ${per_rank}
+           --set "Region body/Type = elastic" --set "Simulation/End time [s] = 1.2e-3"
+           --set "Boundary right/Type = absorbing" --set "Boundary bottom/Type = absorbing")
+  list(APPEND per_rank_tests mpi_per_rank_absorbing_${ranks})
+endforeach()
+add_test(NAME mpi_per_rank_probes_3 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm --ranks 3 ${per_rank}
+         --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
+         --set "Output/Write fields = false" --set "Output/Monitors = energy, boundary forces, law fields"
+         --set "Probe left/Points = 10, 8.5" --set "Probe left/Interval [s] = 0.37e-6"
+         --set "Probe left/Quantities = displacement, velocity, stress"
+         --set "Probe edge/Curve = right" --set "Probe edge/Interval [s] = 1e-6"
+         --set "Probe edge/Quantities = displacement, velocity, stress")
+list(APPEND per_rank_tests mpi_per_rank_probes_3)
 set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The static start on ranks (issue 11, item 6): a per-rank model solves K u = f on

@@ -368,11 +368,6 @@ namespace
                            " does not run with 'Simulation/MPI model = per rank' yet; use "
                            "'MPI model = replicated'");
     };
-    for (const auto &bc : scene.solver.boundary_conditions)
-      if (bc.kind == dynamics::BoundaryKind::absorbing)
-        refuse("subsection 'Boundary " + bc.boundary + "', entry 'Type'", "an absorbing boundary");
-    if (!scene.probes.empty())
-      refuse("subsection 'Probe " + scene.probes.front().name + "'", "a probe");
     if (scene.initial_state == "damped relaxation")
       refuse("subsection 'Initial state', entry 'Type'", "a '" + scene.initial_state + "' initial state");
     for (const auto &request : scene.monitors)

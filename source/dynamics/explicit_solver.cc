@@ -983,6 +983,11 @@ namespace cfm::dynamics
     // in the edge's reference frame (a boundary far from the event moves little).
     if (absorbing_slot.empty())
       absorbing_slot.assign(m.n_nodes, -1);
+    const bool across_ranks = m.partitioned && partition.parallel();
+    std::array<std::vector<double>, 3> part_dashpot; // this boundary's, per node (2 slots each)
+    if (across_ranks)
+      for (auto &c : part_dashpot)
+        c.assign(2 * m.n_nodes, 0.0);
     std::map<std::pair<unsigned, unsigned>, unsigned> cell_of; // this boundary's edges
     const auto key = [](const unsigned a, const unsigned b) {
       return std::make_pair(std::min(a, b), std::max(a, b));
@@ -1012,14 +1017,39 @@ namespace cfm::dynamics
         const double  w  = 0.5 * L * m.thickness;
         for (const unsigned n : {a, b})
           {
+            const double add[3] = {w * (normal_impedance * ty * ty + shear_impedance * tx * tx),
+                                   w * (-normal_impedance * ty * tx + shear_impedance * tx * ty),
+                                   w * (normal_impedance * tx * tx + shear_impedance * ty * ty)};
+            if (across_ranks)
+              {
+                for (int k = 0; k < 3; ++k)
+                  part_dashpot[k][2 * n] += add[k];
+                continue;
+              }
             if (absorbing_slot[n] < 0)
               absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0}),
               dashpot_node.push_back(n);
             auto &C = dashpot[absorbing_slot[n]];
-            C[0] += w * (normal_impedance * ty * ty + shear_impedance * tx * tx);
-            C[1] += w * (-normal_impedance * ty * tx + shear_impedance * tx * ty);
-            C[2] += w * (normal_impedance * tx * tx + shear_impedance * ty * ty);
+            for (int k = 0; k < 3; ++k)
+              C[k] += add[k];
           }
+      }
+    if (across_ranks)
+      {
+        // A part holds the boundary edges of its own cells: an elastic node on the
+        // partition boundary has the rest of its dashpot on its neighbour's edges,
+        // which the shared-force exchange adds to it (as it adds the cells' forces).
+        for (auto &c : part_dashpot)
+          partition.shared_force.run(c, true);
+        for (std::size_t n = 0; n < m.owned_nodes; ++n)
+          if (part_dashpot[0][2 * n] != 0 || part_dashpot[1][2 * n] != 0 || part_dashpot[2][2 * n] != 0)
+            {
+              if (absorbing_slot[n] < 0)
+                absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0}),
+                dashpot_node.push_back(unsigned(n));
+              for (int k = 0; k < 3; ++k)
+                dashpot[absorbing_slot[n]][k] += part_dashpot[k][2 * n];
+            }
       }
     dashpot_v_old.assign(2 * dashpot.size(), 0.0);
     if (settings.local_damping > 0)

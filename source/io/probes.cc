@@ -12,11 +12,15 @@
 #include <cfm/io/probes.h>
 #include <cfm/io/scene.h>
 
+#include <mpi.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 namespace cfm::io
 {
@@ -37,25 +41,30 @@ namespace cfm::io
       return {1.0 - w1 - w2, w1, w2};
     }
 
-    /// The cell holding each point (a uniform grid of the cells' bounding boxes);
-    /// -1 where none does. Of several (a point on an edge) the one it is deepest in.
-    std::vector<long> locate(const model::Model &m, const std::vector<std::array<double, 2>> &pts)
+    /// The cell holding each point among cells [0, searched) (a uniform grid of
+    /// the cells' bounding boxes); -1 where none does. Of several (a point on an
+    /// edge) the one it is deepest in (its smallest barycentric weight, into
+    /// *depth if given), the first of equals.
+    std::vector<long> locate(const model::Model &m, const std::vector<std::array<double, 2>> &pts,
+                             const std::size_t searched, std::vector<double> *depth = nullptr)
     {
       std::vector<long> found(pts.size(), -1);
-      if (pts.empty() || m.n_cells == 0)
+      if (depth)
+        depth->assign(pts.size(), -std::numeric_limits<double>::infinity());
+      if (pts.empty() || searched == 0)
         return found;
       double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
       for (std::size_t i = 0; i < m.reference_position.size(); i += 2)
         for (int d = 0; d < 2; ++d)
           lo[d] = std::min(lo[d], m.reference_position[i + d]),
           hi[d] = std::max(hi[d], m.reference_position[i + d]);
-      const std::size_t side = std::max<std::size_t>(1, std::size_t(std::sqrt(double(m.n_cells))));
+      const std::size_t side = std::max<std::size_t>(1, std::size_t(std::sqrt(double(searched))));
       const double      span[2] = {std::max(hi[0] - lo[0], 1e-300), std::max(hi[1] - lo[1], 1e-300)};
       auto bin = [&](const double v, const int d) {
         return std::min(side - 1, std::size_t(std::max(0.0, (v - lo[d]) / span[d] * side)));
       };
       std::vector<std::vector<unsigned>> grid(side * side);
-      for (std::size_t c = 0; c < m.n_cells; ++c)
+      for (std::size_t c = 0; c < searched; ++c)
         {
           double cl[2] = {1e300, 1e300}, ch[2] = {-1e300, -1e300};
           for (int j = 0; j < 3; ++j)
@@ -81,7 +90,56 @@ namespace cfm::io
               if (inside > best)
                 best = inside, found[p] = c;
             }
+          if (depth && found[p] >= 0)
+            (*depth)[p] = best;
         }
+      return found;
+    }
+
+    /// Every rank's values, end to end in rank order, on every rank.
+    std::vector<double> gather_over_ranks(const std::vector<double> &mine)
+    {
+      const MPI_Comm   comm  = dynamics::solver_communicator();
+      const int        ranks = dynamics::mpi_size();
+      const int        count = int(mine.size());
+      std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks) + 1, 0);
+      MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+      for (int r = 0; r < ranks; ++r)
+        offsets[r + 1] = offsets[r] + counts[r];
+      std::vector<double> all(static_cast<std::size_t>(offsets[ranks]));
+      MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                     MPI_DOUBLE, comm);
+      return all;
+    }
+
+    constexpr long not_here = -2; ///< the point's cell is on other ranks only
+
+    /// A per-rank model's locate: the cell of the whole mesh that one rank would
+    /// choose (deepest; of equals the first in the whole model's order, which is
+    /// its cells' Morton order), as this rank's local cell; not_here where this
+    /// rank does not hold it, -1 where no rank does.
+    std::vector<long> locate_over_ranks(const model::Model &m, const std::vector<std::array<double, 2>> &pts)
+    {
+      const MPI_Comm      comm = dynamics::solver_communicator();
+      std::vector<double> depth, best;
+      const auto          own = locate(m, pts, m.owned_cells, &depth);
+      best = depth;
+      MPI_Allreduce(MPI_IN_PLACE, best.data(), int(best.size()), MPI_DOUBLE, MPI_MAX, comm);
+      std::vector<std::uint64_t> key(pts.size(), std::numeric_limits<std::uint64_t>::max());
+      for (std::size_t p = 0; p < pts.size(); ++p)
+        if (own[p] >= 0 && depth[p] == best[p])
+          key[p] = m.cell_curve_key[std::size_t(own[p])];
+      MPI_Allreduce(MPI_IN_PLACE, key.data(), int(key.size()), MPI_UINT64_T, MPI_MIN, comm);
+      std::unordered_map<std::uint64_t, unsigned> cell_of_key;
+      for (std::size_t c = 0; c < m.n_cells; ++c)
+        cell_of_key.emplace(m.cell_curve_key[c], unsigned(c));
+      std::vector<long> found(pts.size(), -1);
+      for (std::size_t p = 0; p < pts.size(); ++p)
+        if (std::isfinite(best[p]))
+          {
+            const auto it = cell_of_key.find(key[p]);
+            found[p]       = it == cell_of_key.end() ? not_here : long(it->second);
+          }
       return found;
     }
   } // namespace
@@ -90,6 +148,9 @@ namespace cfm::io
                                const bool root_)
     : m(model), root(root_)
   {
+    // A per-rank model on several ranks: every rank holding the chosen cell (its
+    // owner, and the ranks with it in their ghost layer) adds the part it owns.
+    const bool across_ranks = model.partitioned && dynamics::mpi_size() > 1;
     for (const auto &spec : specs)
       {
         Probe probe;
@@ -103,23 +164,33 @@ namespace cfm::io
             if (it == model.boundaries.end())
               throw InputError(spec.where + ", entry 'Curve': the mesh has no physical curve '" +
                                spec.curve + "'");
-            std::map<unsigned, std::vector<unsigned>> next; // vertex -> neighbours
-            std::map<unsigned, unsigned>              node_of;
+            // (A part holds its own cells' edges of the curve: the ranks put
+            // theirs together, as (vertex, x, y) of both ends.)
+            std::vector<double> ends;
             for (std::size_t e = 0; e < it->edge_nodes.size() / 2; ++e)
+              for (int k = 0; k < 2; ++k)
+                {
+                  const unsigned n = it->edge_nodes[2 * e + k];
+                  ends.insert(ends.end(), {double(model.node_vertex[n]), model.reference_position[2 * n],
+                                           model.reference_position[2 * n + 1]});
+                }
+            if (across_ranks)
+              ends = gather_over_ranks(ends);
+            std::map<unsigned, std::vector<unsigned>>        next; // vertex -> neighbours
+            std::map<unsigned, std::array<double, 2>>         position;
+            for (std::size_t e = 0; e + 5 < ends.size(); e += 6)
               {
-                const unsigned a = it->edge_nodes[2 * e], b = it->edge_nodes[2 * e + 1];
-                const unsigned va = model.node_vertex[a], vb = model.node_vertex[b];
+                const unsigned va = unsigned(ends[e]), vb = unsigned(ends[e + 3]);
                 next[va].push_back(vb), next[vb].push_back(va);
-                node_of.emplace(va, a), node_of.emplace(vb, b);
+                position.emplace(va, std::array<double, 2>{ends[e + 1], ends[e + 2]});
+                position.emplace(vb, std::array<double, 2>{ends[e + 4], ends[e + 5]});
               }
             std::map<unsigned, bool> done;
             auto walk = [&](unsigned v) {
               for (;;)
                 {
-                  done[v]          = true;
-                  const unsigned n = node_of.at(v);
-                  probe.spec.points.push_back(
-                    {model.reference_position[2 * n], model.reference_position[2 * n + 1]});
+                  done[v] = true;
+                  probe.spec.points.push_back(position.at(v));
                   const auto &nb = next[v];
                   const auto  to = std::find_if(nb.begin(), nb.end(),
                                                 [&](const unsigned w) { return !done[w]; });
@@ -134,11 +205,22 @@ namespace cfm::io
             for (const auto &[v, nb] : next) // then closed loops
               if (!done[v])
                 walk(v);
+            if (probe.spec.points.empty())
+              throw InputError(spec.where + ", entry 'Curve': '" + spec.curve +
+                               "' has no edge on the outer boundary (a curve probe samples the "
+                               "vertices of an outer curve; for a curve inside the mesh, such as "
+                               "an interface, list its points in 'Points')");
           }
-        const auto cells = locate(model, probe.spec.points);
+        auto cells = across_ranks ? locate_over_ranks(model, probe.spec.points) :
+                                    locate(model, probe.spec.points, model.n_cells);
         for (std::size_t p = 0; p < cells.size(); ++p)
           {
             const double x = probe.spec.points[p][0], y = probe.spec.points[p][1];
+            if (cells[p] == not_here)
+              {
+                probe.points.push_back({x, y, no_cell, {0, 0, 0}});
+                continue;
+              }
             if (cells[p] < 0)
               {
                 std::ostringstream msg;
@@ -201,6 +283,8 @@ namespace cfm::io
       {
         const auto &pt  = probe.points[p];
         double     *out = &into.values[per_point * p];
+        if (pt.cell == no_cell) // (not on this rank: its part is 0)
+          continue;
         for (int j = 0; j < 3; ++j)
           {
             const unsigned n = m.cell_nodes[3 * pt.cell + j];

@@ -202,8 +202,10 @@ namespace cfm::model
     std::vector<unsigned> cell_triangle(n_triangles); // local triangle of each cell
     model.n_cells = n_triangles;
     model.cell_mesh_index.resize(n_triangles);
+    model.cell_curve_key.resize(n_triangles);
     for (unsigned c = 0; c < n_triangles; ++c)
       {
+        model.cell_curve_key[c]             = keyed[c].key;
         cell_triangle[c]                    = keyed[c].triangle;
         cell_of_triangle[keyed[c].triangle] = c;
         model.cell_mesh_index[c] = part ? local_triangles[keyed[c].triangle] : keyed[c].triangle;

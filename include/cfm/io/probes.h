@@ -51,10 +51,11 @@ namespace cfm::io
     std::string summary_json() const;
 
   private:
+    static constexpr unsigned no_cell = ~0u; ///< the point lies on other ranks' cells
     struct Located
     {
       double   x, y;
-      unsigned cell;
+      unsigned cell; ///< or no_cell
       double   w[3]; ///< barycentric weights of the cell's nodes
     };
     struct Snapshot

@@ -141,6 +141,9 @@ namespace cfm::model
     /// ranks agree on when they number nodes and points globally.
     std::vector<std::uint64_t> node_key, point_key;
     std::vector<unsigned>      node_owner, point_owner; ///< rank (partitioned only)
+    /// Per cell, its Morton key in the whole mesh's box: the whole model orders its
+    /// cells by it, so any rank can tell which of two cells comes first there.
+    std::vector<std::uint64_t> cell_curve_key;
 
     const Boundary &boundary(const std::string &name) const;
   };
