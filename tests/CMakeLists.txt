@@ -227,6 +227,14 @@ add_test(NAME mpi_per_rank_probes_3 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sce
          --set "Probe edge/Curve = right" --set "Probe edge/Interval [s] = 1e-6"
          --set "Probe edge/Quantities = displacement, velocity, stress")
 list(APPEND per_rank_tests mpi_per_rank_probes_3)
+# A damped-relaxation start on the parts (the two blocks pulled 2 um and held): the
+# same 19,000 relaxation steps (the stop reads the global unbalanced-force ratio),
+# the same stored energy, the run after it to 1e-10.
+add_test(NAME mpi_relaxed_start_2_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/interface_pull.prm --ranks 2 ${per_rank}
+         --set "Initial state/Type = damped relaxation" --set "Boundary right/Type = displacement"
+         --set "Boundary right/x = 2e-6" --set "Simulation/End time [s] = 4e-4")
+list(APPEND per_rank_tests mpi_relaxed_start_2_ranks)
 set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The static start on ranks (issue 11, item 6): a per-rank model solves K u = f on

@@ -368,8 +368,6 @@ namespace
                            " does not run with 'Simulation/MPI model = per rank' yet; use "
                            "'MPI model = replicated'");
     };
-    if (scene.initial_state == "damped relaxation")
-      refuse("subsection 'Initial state', entry 'Type'", "a '" + scene.initial_state + "' initial state");
     for (const auto &request : scene.monitors)
       if (const auto *r = monitors::find_monitor(request.name); r && r->needs_whole_model)
         refuse("subsection 'Output', entry 'Monitors'", "monitor '" + request.name + "'");
