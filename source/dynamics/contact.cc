@@ -781,8 +781,7 @@ namespace cfm::dynamics
         // Every rank searches when any must: its neighbours' surfaces come in again.
         if (search_needed_over_ranks(stale))
           {
-            import_neighbours_surfaces(u);
-            extend_history();
+            import_neighbours_surfaces(u); // (the imported nodes' histories start there)
             search();
           }
         else

@@ -984,6 +984,11 @@ namespace cfm::dynamics
     if (absorbing_slot.empty())
       absorbing_slot.assign(m.n_nodes, -1);
     const bool across_ranks = m.partitioned && partition.parallel();
+    auto slot_of = [&](const unsigned n) -> std::array<double, 3> & {
+      if (absorbing_slot[n] < 0)
+        absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0}), dashpot_node.push_back(n);
+      return dashpot[absorbing_slot[n]];
+    };
     std::array<std::vector<double>, 3> part_dashpot; // this boundary's, per node (2 slots each)
     if (across_ranks)
       for (auto &c : part_dashpot)
@@ -1026,10 +1031,7 @@ namespace cfm::dynamics
                   part_dashpot[k][2 * n] += add[k];
                 continue;
               }
-            if (absorbing_slot[n] < 0)
-              absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0}),
-              dashpot_node.push_back(n);
-            auto &C = dashpot[absorbing_slot[n]];
+            auto &C = slot_of(n);
             for (int k = 0; k < 3; ++k)
               C[k] += add[k];
           }
@@ -1044,11 +1046,9 @@ namespace cfm::dynamics
         for (std::size_t n = 0; n < m.owned_nodes; ++n)
           if (part_dashpot[0][2 * n] != 0 || part_dashpot[1][2 * n] != 0 || part_dashpot[2][2 * n] != 0)
             {
-              if (absorbing_slot[n] < 0)
-                absorbing_slot[n] = int(dashpot.size()), dashpot.push_back({0, 0, 0}),
-                dashpot_node.push_back(unsigned(n));
+              auto &C = slot_of(unsigned(n));
               for (int k = 0; k < 3; ++k)
-                dashpot[absorbing_slot[n]][k] += part_dashpot[k][2 * n];
+                C[k] += part_dashpot[k][2 * n];
             }
       }
     dashpot_v_old.assign(2 * dashpot.size(), 0.0);
