@@ -5,6 +5,7 @@
 #   ./cfm test                                                the CI test suites
 #   ./cfm reproduce R1 [--quick] | R2 | R3 | R4 | R5 | R6     a thesis reference case
 #   ./cfm bench [--quick]                                     throughput -> output/bench/
+#   ./cfm bench --scaling [CELLS]                             1, 2, 4, 8 ranks + projection
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
 #   ./cfm params ROCK.prm                                     a rock's micro-parameters
 #   ./cfm law SCENE.prm --path PATH.csv [--interface A-B]     drive one point of a law
@@ -91,6 +92,15 @@ case "$command" in
   bench)
     ensure_build
     cd "$root"
+    if [ "${1:-}" = "--scaling" ]; then
+      # Measured: the 1e6-cell mesh on 1, 2, 4, 8 ranks of the per-rank model
+      # (oversubscribed past the cores: only RSS and halo mean anything there);
+      # then the projection from METIS partitions of a larger mesh.
+      for n in 1 2 4 8; do
+        mpirun -np "$n" --oversubscribe "$build/cfm-solver" bench --scaling-ranks
+      done
+      exec mpirun -np 1 "$build/cfm-solver" bench "$@"
+    fi
     exec mpirun -np 2 --oversubscribe "$build/cfm-solver" bench "$@"
     ;;
   reproduce)

@@ -135,7 +135,7 @@ add_test(NAME mpi_restart_2_ranks COMMAND ${restart_check} ${restart_plate} 2 12
 add_test(NAME mpi_restart_per_rank_2_ranks COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2 120e-6 --kill
          --set "Simulation/MPI model = per rank" --set "Output/Field format = hdf5" --set "Simulation/End time [s] = 300e-6"
          --set "Output/Checkpoint interval [s] = 50e-6" --set "Output/Field output interval [s] = 30e-6"
-         --set "Output/Monitors = energy, boundary forces, failure modes, law fields")
+         --set "Output/Monitors = energy, boundary forces, failure modes, fragments, crack tip, law fields")
 set_tests_properties(mpi_restart_2_ranks mpi_restart_per_rank_2_ranks PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
@@ -202,7 +202,7 @@ add_test(NAME mpi_per_rank_default_scene_3 COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME mpi_per_rank_pmma_strip_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm --ranks 2 ${per_rank}
          --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
-         --set "Initial state/Type = rest" --set "Output/Monitors = energy, boundary forces, law fields"
+         --set "Initial state/Type = rest"
          --set "Boundary top/y = 0.14e-3 * min(t / 10e-6, 1)" --set "Boundary bottom/y = -0.14e-3 * min(t / 10e-6, 1)")
 # Absorbing boundaries on a part (a part holds its own cells' boundary edges; an
 # elastic node on the partition boundary gets the rest of its dashpot through the
@@ -221,7 +221,7 @@ endforeach()
 add_test(NAME mpi_per_rank_probes_3 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm --ranks 3 ${per_rank}
          --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
-         --set "Output/Write fields = false" --set "Output/Monitors = energy, boundary forces, law fields"
+         --set "Output/Write fields = false"
          --set "Probe left/Points = 10, 8.5" --set "Probe left/Interval [s] = 0.37e-6"
          --set "Probe left/Quantities = displacement, velocity, stress"
          --set "Probe edge/Curve = right" --set "Probe edge/Interval [s] = 1e-6"
@@ -235,6 +235,24 @@ add_test(NAME mpi_relaxed_start_2_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
          --set "Initial state/Type = damped relaxation" --set "Boundary right/Type = displacement"
          --set "Boundary right/x = 2e-6" --set "Simulation/End time [s] = 4e-4")
 list(APPEND per_rank_tests mpi_relaxed_start_2_ranks)
+# The fragment and crack-tip monitors on parts (bodies joined over the ranks
+# through the cells they share, the tip and start of equal candidates the
+# greatest in (x, y), the fronts' ends summed at shared vertices, the records
+# gathered to rank 0): the 400-cell plate pulled apart and held, which breaks
+# into pieces (no contact: the warning that says so is compared too) with no
+# crack start given; on 2 and 3 ranks of the per-rank model and on 2 of the
+# replicated one. fragments.csv, crack_points.csv and the summary's entries equal
+# those of 1 rank.
+set(fragmenting_plate --set "Simulation/End time [s] = 200e-6" --set "Output/Monitors = energy, fragments, crack tip")
+foreach(ranks 2 3)
+  add_test(NAME mpi_per_rank_fragments_${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+           $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm --ranks ${ranks}
+           ${per_rank} ${fragmenting_plate})
+  list(APPEND per_rank_tests mpi_per_rank_fragments_${ranks})
+endforeach()
+add_test(NAME mpi_fragments_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm --ranks 2 ${fragmenting_plate})
+list(APPEND per_rank_tests mpi_fragments_2)
 set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The static start on ranks (issue 11, item 6): a per-rank model solves K u = f on

@@ -9,6 +9,8 @@
 #include <cfm/model/model.h>
 
 #include <mpi.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -475,6 +477,126 @@ namespace cfm::app
       << '\n';
     std::printf("written: %s/scaling.json\n", output.c_str());
     dynamics::restrict_to_this_rank(false);
+    return 0;
+  }
+} // namespace cfm::app
+
+namespace cfm::app
+{
+  // ./cfm bench --scaling, the measured part (issue 11 item 7): under mpirun -np N,
+  // the bench's 1e6-cell square on N ranks of the per-rank model (each rank reads
+  // the mesh, METIS parts it, each builds its part): the step rate, and per rank
+  // its cells, ghosts, halo values and peak RSS. One entry per rank count is
+  // added to output/bench/scaling_ranks.jsonl (the wrapper runs 1, 2, 4, 8).
+  int bench_ranks(const std::string &output)
+  {
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    const std::string cache = "output/.mesh-cache";
+    const double      h     = 0.00152; // 1,143,982 cells
+    std::string       msh;
+    if (rank == 0)
+      msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank != 0)
+      msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
+    // The mesh (every rank reads it whole: issue 11 item 1's remainder) lives only
+    // while the part is built, so the RSS in the time loop is the part's.
+    std::optional<model::Model> model;
+    {
+      const auto mesh = mesh::read_gmsh(msh, 1.0);
+      const auto spec = bench_spec();
+      if (ranks == 1)
+        model.emplace(model::build_model(mesh, spec));
+      else
+        {
+          const auto local = mesh::distribute(mesh, MPI_COMM_WORLD, 1, model::partition_weights(mesh, spec));
+          const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};
+          model.emplace(model::build_model(mesh, spec, &part));
+          dynamics::count_over_ranks(*model);
+        }
+    }
+    const double      total_cells = double(ranks == 1 ? model->n_cells : model->total_cells);
+    const std::size_t steps       = std::max<std::size_t>(20, std::size_t(2e7 / total_cells * ranks));
+    std::vector<double> rates;
+    double              halo_values = 0; // doubles received per step (three exchanges)
+    for (int repeat = 0; repeat < 3; ++repeat)
+      {
+        dynamics::ExplicitSolver solver(*model, bench_settings());
+        const auto &p = solver.ranks();
+        halo_values = 0;
+        for (const auto *e : {&p.displacement, &p.point_force, &p.shared_force})
+          if (e->halo)
+            halo_values += double(e->halo->ghost_values());
+        MPI_Barrier(MPI_COMM_WORLD);
+        const auto t0 = Clock::now();
+        for (std::size_t k = 0; k < steps; ++k)
+          solver.step(false);
+        MPI_Barrier(MPI_COMM_WORLD);
+        rates.push_back(total_cells * steps / std::chrono::duration<double>(Clock::now() - t0).count());
+      }
+    std::sort(rates.begin(), rates.end());
+    // Resident now (the part and one solver: what the run holds while stepping).
+    double resident = 0;
+    {
+      std::ifstream statm("/proc/self/statm");
+      double        size = 0, pages = 0;
+      statm >> size >> pages;
+      resident = pages * double(sysconf(_SC_PAGESIZE));
+    }
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    // Per rank: owned cells, ghost cells, owned nodes, ghost nodes, owned points,
+    // interface points held, halo doubles per step, peak RSS [B], RSS in the
+    // time loop [B].
+    const double mine[9] = {double(model->owned_cells), double(model->n_cells - model->owned_cells),
+                            double(model->owned_nodes), double(model->ghost_nodes),
+                            double(model->owned_points), double(model->n_interface_points), halo_values,
+                            double(usage.ru_maxrss) * 1024, resident};
+    std::vector<double> all(9 * std::size_t(ranks));
+    MPI_Gather(mine, 9, MPI_DOUBLE, all.data(), 9, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    if (rank != 0)
+      return 0;
+    std::printf("%d rank%s, %.0f cells, per-rank model: %.3g cell-steps/s (median of 3, %zu steps)\n", ranks,
+                ranks == 1 ? "" : "s", total_cells, rates[1], steps);
+    std::printf("%6s %10s %8s %10s %8s %10s %12s %12s %12s\n", "rank", "cells", "ghosts", "nodes", "ghost n",
+                "points", "halo B/step", "peak RSS MB", "loop RSS MB");
+    std::string per_rank = "[";
+    for (int r = 0; r < ranks; ++r)
+      {
+        const double *x = &all[9 * std::size_t(r)];
+        std::printf("%6d %10.0f %8.0f %10.0f %8.0f %10.0f %12.0f %12.0f %12.0f\n", r, x[0], x[1], x[2], x[3],
+                    x[5], 8 * x[6], x[7] / 1e6, x[8] / 1e6);
+        per_rank += std::string(r == 0 ? "\n    " : ",\n    ") +
+                    io::JsonObject()
+                      .add("rank", (long long)r)
+                      .add("owned_cells", (long long)x[0])
+                      .add("ghost_cells", (long long)x[1])
+                      .add("owned_nodes", (long long)x[2])
+                      .add("ghost_nodes", (long long)x[3])
+                      .add("owned_points", (long long)x[4])
+                      .add("interface_points_held", (long long)x[5])
+                      .add("halo_bytes_received_per_step", 8 * x[6])
+                      .add("peak_rss_bytes", x[7])
+                      .add("loop_rss_bytes", x[8])
+                      .str();
+      }
+    per_rank += "\n  ]";
+    // One line per rank count, appended: the wrapper's loop fills the file.
+    std::filesystem::create_directories(output);
+    std::ofstream(output + "/scaling_ranks.jsonl", ranks == 1 ? std::ios::trunc : std::ios::app)
+      << io::JsonObject()
+           .add("ranks", (long long)ranks)
+           .add("cells", (long long)total_cells)
+           .add("steps", (long long)steps)
+           .add("cell_steps_per_s", rates[1])
+           .add("cell_steps_per_s_min", rates[0])
+           .add("cell_steps_per_s_max", rates[2])
+           .add_raw("per_rank", per_rank)
+           .str()
+      << '\n';
+    std::printf("added to: %s/scaling_ranks.jsonl\n", output.c_str());
     return 0;
   }
 } // namespace cfm::app

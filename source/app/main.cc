@@ -49,6 +49,7 @@ namespace cfm::app
 {
   int bench(bool quick, int only_mesh, const std::string &output);
   int bench_scaling(double target_cells, const std::string &output);
+  int bench_ranks(const std::string &output);
   int params(const std::string &rock_prm, std::string output);
   int law_tool(const std::vector<std::string> &args);
 }
@@ -358,21 +359,6 @@ namespace
     return records;
   }
 
-  /// What a per-rank model cannot do yet (issue 11: each needs the whole state or
-  /// the whole mesh on one rank): refused, naming the entry.
-  void check_per_rank_model(const cfm::io::Scene &scene, const std::string &prm_file)
-  {
-    using namespace cfm;
-    auto refuse = [&](const std::string &where, const std::string &what) {
-      throw io::InputError("'" + prm_file + "', " + where + ": " + what +
-                           " does not run with 'Simulation/MPI model = per rank' yet; use "
-                           "'MPI model = replicated'");
-    };
-    for (const auto &request : scene.monitors)
-      if (const auto *r = monitors::find_monitor(request.name); r && r->needs_whole_model)
-        refuse("subsection 'Output', entry 'Monitors'", "monitor '" + request.name + "'");
-  }
-
   /// Where `--restart GIVEN` continues from: GIVEN/checkpoint.h5 (GIVEN an output
   /// directory) or GIVEN itself (a checkpoint file), and the directory the run
   /// goes on writing in, the checkpoint's.
@@ -531,7 +517,6 @@ namespace
             tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
         if (scene.per_rank_model)
           {
-            check_per_rank_model(scene, prm_file);
             // METIS through deal.II's fully distributed triangulation: this rank's
             // cells and their ghost layer, then the model of those alone. One
             // group: rank 0 alone builds the serial triangulation and partitions
@@ -853,9 +838,8 @@ namespace
       if (local_damping == 0 && stop_hint.empty() && !law->energy_caveat().empty())
         stop_hint = law->energy_caveat() + " ";
     dynamics::Measurements last;
-    // (A per-rank model cannot count bodies: that needs the whole mesh's graph.)
     bool        watch_fragments = !scene.quasi_static && !solver->contact_statistics() &&
-                           model->n_interface_points > 0 && !model->partitioned;
+                           model->total_points > 0;
     std::size_t broken_seen = std::size_t(-1), bodies_at_start = 0;
 
     // Interrupts and expressions that turned NaN, agreed across ranks so that all
@@ -1106,8 +1090,8 @@ namespace
             if (watch_fragments && last.broken != broken_seen)
               {
                 broken_seen = last.broken;
-                const std::size_t bodies =
-                  model::bodies(*model, solver->broken_points()).count; // collective
+                const std::size_t bodies = // collective
+                  dynamics::bodies_over_ranks(*model, solver->broken_points(), solver->ranks()).count;
                 if (bodies_at_start == 0)
                   bodies_at_start = bodies;
                 else if (bodies > bodies_at_start)
@@ -1131,6 +1115,12 @@ namespace
             (t >= next_field - 0.5 * dt || final_step || last_step || !finished_by.empty()))
           {
             solver->gather_state(); // collective
+    // A stop before the first sample: the monitors see the solver's own record.
+    if (row.empty() && !run_monitors.empty())
+      for (const auto &mon : run_monitors)
+        mon->measure({*model, *solver, last}, row); // collective
+    for (const auto &mon : run_monitors)
+      mon->gather({*model, *solver, last}); // collective
             // A frame that cannot be written (disk full, no permission) stops the
             // run on every rank with the reason; the time series so far is kept.
             std::string failure;
@@ -1277,6 +1267,12 @@ namespace
     const int exit_code = bad_expression ? 2 : unstable ? 3 : output_failed ? 4 : interrupted ? 130 : 0;
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     solver->gather_state(); // collective
+    // A stop before the first sample: the monitors see the solver's own record.
+    if (row.empty() && !run_monitors.empty())
+      for (const auto &mon : run_monitors)
+        mon->measure({*model, *solver, last}, row); // collective
+    for (const auto &mon : run_monitors)
+      mon->gather({*model, *solver, last}); // collective
     // All ranks leave together: mpirun ends the job once one rank exits non-zero,
     // which must not cut rank 0 off while it writes.
     if (!root)
@@ -1289,10 +1285,6 @@ namespace
     else if (model->partitioned && !quiet)
       log << "cfm: crack.png is not drawn from a per-rank model (it needs the whole state)\n";
 
-    // A stop before the first sample: the monitors see the solver's own record.
-    if (row.empty() && !run_monitors.empty())
-      for (const auto &mon : run_monitors)
-        mon->measure({*model, *solver, last}, row);
     monitors::SummaryEntries measured;
     for (const auto &mon : run_monitors)
       {
@@ -1720,6 +1712,10 @@ int main_without_mpi(int argc, char **argv)
         only = std::atoi((mesh + 1)->c_str());
       // --scaling [CELLS]: the projected strong scaling from METIS partitions of a
       // CELLS-cell mesh (default 1e7) into 2 ... 1024 parts.
+      // --scaling-ranks (under mpirun -np N; ./cfm bench --scaling runs it for N =
+      // 1, 2, 4, 8): the 1e6-cell mesh on N ranks of the per-rank model.
+      if (std::find(args.begin(), args.end(), "--scaling-ranks") != args.end())
+        return cfm::app::bench_ranks("output/bench");
       const auto scaling = std::find(args.begin(), args.end(), "--scaling");
       if (scaling != args.end())
         {

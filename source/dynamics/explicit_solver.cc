@@ -1886,9 +1886,9 @@ namespace cfm::dynamics
   std::vector<unsigned char> ExplicitSolver::broken_points() const
   {
     std::vector<unsigned char> out(m.n_interface_points, 0);
-    if (!partition.parallel())
+    if (!partition.parallel() || m.partitioned)
       {
-        for (std::size_t p = 0; p < m.n_interface_points; ++p)
+        for (std::size_t p = partition.points.begin; p < partition.points.end; ++p)
           out[p] = state.broken[p] != 0;
         return out;
       }

@@ -1,11 +1,14 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 #include <cfm/dynamics/parallel.h>
+#include <cfm/model/fields.h>
 
 #include <mpi.h>
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <set>
+#include <unordered_map>
 
 namespace cfm::dynamics
 {
@@ -236,5 +239,123 @@ namespace cfm::dynamics
                        const std::vector<std::size_t> &begin, const Partition &p)
   {
     gather_bytes(data.data(), per_item * sizeof(double), begin, p);
+  }
+
+  namespace
+  {
+    std::vector<double> gather(const std::vector<double> &mine, const Partition &p, const bool all)
+    {
+      if (p.size == 1)
+        return mine;
+      const int        count = int(mine.size());
+      std::vector<int> counts(p.size), displs(p.size, 0);
+      if (all)
+        MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, communicator);
+      else
+        MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, communicator);
+      std::partial_sum(counts.begin(), counts.end() - 1, displs.begin() + 1);
+      std::vector<double> out(all || p.rank == 0 ? std::size_t(displs.back() + counts.back()) : 0);
+      if (all)
+        MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, out.data(), counts.data(), displs.data(),
+                       MPI_DOUBLE, communicator);
+      else
+        MPI_Gatherv(mine.data(), count, MPI_DOUBLE, out.data(), counts.data(), displs.data(),
+                    MPI_DOUBLE, 0, communicator);
+      return out;
+    }
+  } // namespace
+
+  std::vector<double> gather_all(const std::vector<double> &mine, const Partition &p)
+  {
+    return gather(mine, p, true);
+  }
+
+  std::vector<double> gather_to_root(const std::vector<double> &mine, const Partition &p)
+  {
+    return gather(mine, p, false);
+  }
+
+  void broadcast_from_root(double *values, const std::size_t count, const Partition &p)
+  {
+    if (p.size > 1)
+      MPI_Bcast(values, int(count), MPI_DOUBLE, 0, communicator);
+  }
+
+  BodyLabels bodies_over_ranks(const model::Model &m, const std::vector<unsigned char> &broken,
+                               const Partition &p)
+  {
+    if (!m.partitioned)
+      {
+        // Every rank holds the whole model and the whole `broken` (replicated).
+        auto b = model::bodies(m, broken);
+        return {b.count, std::move(b.of_cell)};
+      }
+    // This part's pieces: every local cell joins its nodes, every owned intact
+    // point its two faces' nodes.
+    const auto piece = model::node_pieces(m, broken, m.owned_points);
+    const auto find  = [&](const unsigned n) { return piece[n]; };
+    // Each local piece is labelled by its lowest mesh triangle.
+    constexpr unsigned    none = unsigned(-1);
+    std::vector<unsigned> label(m.n_nodes, none);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        unsigned &l = label[find(m.cell_nodes[3 * c])];
+        l           = std::min(l, m.cell_mesh_index[c]);
+      }
+    // The cells other parts also hold (ghost cells, and owned cells at a vertex
+    // of one) say which piece they are in here; a cell in two pieces (here and
+    // on a neighbour) joins them.
+    std::unordered_map<unsigned, char> vertex_of_ghost;
+    for (std::size_t c = m.owned_cells; c < m.n_cells; ++c)
+      for (int j = 0; j < 3; ++j)
+        vertex_of_ghost.emplace(m.node_vertex[m.cell_nodes[3 * c + j]], 1);
+    std::vector<double> mine;
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        bool shared = c >= m.owned_cells;
+        for (int j = 0; j < 3 && !shared; ++j)
+          shared = vertex_of_ghost.count(m.node_vertex[m.cell_nodes[3 * c + j]]) != 0;
+        if (shared)
+          mine.insert(mine.end(), {double(m.cell_mesh_index[c]), double(label[find(m.cell_nodes[3 * c])])});
+      }
+    const auto pairs = gather_all(mine, p);
+    // The same union-find on every rank over the shared cells and the labels,
+    // the lowest triangle of a set its root.
+    std::vector<unsigned> ids;
+    for (const double x : pairs)
+      ids.push_back(unsigned(x));
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    const auto index = [&](const unsigned id) {
+      return unsigned(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
+    };
+    std::vector<unsigned> root(ids.size());
+    std::iota(root.begin(), root.end(), 0u);
+    const auto find_id = [&](unsigned i) {
+      while (root[i] != i)
+        i = root[i] = root[root[i]];
+      return i;
+    };
+    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2)
+      {
+        const unsigned a = find_id(index(unsigned(pairs[k]))), b = find_id(index(unsigned(pairs[k + 1])));
+        if (a != b)
+          root[std::max(a, b)] = std::min(a, b); // ids ascend: the lower index is the lower triangle
+      }
+    BodyLabels out;
+    out.of_cell.resize(m.n_cells);
+    for (std::size_t c = 0; c < m.n_cells; ++c)
+      {
+        const unsigned l = label[find(m.cell_nodes[3 * c])];
+        const auto     it = std::lower_bound(ids.begin(), ids.end(), l);
+        out.of_cell[c] = it != ids.end() && *it == l ? ids[find_id(unsigned(it - ids.begin()))] : l;
+      }
+    // A body is counted by the owner of its lowest triangle (a cell of it).
+    double count = 0;
+    for (std::size_t c = 0; c < m.owned_cells; ++c)
+      count += out.of_cell[c] == m.cell_mesh_index[c];
+    sum_over_ranks(&count, 1, p);
+    out.count = std::size_t(count + 0.5);
+    return out;
   }
 } // namespace cfm::dynamics

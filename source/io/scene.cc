@@ -202,11 +202,10 @@ namespace cfm::io
                         "rank holds the whole model and computes its share (every feature but "
                         "contact). per rank: each rank holds only its METIS part of the mesh "
                         "and one ghost layer, so that memory per rank falls with the ranks, "
-                        "and contact, probes, absorbing boundaries and a damped-relaxation "
-                        "start run across the ranks (issue 11; for now without the crack_tip "
-                        "and fragments monitors, which are refused; a static start solves on "
-                        "the ranks with Trilinos). Both give the answers of one rank to "
-                        "round-off.",
+                        "and contact, probes, absorbing boundaries, every monitor and a "
+                        "damped-relaxation start run across the ranks (a static start solves "
+                        "on the ranks with Trilinos; crack.png is not drawn). Both give the "
+                        "answers of one rank to round-off.",
                         Patterns::Selection("replicated|per rank"));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
       prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");

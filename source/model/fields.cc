@@ -45,10 +45,11 @@ namespace cfm::model
 
 namespace cfm::model
 {
-  Bodies bodies(const Model &m, const std::vector<unsigned char> &broken)
+  std::vector<unsigned> node_pieces(const Model &m, const std::vector<unsigned char> &broken,
+                                    const std::size_t points)
   {
     // Union-find over nodes: a cell joins its three nodes, an intact point its
-    // two faces' nodes.
+    // two faces' nodes; the lower root wins, so a root is its piece's lowest node.
     std::vector<unsigned> parent(m.n_nodes);
     for (unsigned n = 0; n < m.n_nodes; ++n)
       parent[n] = n;
@@ -65,15 +66,23 @@ namespace cfm::model
     for (std::size_t c = 0; c < m.n_cells; ++c)
       join(m.cell_nodes[3 * c], m.cell_nodes[3 * c + 1]),
         join(m.cell_nodes[3 * c], m.cell_nodes[3 * c + 2]);
-    for (std::size_t p = 0; p < m.n_interface_points; ++p)
+    for (std::size_t p = 0; p < points; ++p)
       if (!broken[p])
         join(m.point_nodes[2 * p], m.point_nodes[2 * p + 1]);
+    for (unsigned n = 0; n < m.n_nodes; ++n)
+      parent[n] = find(n);
+    return parent;
+  }
+
+  Bodies bodies(const Model &m, const std::vector<unsigned char> &broken)
+  {
+    const auto piece = node_pieces(m, broken, m.n_interface_points);
     Bodies                out;
     std::vector<unsigned> index(m.n_nodes, unsigned(-1));
     out.of_cell.resize(m.n_cells);
     for (std::size_t c = 0; c < m.n_cells; ++c)
       {
-        unsigned &k = index[find(m.cell_nodes[3 * c])];
+        unsigned &k = index[piece[m.cell_nodes[3 * c]]];
         if (k == unsigned(-1))
           k = unsigned(out.count++);
         out.of_cell[c] = k;

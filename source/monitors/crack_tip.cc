@@ -11,6 +11,10 @@
 //  - Per point: the time its damage first exceeded 0 and the time it failed (at the
 //    monitor's sampling, the time series interval), written with its position,
 //    distance and mode to crack_points.csv; energy dissipated per unit crack area.
+// On any rank count and either MPI model: each rank follows its owned points, the
+// tip and start are the lexicographically greatest candidates over the ranks, the
+// fronts sum the failed edges' ends at vertices the ranks share, and the points'
+// records come to rank 0 at the end (gather).
 #include <cfm/dynamics/parallel.h>
 #include <cfm/io/output.h>
 #include <cfm/io/plot.h>
@@ -24,6 +28,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 namespace cfm::monitors
 {
@@ -41,6 +46,26 @@ namespace cfm::monitors
           n += 1, sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i];
       const double d = n * sxx - sx * sx;
       return n >= 2 && d > 0 ? (n * sxy - sx * sy) / d : unset;
+    }
+
+    /// The lexicographically greatest (a, b, c) over the ranks, in place (three
+    /// reductions; what one rank has on one).
+    void greatest_over_ranks(double v[3], const dynamics::Partition &ranks)
+    {
+      constexpr double lowest = -std::numeric_limits<double>::infinity();
+      double           a = v[0];
+      dynamics::max_over_ranks(&a, 1, ranks);
+      double b = v[0] == a ? v[1] : lowest;
+      dynamics::max_over_ranks(&b, 1, ranks);
+      double c = v[0] == a && v[1] == b ? v[2] : lowest;
+      dynamics::max_over_ranks(&c, 1, ranks);
+      v[0] = a, v[1] = b, v[2] = c;
+    }
+
+    /// (a, b, c) > (x, y, z), lexicographically.
+    bool greater(const double a, const double b, const double c, const double *xyz)
+    {
+      return a != xyz[0] ? a > xyz[0] : b != xyz[1] ? b > xyz[1] : c > xyz[2];
     }
 
     class CrackTip : public Monitor
@@ -79,29 +104,31 @@ namespace cfm::monitors
           for (int d = 0; d < 2; ++d)
             position[2 * p + d] = 0.5 * (model.reference_position[2 * model.point_nodes[2 * p] + d] +
                                          model.reference_position[2 * model.point_nodes[2 * p + 1] + d]);
-        for (const auto &b : model.boundaries) // the outline, for crack_times.png
-          for (const unsigned node : b.nodes)
-            outline.push_back({model.reference_position[2 * node], model.reference_position[2 * node + 1]});
-        // For the fronts: each interface edge's two mesh vertices, and which
-        // vertices lie on the outline (an edge of one cell only).
+        // For the fronts: each point's mesh vertex (numbered here 0..), and which
+        // vertices lie on the outline (on an edge of one cell only: right at every
+        // vertex of a failed edge, whose cells around it any rank holding the
+        // edge's points holds).
+        const auto vertex_here = [&](const unsigned v) {
+          const auto [it, added] = vertex_lookup.emplace(v, unsigned(vertex_id.size()));
+          if (added)
+            vertex_id.push_back(v);
+          return it->second;
+        };
         std::map<std::pair<unsigned, unsigned>, int> cells_on;
         for (std::size_t c = 0; c < model.n_cells; ++c)
           for (int j = 0; j < 3; ++j)
             {
-              const unsigned a = model.node_vertex[model.cell_nodes[3 * c + j]];
-              const unsigned b = model.node_vertex[model.cell_nodes[3 * c + (j + 1) % 3]];
+              const unsigned a = vertex_here(model.node_vertex[model.cell_nodes[3 * c + j]]);
+              const unsigned b = vertex_here(model.node_vertex[model.cell_nodes[3 * c + (j + 1) % 3]]);
               ++cells_on[{std::min(a, b), std::max(a, b)}];
             }
-        unsigned n_vertices = 0;
-        for (const unsigned v : model.node_vertex)
-          n_vertices = std::max(n_vertices, v + 1);
-        on_outline.assign(n_vertices, 0);
+        on_outline.assign(vertex_id.size(), 0);
         for (const auto &[edge, count] : cells_on)
           if (count == 1)
             on_outline[edge.first] = on_outline[edge.second] = 1;
         edge_vertex.resize(n);
         for (std::size_t p = 0; p < n; ++p)
-          edge_vertex[p] = model.node_vertex[model.point_nodes[2 * p]];
+          edge_vertex[p] = vertex_of_node(model.point_nodes[2 * p]);
       }
 
       std::vector<std::string> columns() const override
@@ -122,9 +149,11 @@ namespace cfm::monitors
                 first_damage[p] = failure[p] = -1;
             started = true;
           }
-        // The first failure of this sample (the start, if none was given), this
-        // rank's furthest failed point, then both over ranks.
-        double first[3] = {-std::numeric_limits<double>::infinity(), 0, 0};
+        // The first failures (of this sample: the start, if none was given, is of
+        // them the greatest in (x, y)), this rank's furthest failed point (of equal
+        // distances the greatest in (x, y)), then both over the ranks.
+        constexpr double lowest   = -std::numeric_limits<double>::infinity();
+        double           first[3] = {lowest, lowest, lowest};
         for (std::size_t p = points.begin; p < points.end; ++p)
           {
             if (failure[p] == failure[p]) // failed before (or pre-cracked: -1)
@@ -136,13 +165,13 @@ namespace cfm::monitors
             if (D >= threshold)
               {
                 failure[p] = t, mode[p] = h.broken;
-                if (!has_start)
+                if (!has_start && greater(0, position[2 * p], position[2 * p + 1], first))
                   first[0] = 0, first[1] = position[2 * p], first[2] = position[2 * p + 1];
               }
           }
         if (!has_start)
           {
-            dynamics::max_over_ranks(first, 3, s.solver.ranks());
+            greatest_over_ranks(first, s.solver.ranks());
             if (first[0] == 0)
               start[0] = first[1], start[1] = first[2], has_start = true;
           }
@@ -152,14 +181,11 @@ namespace cfm::monitors
             if (failure[p] >= 0)
               {
                 const double d = std::hypot(position[2 * p] - start[0], position[2 * p + 1] - start[1]);
-                if (d > tip[0])
+                if (greater(d, position[2 * p], position[2 * p + 1], tip))
                   tip[0] = d, tip[1] = position[2 * p], tip[2] = position[2 * p + 1];
               }
-        double best = tip[0];
-        dynamics::max_over_ranks(&best, 1, s.solver.ranks());
-        double where[2] = {tip[0] == best ? tip[1] : -std::numeric_limits<double>::infinity(),
-                           tip[0] == best ? tip[2] : -std::numeric_limits<double>::infinity()};
-        dynamics::max_over_ranks(where, 2, s.solver.ranks());
+        greatest_over_ranks(tip, s.solver.ranks());
+        const double best = tip[0], where[2] = {tip[1], tip[2]};
         const double length = best > 0 ? best : 0.0;
         times.push_back(t);
         lengths.push_back(length);
@@ -178,6 +204,46 @@ namespace cfm::monitors
         row.insert(row.end(), {tip_x.back(), tip_y.back(), length, speed, double(n_fronts)});
       }
 
+      void gather(const State &s) override
+      {
+        // Each rank's damaged points and outline vertices, to rank 0; records in
+        // the order of failure, then of first damage, then of position, so that the
+        // files are the same on any rank count.
+        const auto          &ranks = s.solver.ranks();
+        const auto           points = s.solver.owned_points();
+        std::vector<double>  mine;
+        for (std::size_t p = points.begin; p < points.end; ++p)
+          if (failure[p] >= 0 || first_damage[p] >= 0)
+            mine.insert(mine.end(), {position[2 * p], position[2 * p + 1], first_damage[p],
+                                     failure[p] >= 0 ? failure[p] : -1.0, double(mode[p])});
+        const auto all = dynamics::gather_to_root(mine, ranks);
+        records.clear();
+        for (std::size_t k = 0; k + 4 < all.size(); k += 5)
+          records.push_back({all[k], all[k + 1], all[k + 2], all[k + 3], (unsigned char)all[k + 4]});
+        const auto later = [](const double a, const double b) { // -1 (never) after every time
+          return a < 0 || b < 0 ? a >= 0 && b < 0 : a < b;
+        };
+        std::sort(records.begin(), records.end(), [&](const Record &a, const Record &b) {
+          if (a.failure != b.failure)
+            return later(a.failure, b.failure);
+          if (a.first_damage != b.first_damage)
+            return later(a.first_damage, b.first_damage);
+          return a.x != b.x ? a.x < b.x : a.y < b.y;
+        });
+        // The outline's vertices: the boundary nodes each rank owns (a replicated
+        // model's rank 0: all).
+        const std::size_t owned = model.partitioned ? model.owned_nodes : ranks.rank == 0 ? model.n_nodes : 0;
+        mine.clear();
+        for (const auto &b : model.boundaries)
+          for (const unsigned node : b.nodes)
+            if (node < owned)
+              mine.insert(mine.end(), {model.reference_position[2 * node], model.reference_position[2 * node + 1]});
+        const auto vertices = dynamics::gather_to_root(mine, ranks);
+        outline.clear();
+        for (std::size_t k = 0; k + 1 < vertices.size(); k += 2)
+          outline.push_back({vertices[k], vertices[k + 1]});
+      }
+
       void summarize(SummaryEntries &out) const override
       {
         io::JsonObject o;
@@ -185,13 +251,13 @@ namespace cfm::monitors
         const auto   steady       = steady_speed();
         std::size_t  failed = 0, in_tension = 0, in_shear = 0;
         double       first = unset, last = unset;
-        for (std::size_t p = 0; p < failure.size(); ++p)
-          if (failure[p] >= 0)
+        for (const auto &r : records)
+          if (r.failure >= 0)
             {
               ++failed;
-              in_tension += mode[p] == 1, in_shear += mode[p] == 2;
-              first = first == first ? std::min(first, failure[p]) : failure[p];
-              last  = last == last ? std::max(last, failure[p]) : failure[p];
+              in_tension += r.mode == 1, in_shear += r.mode == 2;
+              first = first == first ? std::min(first, r.failure) : r.failure;
+              last  = last == last ? std::max(last, r.failure) : r.failure;
             }
         o.add("start_x_m", start[0])
           .add("start_y_m", start[1])
@@ -218,16 +284,14 @@ namespace cfm::monitors
 
       void plot(const std::string &directory) const override
       {
-        // Per point: where, when damaged, when failed and how (every rank's:
-        // written from rank 0, which holds only its own; one rank in practice).
+        // Per point damaged in the run: where, when damaged, when failed and how,
+        // in the order of failure (the points damaged only, after them).
         std::ofstream csv(directory + "/crack_points.csv");
         csv << "x_m,y_m,distance_m,first_damage_s,failure_s,mode\n";
-        for (std::size_t p = 0; p < failure.size(); ++p)
-          if (failure[p] >= 0 || first_damage[p] >= 0)
-            csv << position[2 * p] << ',' << position[2 * p + 1] << ','
-                << std::hypot(position[2 * p] - start[0], position[2 * p + 1] - start[1]) << ','
-                << first_damage[p] << ',' << (failure[p] >= 0 ? failure[p] : -1.0) << ','
-                << (mode[p] == 1 ? "tension" : mode[p] == 2 ? "shear" : "") << '\n';
+        for (const auto &r : records)
+          csv << r.x << ',' << r.y << ',' << std::hypot(r.x - start[0], r.y - start[1]) << ','
+              << r.first_damage << ',' << r.failure << ','
+              << (r.mode == 1 ? "tension" : r.mode == 2 ? "shear" : "") << '\n';
         if (times.empty())
           return;
         io::Curve length{{}, {}, "crack length [mm]", {31, 119, 180}};
@@ -246,9 +310,9 @@ namespace cfm::monitors
         // The crack path: the failed points coloured by when they failed (five
         // equal spans of the run's failures), over the outline's vertices.
         double t0 = 1e300, t1 = -1e300;
-        for (const double f : failure)
-          if (f >= 0)
-            t0 = std::min(t0, f), t1 = std::max(t1, f);
+        for (const auto &r : records)
+          if (r.failure >= 0)
+            t0 = std::min(t0, r.failure), t1 = std::max(t1, r.failure);
         if (!(t1 >= t0))
           return;
         std::vector<io::Curve> path;
@@ -266,11 +330,11 @@ namespace cfm::monitors
                           (t0 + (k + 1) * span / 5) * 1e6);
             path.push_back({{}, {}, label, colours[k], false, true});
           }
-        for (std::size_t p = 0; p < failure.size(); ++p)
-          if (failure[p] >= 0)
+        for (const auto &r : records)
+          if (r.failure >= 0)
             {
-              auto &c = path[1 + std::min(4, int(5 * (failure[p] - t0) / span))];
-              c.x.push_back(position[2 * p] * 1e3), c.y.push_back(position[2 * p + 1] * 1e3);
+              auto &c = path[1 + std::min(4, int(5 * (r.failure - t0) / span))];
+              c.x.push_back(r.x * 1e3), c.y.push_back(r.y * 1e3);
             }
         io::write_plot(directory + "/crack_times.png", "Crack path by failure time", "x [mm]",
                        "y [mm]", path);
@@ -297,12 +361,22 @@ namespace cfm::monitors
       }
 
     private:
-      std::vector<std::array<double, 2>> outline;
-      std::vector<unsigned char>         on_outline;  ///< per mesh vertex
-      std::vector<unsigned>              edge_vertex; ///< per point: the mesh vertex it sits on
+      struct Record // a damaged point, for the files (rank 0, after gather)
+      {
+        double        x, y, first_damage, failure; ///< failure -1: not failed
+        unsigned char mode;
+      };
+      std::vector<Record>                records;
+      std::vector<std::array<double, 2>> outline; ///< rank 0, after gather
+      /// The mesh vertices of this rank's cells, numbered here: mesh vertex ->
+      /// here, and back; per vertex here whether it is on the outline and whether
+      /// a cell at it is another rank's.
+      std::unordered_map<unsigned, unsigned> vertex_lookup;
+      std::vector<unsigned>              vertex_id;
+      std::vector<unsigned char>         on_outline, shared_vertex;
+      std::vector<unsigned>              edge_vertex; ///< per point: its vertex here
       std::size_t most_fronts = 0, fronts_at_start = 0, most_junctions = 0, junctions_at_start = 0;
-      mutable std::vector<double>   failed_points; ///< per edge (fronts' buffers)
-      mutable std::vector<unsigned> ends;          ///< per mesh vertex
+      std::vector<unsigned> ends; ///< per vertex here (fronts' buffer)
 
       /// Crack fronts: interior mesh vertices where exactly one failed edge ends
       /// (an edge fails when both its points have; pre-cracked ones count): one
@@ -310,23 +384,67 @@ namespace cfm::monitors
       /// interior vertices where three or more failed edges meet, i.e. where the
       /// crack forks (or a fragment breaks off): the branching count, since a crack
       /// confined to one line has fronts but never a junction. Collective over ranks.
-      std::pair<std::size_t, std::size_t> fronts(const State &s) const
+      std::pair<std::size_t, std::size_t> fronts(const State &s)
       {
-        const auto points = s.solver.owned_points();
-        failed_points.assign(failure.size() / 2, 0.0);
-        for (std::size_t p = points.begin; p < points.end; ++p)
-          if (failure[p] == failure[p]) // failed (or pre-cracked: -1)
-            failed_points[p / 2] += 1;
-        dynamics::sum_over_ranks(failed_points.data(), failed_points.size(), s.solver.ranks());
-        ends.assign(on_outline.size(), 0);
-        for (std::size_t e = 0; e < failed_points.size(); ++e)
-          if (failed_points[e] > 1.5)
+        const auto &ranks  = s.solver.ranks();
+        const auto  points = s.solver.owned_points();
+        ends.assign(vertex_id.size(), 0);
+        double counts[2] = {0, 0}; // fronts, junctions
+        if (!model.partitioned)
+          {
+            // A replicated model: an edge's two points may be two ranks' (their
+            // owners go by the lower first cell of their nodes), so the failed
+            // points per edge are summed over the ranks and every rank counts all.
+            std::vector<double> failed_points(failure.size() / 2, 0.0);
+            for (std::size_t p = points.begin; p < points.end; ++p)
+              if (failure[p] == failure[p]) // failed (or pre-cracked: -1)
+                failed_points[p / 2] += 1;
+            dynamics::sum_over_ranks(failed_points.data(), failed_points.size(), ranks);
+            for (std::size_t e = 0; e < failed_points.size(); ++e)
+              if (failed_points[e] > 1.5)
+                ++ends[edge_vertex[2 * e]], ++ends[edge_vertex[2 * e + 1]];
+            for (std::size_t v = 0; v < ends.size(); ++v)
+              if (!on_outline[v])
+                counts[0] += ends[v] == 1, counts[1] += ends[v] >= 3;
+            return {std::size_t(counts[0] + 0.5), std::size_t(counts[1] + 0.5)};
+          }
+        if (shared_vertex.empty()) // vertices of cells that are not this rank's
+          {
+            shared_vertex.assign(vertex_id.size(), 0);
+            for (std::size_t c = model.owned_cells; c < model.n_cells; ++c)
+              for (int j = 0; j < 3; ++j)
+                shared_vertex[vertex_of_node(model.cell_nodes[3 * c + j])] = 1;
+          }
+        // A part: the failed edges of its points (both points of an edge are the
+        // owner's of its side-A cell), their ends per vertex. All the edges at a
+        // vertex of owned cells only are this rank's: counted here; at a vertex
+        // of a ghost cell every rank's ends are summed first.
+        for (std::size_t e = points.begin / 2; e < points.end / 2; ++e)
+          if (failure[2 * e] == failure[2 * e] && failure[2 * e + 1] == failure[2 * e + 1])
             ++ends[edge_vertex[2 * e]], ++ends[edge_vertex[2 * e + 1]];
-        std::size_t count = 0, junctions = 0;
+        std::vector<double> at_shared; // (vertex, ends, on outline)
         for (std::size_t v = 0; v < ends.size(); ++v)
-          if (!on_outline[v])
-            count += ends[v] == 1, junctions += ends[v] >= 3;
-        return {count, junctions};
+          if (ends[v] > 0 && shared_vertex[v])
+            at_shared.insert(at_shared.end(), {double(vertex_id[v]), double(ends[v]), double(on_outline[v])});
+          else if (ends[v] > 0 && !on_outline[v])
+            counts[0] += ends[v] == 1, counts[1] += ends[v] >= 3;
+        dynamics::sum_over_ranks(counts, 2, ranks);
+        const auto all = dynamics::gather_all(at_shared, ranks);
+        std::map<unsigned, std::pair<unsigned, bool>> summed; // vertex -> (ends, on outline)
+        for (std::size_t k = 0; k + 2 < all.size(); k += 3)
+          {
+            auto &z = summed[unsigned(all[k])];
+            z.first += unsigned(all[k + 1]), z.second = z.second || all[k + 2] != 0;
+          }
+        for (const auto &[v, z] : summed)
+          if (!z.second)
+            counts[0] += z.first == 1, counts[1] += z.first >= 3;
+        return {std::size_t(counts[0] + 0.5), std::size_t(counts[1] + 0.5)};
+      }
+
+      unsigned vertex_of_node(const unsigned node) const
+      {
+        return vertex_lookup.at(model.node_vertex[node]);
       }
 
       struct Steady
@@ -398,5 +516,4 @@ CFM_REGISTER_MONITOR(
     {"Speed window [s]", "", "anything",
      "'t0, t1': the time window of the steady speed; empty: where the length grows from 20 % "
      "to 80 % of its final value."}},
-   [](const cfm::monitors::Setup &s) { return std::make_unique<cfm::monitors::CrackTip>(s); },
-   true})
+   [](const cfm::monitors::Setup &s) { return std::make_unique<cfm::monitors::CrackTip>(s); }})

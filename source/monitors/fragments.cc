@@ -1,19 +1,21 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // Monitor "fragments": the bodies the specimen has broken into (cells joined by
 // shared nodes or by an edge with an intact interface point, model::bodies),
-// their count and the largest one's share of the mass per sample; at the end
+// their count and the largest one's share of the mass per sample (on any rank
+// count and either MPI model: dynamics::bodies_over_ranks); at the end
 // each fragment's mass, area and equivalent diameter in fragments.csv and the
 // mass-passing curve of the fragment sizes (the gradation of a fragmentation
 // test, thesis Fig 2-10) in fragment_sizes.png. A fragment is a body that holds
 // together, whether or not it has moved away.
 #include <cfm/io/output.h>
 #include <cfm/io/plot.h>
-#include <cfm/model/fields.h>
+#include <cfm/dynamics/parallel.h>
 #include <cfm/monitors/monitor.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <unordered_map>
 
 namespace cfm::monitors
 {
@@ -25,13 +27,7 @@ namespace cfm::monitors
       explicit Fragments(const Setup &setup)
         : model(setup.model), thickness(setup.thickness),
           smallest(std::size_t(setup.number("Smallest fragment [cells]")))
-      {
-        cell_mass.resize(model.n_cells);
-        for (std::size_t c = 0; c < model.n_cells; ++c)
-          cell_mass[c] = model.cell_volume[c] * model.regions[model.cell_region[c]].material.density;
-        for (const double x : cell_mass)
-          total_mass += x;
-      }
+      {}
 
       std::vector<std::string> columns() const override
       {
@@ -40,13 +36,14 @@ namespace cfm::monitors
 
       void measure(const State &s, std::vector<double> &row) override
       {
-        // Bodies change only when points break: recount then (the broken flags
-        // of every rank, one reduction, on every rank alike).
+        // Bodies change only when points break: recount then (collective: the
+        // same count on every rank).
         if (!counted || s.measurements.broken != broken_seen)
           {
             broken_seen = s.measurements.broken;
             counted     = true;
-            count(model::bodies(model, s.solver.broken_points()));
+            count(dynamics::bodies_over_ranks(model, s.solver.broken_points(), s.solver.ranks()),
+                  s.solver.ranks());
             if (first_count == 0)
               first_count = fragments;
           }
@@ -110,24 +107,59 @@ namespace cfm::monitors
         double      mass = 0, area = 0;
       };
 
-      void count(const model::Bodies &b)
+      void count(const dynamics::BodyLabels &b, const dynamics::Partition &ranks)
       {
-        sizes.assign(b.count, Size{});
-        for (std::size_t c = 0; c < model.n_cells; ++c)
+        // This rank's share of each body (its owned cells; a replicated model's
+        // rank 0 counts them all), by label, then every rank's summed on rank 0:
+        // 4 numbers per body and rank it reaches.
+        const std::size_t mine = model.partitioned ? model.owned_cells : ranks.rank == 0 ? model.n_cells : 0;
+        std::unordered_map<unsigned, std::size_t> slot_of; // label -> its 4 numbers in shares
+        std::vector<double>                        shares;
+        for (std::size_t c = 0; c < mine; ++c)
           {
-            auto &z = sizes[b.of_cell[c]];
-            ++z.cells;
-            z.mass += cell_mass[c];
-            z.area += model.cell_volume[c] / thickness;
+            const auto [it, added] = slot_of.emplace(b.of_cell[c], shares.size());
+            if (added)
+              shares.insert(shares.end(), {double(b.of_cell[c]), 0.0, 0.0, 0.0});
+            double *z = &shares[it->second];
+            z[1] += 1, z[2] += cell_mass(c), z[3] += model.cell_volume[c] / thickness;
           }
-        std::sort(sizes.begin(), sizes.end(),
-                  [](const Size &a, const Size &b) { return a.mass < b.mass; });
+        if (total_mass == 0)
+          {
+            for (std::size_t c = 0; c < mine; ++c)
+              total_mass += cell_mass(c);
+            dynamics::sum_over_ranks(&total_mass, 1, ranks);
+          }
+        const auto all = dynamics::gather_to_root(shares, ranks);
+        std::vector<std::pair<unsigned, Size>> merged; // (label, size), by label
+        for (std::size_t k = 0; k + 3 < all.size(); k += 4)
+          merged.push_back({unsigned(all[k]), Size{std::size_t(all[k + 1]), all[k + 2], all[k + 3]}});
+        std::stable_sort(merged.begin(), merged.end(), // (a body's shares in rank order)
+                         [](const auto &x, const auto &y) { return x.first < y.first; });
+        sizes.clear();
+        for (std::size_t i = 0; i < merged.size(); ++i)
+          if (i > 0 && merged[i].first == merged[i - 1].first)
+            {
+              auto &z = sizes.back();
+              z.cells += merged[i].second.cells, z.mass += merged[i].second.mass, z.area += merged[i].second.area;
+            }
+          else
+            sizes.push_back(merged[i].second);
+        // By mass; equal masses by cells, then area, so that the order is one.
+        std::sort(sizes.begin(), sizes.end(), [](const Size &x, const Size &y) {
+          return x.mass != y.mass ? x.mass < y.mass : x.cells != y.cells ? x.cells < y.cells : x.area < y.area;
+        });
         fragments        = b.count;
         largest_fraction = sizes.empty() ? 0.0 : sizes.back().mass / total_mass;
+        dynamics::broadcast_from_root(&largest_fraction, 1, ranks);
         counted_sizes.clear();
         for (const auto &z : sizes)
           if (z.cells >= smallest)
             counted_sizes.push_back(z);
+      }
+
+      double cell_mass(const std::size_t c) const
+      {
+        return model.cell_volume[c] * model.regions[model.cell_region[c]].material.density;
       }
 
       double median_diameter() const
@@ -145,8 +177,7 @@ namespace cfm::monitors
       const model::Model &model;
       double              thickness;
       std::size_t         smallest;
-      std::vector<double> cell_mass;
-      double              total_mass = 0;
+      double              total_mass = 0; ///< of the whole model, at the first count
       bool                counted    = false;
       std::size_t         broken_seen = 0, fragments = 0, first_count = 0;
       double              largest_fraction = 0;
@@ -166,5 +197,4 @@ CFM_REGISTER_MONITOR(fragments,
                         "median (single loose cells are the mesh's, not the rock's)."}},
                       [](const cfm::monitors::Setup &s) {
                         return std::make_unique<cfm::monitors::Fragments>(s);
-                      },
-                      true})
+                      }})

@@ -61,5 +61,49 @@ PY
     status=1
   fi
 done
+# The monitors' end-of-run files and summary entries (gathered from every rank):
+# the same records in the same order (fragments by mass, crack points by failure
+# time: both sort keys are the state's, equal on any rank count), the same counts
+# and warnings, the numbers to 1e-10.
+for name in fragments.csv crack_points.csv; do
+  [ -f "$work/one/$name" ] || continue
+  if [ ! -f "$work/two/$name" ]; then
+    echo "FAIL: the $ranks-rank run wrote no $name"; status=1
+  elif numdiff -q -s ', \n' -r 1e-10 -a 1e-12 "$work/one/$name" "$work/two/$name"; then
+    echo "$name: $(wc -l < "$work/one/$name") lines equal on 1 and $ranks ranks"
+  else
+    numdiff -s ', \n' -r 1e-10 -a 1e-12 "$work/one/$name" "$work/two/$name" | head -20
+    status=1
+  fi
+done
+python3 - "$work/one/summary.json" "$work/two/summary.json" <<'PY' || status=1
+import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+bad = []
+def same(path, x, y):
+    if isinstance(x, dict):
+        for k in x:
+            same(path + "/" + k, x[k], y.get(k) if isinstance(y, dict) else None)
+    elif isinstance(x, bool) or isinstance(x, str) or x is None:
+        if x != y:
+            bad.append("%s: %r against %r" % (path, x, y))
+    elif isinstance(x, (int, float)):
+        if not isinstance(y, (int, float)) or abs(x - y) > max(1e-10 * abs(x), 1e-12):
+            bad.append("%s: %r against %r" % (path, x, y))
+    elif isinstance(x, list):
+        if not isinstance(y, list) or len(x) != len(y):
+            bad.append("%s: %r against %r" % (path, x, y))
+        else:
+            for i, (u, v) in enumerate(zip(x, y)):
+                same("%s[%d]" % (path, i), u, v)
+checked = [k for k in ("crack", "fragments", "warnings") if k in a]
+for k in checked:
+    same(k, a[k], b.get(k))
+for line in bad[:10]:
+    print("FAIL: summary.json " + line)
+if checked and not bad:
+    print("summary.json: %s equal on 1 and N ranks" % ", ".join(checked))
+sys.exit(1 if bad else 0)
+PY
 [ "$status" -eq 0 ] && echo "1 passed, 0 failed"
 exit "$status"

@@ -279,8 +279,9 @@ namespace cfm::dynamics
     /// first measured step.
     const std::vector<double> &first_damage_times() const { return damage_time; }
     const std::vector<double> &failure_times() const { return failure_time; }
-    /// Per interface point, 1 if broken: every rank's points (collective on
-    /// several ranks, one reduction).
+    /// Per interface point, 1 if broken: on a replicated model every rank's
+    /// points (collective on several ranks, one reduction); on a part its owned
+    /// points (the others 0; not collective).
     std::vector<unsigned char> broken_points() const;
     /// This rank's interface points (their history is current without
     /// gather_state), and the partition for reductions over ranks.

@@ -92,6 +92,30 @@ namespace cfm::dynamics
   void gather_bytes(void *data, std::size_t item_bytes, const std::vector<std::size_t> &begin,
                     const Partition &partition);
 
+  /// Every rank's `mine`, end to end in rank order, on every rank (all) or on
+  /// rank 0 only (to_root: the others get an empty vector). Collective.
+  std::vector<double> gather_all(const std::vector<double> &mine, const Partition &partition);
+  std::vector<double> gather_to_root(const std::vector<double> &mine, const Partition &partition);
+  /// Rank 0's values on every rank, in place (no-op on one rank).
+  void broadcast_from_root(double *values, std::size_t count, const Partition &partition);
+
+  /// The bodies of the whole model when the points flagged in `broken` no longer
+  /// hold (model::bodies' rule: cells joined by shared nodes or by an edge with an
+  /// intact point), on any rank count. Per local cell a label that is the same on
+  /// every rank holding the cell and unique to its body in the whole model (a
+  /// whole model: 0..count-1; a part: the body's lowest mesh triangle), and the
+  /// whole model's count. A part reads `broken` of its owned points only: every
+  /// point's owner holds both its cells, and every cell pair that shares a node
+  /// is local on the owner of either, so the parts' unions, joined through the
+  /// cells they have in common, are the whole model's. Collective.
+  struct BodyLabels
+  {
+    std::size_t           count = 0;
+    std::vector<unsigned> of_cell;
+  };
+  BodyLabels bodies_over_ranks(const model::Model &model, const std::vector<unsigned char> &broken,
+                               const Partition &partition);
+
   /// Rank and size in the communicator the solver uses (MPI_COMM_WORLD unless
   /// restricted; 0 and 1 when MPI is not initialised).
   int mpi_rank();

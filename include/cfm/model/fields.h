@@ -29,4 +29,8 @@ namespace cfm::model
     std::vector<unsigned> of_cell;
   };
   Bodies bodies(const Model &model, const std::vector<unsigned char> &broken);
+  /// The union-find under it: per node the lowest node of its piece, the cells
+  /// and the first `points` interface points (those not `broken`) joining them.
+  std::vector<unsigned> node_pieces(const Model &model, const std::vector<unsigned char> &broken,
+                                    std::size_t points);
 } // namespace cfm::model

@@ -79,6 +79,10 @@ namespace cfm::monitors
     virtual std::vector<std::string> columns() const = 0;
     /// Appends one value per column for this measurement step.
     virtual void measure(const State &state, std::vector<double> &row) = 0;
+    /// At the end of the run, on every rank (collective), before summarize() and
+    /// plot() on rank 0: a monitor whose records are spread over the ranks' parts
+    /// (per interface point, per boundary node) brings them to rank 0 here.
+    virtual void gather(const State &) {}
     /// Adds its entries to summary.json at the end of the run (every rank calls
     /// measure; only rank 0 writes).
     virtual void summarize(SummaryEntries &) const {}
@@ -104,9 +108,6 @@ namespace cfm::monitors
     bool                   by_default;  ///< in the default `Monitors` list
     std::vector<Parameter> parameters;
     std::function<std::unique_ptr<Monitor>(const Setup &)> create;
-    /// It reads the whole model or state (all points, the mesh's connectivity),
-    /// which a per-rank model (`MPI model = per rank`) does not have on any rank.
-    bool needs_whole_model = false;
   };
 
   /// Adds a monitor to the registry (at static initialisation); returns true.
