@@ -39,6 +39,7 @@ add_library(cfm_core STATIC
   source/laws/micro_parameters.cc
   source/laws/registry.cc
   source/laws/rate_step_check.cc
+  source/mesh/broadcast.cc
   source/mesh/gmsh_reader.cc
   source/mesh/gmsh_session.cc
   source/mesh/orientation.cc

@@ -253,6 +253,10 @@ endforeach()
 add_test(NAME mpi_fragments_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm --ranks 2 ${fragmenting_plate})
 list(APPEND per_rank_tests mpi_fragments_2)
+# A broken mesh on 2 ranks (read on rank 0 alone, mesh::read_gmsh_on_root): every
+# rank stops with rank 0's message and exit code 2, on either MPI model.
+add_test(NAME mpi_bad_mesh_2_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_bad_mesh.sh $<TARGET_FILE:cfm-solver> 2)
+list(APPEND per_rank_tests mpi_bad_mesh_2_ranks)
 set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The static start on ranks (issue 11, item 6): a per-rank model solves K u = f on

@@ -8,6 +8,7 @@
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
 
+#include <malloc.h>
 #include <mpi.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -498,28 +499,43 @@ namespace cfm::app
     std::string       msh;
     if (rank == 0)
       msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
-    MPI_Barrier(MPI_COMM_WORLD);
-    if (rank != 0)
-      msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
-    // The mesh (every rank reads it whole: issue 11 item 1's remainder) lives only
-    // while the part is built, so the RSS in the time loop is the part's.
+    // The mesh (rank 0 reads it; every rank holds it whole: issue 11 item 1's remainder) lives only
+    // while the part is built, so the RSS in the time loop is the part's. The
+    // resident memory after each stage (freed memory handed back first).
+    const auto resident = [] {
+      malloc_trim(0);
+      std::ifstream statm("/proc/self/statm");
+      double        size = 0, pages = 0;
+      statm >> size >> pages;
+      return pages * double(sysconf(_SC_PAGESIZE));
+    };
+    double                      stage[4] = {0, 0, 0, 0}; // mesh read, distributed, model built, mesh freed
     std::optional<model::Model> model;
     {
-      const auto mesh = mesh::read_gmsh(msh, 1.0);
-      const auto spec = bench_spec();
+      // As `cfm run` does: rank 0 reads the mesh and sends it, rank 0 alone
+      // builds the serial triangulation (one group).
+      const MPI_Comm world = MPI_COMM_WORLD;
+      const auto     mesh  = mesh::read_gmsh_on_root(msh, 1.0, &world);
+      const auto     spec  = bench_spec();
+      stage[0]             = resident();
       if (ranks == 1)
         model.emplace(model::build_model(mesh, spec));
       else
         {
-          const auto local = mesh::distribute(mesh, MPI_COMM_WORLD, 1, model::partition_weights(mesh, spec));
+          const auto local =
+            mesh::distribute(mesh, MPI_COMM_WORLD, unsigned(ranks), model::partition_weights(mesh, spec));
+          stage[1] = resident();
           const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};
           model.emplace(model::build_model(mesh, spec, &part));
           dynamics::count_over_ranks(*model);
         }
+      stage[2] = resident();
     }
+    stage[3] = resident();
     const double      total_cells = double(ranks == 1 ? model->n_cells : model->total_cells);
     const std::size_t steps       = std::max<std::size_t>(20, std::size_t(2e7 / total_cells * ranks));
     std::vector<double> rates;
+    double              loop_resident = 0;
     double              halo_values = 0; // doubles received per step (three exchanges)
     for (int repeat = 0; repeat < 3; ++repeat)
       {
@@ -535,39 +551,37 @@ namespace cfm::app
           solver.step(false);
         MPI_Barrier(MPI_COMM_WORLD);
         rates.push_back(total_cells * steps / std::chrono::duration<double>(Clock::now() - t0).count());
+        loop_resident = std::max(loop_resident, resident()); // the part and a solver
       }
     std::sort(rates.begin(), rates.end());
-    // Resident now (the part and one solver: what the run holds while stepping).
-    double resident = 0;
-    {
-      std::ifstream statm("/proc/self/statm");
-      double        size = 0, pages = 0;
-      statm >> size >> pages;
-      resident = pages * double(sysconf(_SC_PAGESIZE));
-    }
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     // Per rank: owned cells, ghost cells, owned nodes, ghost nodes, owned points,
     // interface points held, halo doubles per step, peak RSS [B], RSS in the
-    // time loop [B].
-    const double mine[9] = {double(model->owned_cells), double(model->n_cells - model->owned_cells),
+    // time loop [B], RSS after the stages [B].
+    const double mine[13] = {double(model->owned_cells), double(model->n_cells - model->owned_cells),
                             double(model->owned_nodes), double(model->ghost_nodes),
                             double(model->owned_points), double(model->n_interface_points), halo_values,
-                            double(usage.ru_maxrss) * 1024, resident};
-    std::vector<double> all(9 * std::size_t(ranks));
-    MPI_Gather(mine, 9, MPI_DOUBLE, all.data(), 9, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+                            double(usage.ru_maxrss) * 1024, loop_resident,
+                            stage[0], stage[1], stage[2], stage[3]};
+    constexpr int n_values = 13;
+    std::vector<double> all(n_values * std::size_t(ranks));
+    MPI_Gather(mine, n_values, MPI_DOUBLE, all.data(), n_values, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     if (rank != 0)
       return 0;
     std::printf("%d rank%s, %.0f cells, per-rank model: %.3g cell-steps/s (median of 3, %zu steps)\n", ranks,
                 ranks == 1 ? "" : "s", total_cells, rates[1], steps);
-    std::printf("%6s %10s %8s %10s %8s %10s %12s %12s %12s\n", "rank", "cells", "ghosts", "nodes", "ghost n",
-                "points", "halo B/step", "peak RSS MB", "loop RSS MB");
+    std::printf("%6s %10s %8s %10s %8s %10s %12s %12s %12s   RSS MB after: mesh read, distributed, part "
+                "built, mesh freed\n",
+                "rank", "cells", "ghosts", "nodes", "ghost n", "points", "halo B/step", "peak RSS MB",
+                "loop RSS MB");
     std::string per_rank = "[";
     for (int r = 0; r < ranks; ++r)
       {
-        const double *x = &all[9 * std::size_t(r)];
-        std::printf("%6d %10.0f %8.0f %10.0f %8.0f %10.0f %12.0f %12.0f %12.0f\n", r, x[0], x[1], x[2], x[3],
-                    x[5], 8 * x[6], x[7] / 1e6, x[8] / 1e6);
+        const double *x = &all[n_values * std::size_t(r)];
+        std::printf("%6d %10.0f %8.0f %10.0f %8.0f %10.0f %12.0f %12.0f %12.0f   %.0f, %.0f, %.0f, %.0f\n", r, x[0],
+                    x[1], x[2], x[3], x[5], 8 * x[6], x[7] / 1e6, x[8] / 1e6, x[9] / 1e6, x[10] / 1e6,
+                    x[11] / 1e6, x[12] / 1e6);
         per_rank += std::string(r == 0 ? "\n    " : ",\n    ") +
                     io::JsonObject()
                       .add("rank", (long long)r)
@@ -580,6 +594,10 @@ namespace cfm::app
                       .add("halo_bytes_received_per_step", 8 * x[6])
                       .add("peak_rss_bytes", x[7])
                       .add("loop_rss_bytes", x[8])
+                      .add("rss_after_mesh_read_bytes", x[9])
+                      .add("rss_after_distribute_bytes", x[10])
+                      .add("rss_after_part_built_bytes", x[11])
+                      .add("rss_after_mesh_freed_bytes", x[12])
                       .str();
       }
     per_rank += "\n  ]";

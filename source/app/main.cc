@@ -506,11 +506,10 @@ namespace
         if (scene.particle_spacing > 0) // deterministic: every rank makes the same mesh
           mesh = mesh::generate_particles(scene.mesh_file,
                                           {scene.particle_spacing, scene.mesh_seed, scene.length_unit});
-        else
+        else // read on rank 0 and sent: the Gmsh API's transient on one rank only
           {
-            if (!root)
-              mesh_file = resolve_mesh(scene.mesh_file, cache, scene.geometry_parameters);
-            mesh = mesh::read_gmsh(mesh_file, scene.length_unit);
+            const MPI_Comm world = MPI_COMM_WORLD;
+            mesh                 = mesh::read_gmsh_on_root(mesh_file, scene.length_unit, &world);
           }
         for (auto &tool : scene.solver.tools)
           if (!tool.curve.empty())

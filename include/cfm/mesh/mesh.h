@@ -46,6 +46,12 @@ namespace cfm::mesh
   /// gives its edges to each.
   Mesh read_gmsh(const std::string &filename, double length_unit);
 
+  /// On several ranks: rank 0 reads the mesh (read_gmsh's checks and messages),
+  /// the others receive it, so that the Gmsh API's transient (~10x the mesh's
+  /// arrays) is held on one rank only. A failure on rank 0 is thrown on every
+  /// rank with its message. comm: an MPI_Comm (kept out of this header's types).
+  Mesh read_gmsh_on_root(const std::string &filename, double length_unit, const void *comm);
+
   /// Meshes a .geo file with the Gmsh API into cache_directory (reused while the
   /// .geo is unchanged) and returns the .msh path (ASCII 4.1).
   /// parameters: (name, value) pairs defined ahead of the .geo, as Gmsh's
