@@ -1120,6 +1120,10 @@ namespace
         mon->measure({*model, *solver, last}, row); // collective
     for (const auto &mon : run_monitors)
       mon->gather({*model, *solver, last}); // collective
+    io::CrackPicture crack_picture;
+    const bool       draw_cracks = model->total_points > 0;
+    if (draw_cracks)
+      crack_picture = io::gather_crack_picture(*model, *solver); // collective
             // A frame that cannot be written (disk full, no permission) stops the
             // run on every rank with the reason; the time series so far is kept.
             std::string failure;
@@ -1272,6 +1276,10 @@ namespace
         mon->measure({*model, *solver, last}, row); // collective
     for (const auto &mon : run_monitors)
       mon->gather({*model, *solver, last}); // collective
+    io::CrackPicture crack_picture;
+    const bool       draw_cracks = model->total_points > 0;
+    if (draw_cracks)
+      crack_picture = io::gather_crack_picture(*model, *solver); // collective
     // All ranks leave together: mpirun ends the job once one rank exits non-zero,
     // which must not cut rank 0 off while it writes.
     if (!root)
@@ -1279,10 +1287,8 @@ namespace
         MPI_Barrier(MPI_COMM_WORLD);
         return exit_code;
       }
-    if (model->n_interface_points > 0 && !model->partitioned)
-      io::write_crack_picture(dir + "/crack.png", *model, *solver);
-    else if (model->partitioned && !quiet)
-      log << "cfm: crack.png is not drawn from a per-rank model (it needs the whole state)\n";
+    if (draw_cracks)
+      io::write_crack_picture(dir + "/crack.png", crack_picture);
 
     monitors::SummaryEntries measured;
     for (const auto &mon : run_monitors)

@@ -1861,8 +1861,8 @@ namespace cfm::dynamics
   {
     if (!partition.parallel())
       return;
-    // A per-rank model has no whole state to gather (what needs it is refused
-    // there, see check_per_rank_model in main.cc): its ghost nodes' displacements
+    // A per-rank model has no whole state to gather (what needs more than a
+    // part gathers its own records: Monitor::gather): its ghost nodes' displacements
     // are current after every step, their velocities (never read by the step)
     // come from their owners here, for the field output of the owned cells.
     if (m.partitioned)

@@ -1,5 +1,6 @@
 // cfm — Cohesive Fragment Model solver. SPDX-License-Identifier: LGPL-2.1-or-later
 // A small PNG writer (zlib) and a line rasteriser.
+#include <cfm/dynamics/parallel.h>
 #include <cfm/io/picture.h>
 
 #include <algorithm>
@@ -77,15 +78,52 @@ namespace cfm::io
       chunk(out, "IEND", std::vector<std::uint8_t>());
   }
 
-  void write_crack_picture(const std::string &file, const model::Model &m,
-                           const dynamics::ExplicitSolver &solver, const unsigned width)
+  CrackPicture gather_crack_picture(const model::Model &m, const dynamics::ExplicitSolver &solver)
   {
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (std::size_t n = 0; n < m.n_nodes; ++n)
-      for (int d = 0; d < 2; ++d)
-        lo[d] = std::min(lo[d], m.reference_position[2 * n + d]),
-        hi[d] = std::max(hi[d], m.reference_position[2 * n + d]);
-    const double   margin = 10, scale = (width - 2 * margin) / std::max(hi[0] - lo[0], 1e-300);
+    const auto &ranks = solver.ranks();
+    // This rank's share: a part its owned cells and points, a replicated model
+    // rank 0 all of them.
+    const bool        draws = m.partitioned || ranks.rank == 0;
+    const std::size_t cells = !draws ? 0 : m.partitioned ? m.owned_cells : m.n_cells;
+    const std::size_t points = !draws ? 0 : m.partitioned ? m.owned_points : m.n_interface_points;
+    const double      total_cells = double(m.partitioned ? m.total_cells : m.n_cells);
+    CrackPicture      out;
+    double            box[4] = {-1e300, -1e300, -1e300, -1e300}; // -lo, hi
+    for (std::size_t c = 0; c < cells; ++c)
+      for (int j = 0; j < 3; ++j)
+        for (int d = 0; d < 2; ++d)
+          {
+            const double x = m.reference_position[2 * m.cell_nodes[3 * c + j] + d];
+            box[d] = std::max(box[d], -x), box[2 + d] = std::max(box[2 + d], x);
+          }
+    dynamics::max_over_ranks(box, 4, ranks);
+    out.lo[0] = -box[0], out.lo[1] = -box[1], out.hi[0] = box[2], out.hi[1] = box[3];
+    std::vector<double> mine;
+    const auto          add = [&](const unsigned a, const unsigned b, const double kind) {
+      mine.insert(mine.end(), {m.reference_position[2 * a], m.reference_position[2 * a + 1],
+                               m.reference_position[2 * b], m.reference_position[2 * b + 1], kind});
+    };
+    if (total_cells <= 20000) // more edges than can be drawn legibly otherwise
+      for (std::size_t c = 0; c < cells; ++c)
+        for (int j = 0; j < 3; ++j)
+          add(m.cell_nodes[3 * c + j], m.cell_nodes[3 * c + (j + 1) % 3], 0);
+    for (std::size_t p = 0; p + 1 < points; p += 2) // an edge's two points
+      {
+        const auto  h0 = solver.history(p), h1 = solver.history(p + 1);
+        const auto &law = *m.laws[m.point_law[p]];
+        if (h0.broken || h1.broken)
+          add(m.point_nodes[2 * p], m.point_nodes[2 * (p + 1)], 2);
+        else if (law.damage(h0) > 0 || law.damage(h1) > 0)
+          add(m.point_nodes[2 * p], m.point_nodes[2 * (p + 1)], 1);
+      }
+    out.segments = dynamics::gather_to_root(mine, ranks);
+    return out;
+  }
+
+  void write_crack_picture(const std::string &file, const CrackPicture &picture, const unsigned width)
+  {
+    const double *lo = picture.lo, *hi = picture.hi;
+    const double  margin = 10, scale = (width - 2 * margin) / std::max(hi[0] - lo[0], 1e-300);
     const unsigned height = unsigned(std::ceil((hi[1] - lo[1]) * scale + 2 * margin));
     std::vector<std::uint8_t> rgb(3 * width * height, 255);
     auto line = [&](const double *p, const double *q, std::array<std::uint8_t, 3> c, int thick) {
@@ -104,26 +142,14 @@ namespace cfm::io
               }
         }
     };
-    const bool fine = m.n_cells > 20000; // too many edges to draw legibly
-    if (!fine)
-      for (std::size_t c = 0; c < m.n_cells; ++c)
-        for (int j = 0; j < 3; ++j)
-          line(&m.reference_position[2 * m.cell_nodes[3 * c + j]],
-               &m.reference_position[2 * m.cell_nodes[3 * c + (j + 1) % 3]], {215, 215, 215}, 1);
-    for (int pass = 0; pass < 2; ++pass) // damaged first, broken on top
-      for (std::size_t p = 0; p + 1 < m.n_interface_points; p += 2)
-        {
-          const auto h0 = solver.history(p), h1 = solver.history(p + 1);
-          const bool broken  = h0.broken || h1.broken;
-          const auto &law    = *m.laws[m.point_law[p]];
-          const bool damaged = law.damage(h0) > 0 || law.damage(h1) > 0;
-          if (pass == 0 && damaged && !broken)
-            line(&m.reference_position[2 * m.point_nodes[2 * p]],
-                 &m.reference_position[2 * m.point_nodes[2 * (p + 1)]], {240, 150, 30}, 2);
-          if (pass == 1 && broken)
-            line(&m.reference_position[2 * m.point_nodes[2 * p]],
-                 &m.reference_position[2 * m.point_nodes[2 * (p + 1)]], {0, 0, 0}, 3);
-        }
+    // Mesh edges, then damaged interfaces, then broken ones on top.
+    const std::array<std::uint8_t, 3> colour[3] = {{215, 215, 215}, {240, 150, 30}, {0, 0, 0}};
+    const int                         thickness[3] = {1, 2, 3};
+    const auto                       &z = picture.segments;
+    for (int kind = 0; kind < 3; ++kind)
+      for (std::size_t k = 0; k + 4 < z.size(); k += 5)
+        if (int(z[k + 4]) == kind)
+          line(&z[k], &z[k + 2], colour[kind], thickness[kind]);
     write_png(file, width, height, rgb);
   }
 } // namespace cfm::io

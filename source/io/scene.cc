@@ -204,7 +204,7 @@ namespace cfm::io
                         "and one ghost layer, so that memory per rank falls with the ranks, "
                         "and contact, probes, absorbing boundaries, every monitor and a "
                         "damped-relaxation start run across the ranks (a static start solves "
-                        "on the ranks with Trilinos; crack.png is not drawn). Both give the "
+                        "on the ranks with Trilinos). Both give the "
                         "answers of one rank to round-off.",
                         Patterns::Selection("replicated|per rank"));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");

@@ -76,6 +76,15 @@ for name in fragments.csv crack_points.csv; do
     status=1
   fi
 done
+# crack.png: the same segments from every rank's share (drawn on rank 0; the
+# state is the same to the bit, so the picture is the same to the byte).
+if [ -f "$work/one/crack.png" ]; then
+  if cmp -s "$work/one/crack.png" "$work/two/crack.png"; then
+    echo "crack.png: the same on 1 and $ranks ranks"
+  else
+    echo "FAIL: crack.png of $ranks ranks differs from (or is missing beside) 1 rank's"; status=1
+  fi
+fi
 python3 - "$work/one/summary.json" "$work/two/summary.json" <<'PY' || status=1
 import json, sys
 a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
