@@ -1114,16 +1114,6 @@ namespace
             (t >= next_field - 0.5 * dt || final_step || last_step || !finished_by.empty()))
           {
             solver->gather_state(); // collective
-    // A stop before the first sample: the monitors see the solver's own record.
-    if (row.empty() && !run_monitors.empty())
-      for (const auto &mon : run_monitors)
-        mon->measure({*model, *solver, last}, row); // collective
-    for (const auto &mon : run_monitors)
-      mon->gather({*model, *solver, last}); // collective
-    io::CrackPicture crack_picture;
-    const bool       draw_cracks = model->total_points > 0;
-    if (draw_cracks)
-      crack_picture = io::gather_crack_picture(*model, *solver); // collective
             // A frame that cannot be written (disk full, no permission) stops the
             // run on every rank with the reason; the time series so far is kept.
             std::string failure;
