@@ -131,11 +131,32 @@ add_test(NAME restart_brazilian COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_
          ${laboratory_restart} --set "Output/Monitors = energy, tool forces, boundary forces, brazilian, failure modes, quasi-static, law fields")
 set_tests_properties(restart_after_crash restart_after_interrupt restart_to_later_end_time restart_compression restart_brazilian
   PROPERTIES LABELS verification)
-add_test(NAME mpi_restart_2_ranks COMMAND ${restart_check} ${restart_plate} 2 120e-6 --interrupt --set "Simulation/Contact = false")
+add_test(NAME mpi_restart_2_ranks COMMAND ${restart_check} ${restart_plate} 2 120e-6 --interrupt --set "Simulation/Contact = false"
+         --set "Simulation/MPI model = replicated")
 add_test(NAME mpi_restart_per_rank_2_ranks COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2 120e-6 --kill
          --set "Simulation/MPI model = per rank" --set "Output/Field format = hdf5" --set "Simulation/End time [s] = 300e-6"
          --set "Output/Checkpoint interval [s] = 50e-6" --set "Output/Field output interval [s] = 30e-6"
          --set "Output/Monitors = energy, boundary forces, failure modes, fragments, crack tip, law fields")
+# Restart on another rank count (the per-rank model, and the default auto: the
+# whole model on 1 rank): the fragmenting plate written on 2 ranks (killed)
+# continued on 3, written on 3 continued on 1, and written on 1 (whole model)
+# continued on 2, equal to the uninterrupted run to 1e-10 (restart_check.py
+# --restart-ranks); a scene with contact is refused there, its directory untouched.
+add_test(NAME mpi_restart_2_ranks_on_3 COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2 120e-6 --kill
+         --restart-ranks 3 --set "Simulation/MPI model = per rank" --set "Output/Field format = hdf5" --set "Simulation/End time [s] = 300e-6"
+         --set "Output/Checkpoint interval [s] = 50e-6" --set "Output/Field output interval [s] = 30e-6"
+         --set "Output/Monitors = energy, boundary forces, failure modes, fragments, crack tip, law fields")
+add_test(NAME mpi_restart_3_ranks_on_1 COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 3 120e-6
+         --restart-ranks 1 --set "Simulation/MPI model = per rank" --set "Simulation/End time [s] = 300e-6"
+         --set "Output/Checkpoint interval [s] = 50e-6" --set "Output/Field output interval [s] = 30e-6"
+         --set "Output/Monitors = energy, fragments, crack tip")
+add_test(NAME mpi_restart_1_rank_on_2 COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 1 120e-6
+         --restart-ranks 2 --set "Simulation/End time [s] = 300e-6" --set "Output/Checkpoint interval [s] = 50e-6"
+         --set "Output/Field output interval [s] = 30e-6" --set "Output/Monitors = energy, fragments, crack tip")
+add_test(NAME mpi_restart_contact_other_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/restart_ranks_refused.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration/small_compression.prm)
+set_tests_properties(mpi_restart_2_ranks_on_3 mpi_restart_3_ranks_on_1 mpi_restart_1_rank_on_2 mpi_restart_contact_other_ranks PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 set_tests_properties(mpi_restart_2_ranks mpi_restart_per_rank_2_ranks PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
@@ -149,18 +170,23 @@ set_tests_properties(reproduce_R6_quick PROPERTIES LABELS reference PROCESSORS 2
 set_tests_properties(reproduce_R1_quick reproduce_R2 PROPERTIES LABELS reference)
 set_tests_properties(reproduce_R5_quick PROPERTIES LABELS reference PROCESSORS 2)
 
-# The same answers on 2 MPI ranks as on 1 (label mpi).
+# The same answers on 2 MPI ranks as on 1 (label mpi). The replicated MPI model
+# is named: the default on several ranks (auto) is the per-rank model, which the
+# mpi_per_rank_* tests check; mpi_default_scene_auto_2 runs the default.
+set(replicated --set "Simulation/MPI model = replicated")
 foreach(scene wave vibration interface_pull)
   add_test(NAME mpi_${scene} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
-           $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/${scene}.prm)
+           $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/${scene}.prm ${replicated})
 endforeach()
 add_test(NAME mpi_default_scene COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm ${replicated})
+add_test(NAME mpi_default_scene_auto_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/slit_plate.prm)
 # A dynamic crack (R6's strip, RI, the quick mesh, 30 us) with the crack tip monitor
 # and a probe in each half of the strip (one point each: CMake lists cannot
 # carry the ';' of a point list).
 add_test(NAME mpi_pmma_strip_probes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
-         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm ${replicated}
          --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
          --set "Output/Write fields = false"
          --set "Probe left/Points = 10, 8.5" --set "Probe left/Interval [s] = 0.37e-6"
@@ -176,11 +202,11 @@ add_test(NAME mpi_pmma_strip_probes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sce
 # xi = 1 the two agree to 1e-10: what this test checks, i.e. that every rank
 # runs each point's law on the same state.
 add_test(NAME mpi_pmma_strip_rate_law COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
-         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm
+         $<TARGET_FILE:cfm-solver> ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm ${replicated}
          --set "Interface upper-lower/Law = RD-F" --set "Interface upper-lower/Strength rate exponent xi = 1"
          --set "Interface upper-lower/Opening rate relaxation time [s] = 1e-6"
          --set "Simulation/End time [s] = 30e-6" --set "Output/Write fields = false")
-set_tests_properties(mpi_pmma_strip_rate_law PROPERTIES LABELS mpi PROCESSORS 2
+set_tests_properties(mpi_pmma_strip_rate_law mpi_default_scene_auto_2 PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The same with each rank holding only its METIS part of the model (issue 11):
 # 2 and 4 ranks, the default scene on 3 (the issue's), and R6's strip (elastic
@@ -251,7 +277,7 @@ foreach(ranks 2 3)
   list(APPEND per_rank_tests mpi_per_rank_fragments_${ranks})
 endforeach()
 add_test(NAME mpi_fragments_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi_equal.sh
-         $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm --ranks 2 ${fragmenting_plate})
+         $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm --ranks 2 ${replicated} ${fragmenting_plate})
 list(APPEND per_rank_tests mpi_fragments_2)
 # A broken mesh on 2 ranks (read on rank 0 alone, mesh::read_gmsh_on_root): every
 # rank stops with rank 0's message and exit code 2, on either MPI model.
@@ -338,6 +364,14 @@ foreach(ranks 2 4)
   set_tests_properties(per_rank_solver_${ranks}_ranks PROPERTIES LABELS mpi PROCESSORS 2
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+# A checkpoint written on 3 ranks read on 3, 2 and 1 (io::read_checkpoint's
+# remap: every entity's owner's row, sums, equal and rank-0 items, refusals).
+add_executable(verify_checkpoint_remap mpi/checkpoint_remap_test.cc)
+target_link_libraries(verify_checkpoint_remap PRIVATE cfm_core)
+add_test(NAME checkpoint_remap_3_ranks
+         COMMAND mpirun -np 3 --oversubscribe $<TARGET_FILE:verify_checkpoint_remap> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(checkpoint_remap_3_ranks PROPERTIES LABELS mpi PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 foreach(check distributed_mesh rank_model)
   foreach(ranks 1 2 4)
     add_test(NAME ${check}_${ranks}_ranks

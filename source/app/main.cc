@@ -393,22 +393,31 @@ namespace
     return r;
   }
 
-  /// A fingerprint of the model a checkpoint belongs to (this rank's part): the
-  /// reference positions and the connectivity, so that a restart on an edited
-  /// mesh of the same size is refused rather than run on another geometry.
+  /// A fingerprint of the model a checkpoint belongs to: per cell its mesh
+  /// triangle, region and corners' reference positions, summed over the cells in
+  /// any order (a part sums its owned cells, over the ranks), so that it is the
+  /// same on any rank count and a restart on an edited mesh of the same size is
+  /// refused rather than run on another geometry.
   std::uint64_t model_digest(const cfm::model::Model &m)
   {
-    std::uint64_t h   = 1469598103934665603ull;
-    auto          mix = [&](const void *data, const std::size_t bytes) {
-      const auto *b = static_cast<const unsigned char *>(data);
-      for (std::size_t i = 0; i < bytes; ++i)
-        h = (h ^ b[i]) * 1099511628211ull;
-    };
-    mix(m.reference_position.data(), m.reference_position.size() * sizeof(double));
-    mix(m.cell_nodes.data(), m.cell_nodes.size() * sizeof(m.cell_nodes[0]));
-    mix(m.point_nodes.data(), m.point_nodes.size() * sizeof(m.point_nodes[0]));
-    mix(m.cell_region.data(), m.cell_region.size() * sizeof(m.cell_region[0]));
-    return h;
+    std::uint64_t digest = 0;
+    for (std::size_t c = 0; c < m.owned_cells; ++c)
+      {
+        std::uint64_t h   = 1469598103934665603ull;
+        auto          mix = [&](const void *data, const std::size_t bytes) {
+          const auto *b = static_cast<const unsigned char *>(data);
+          for (std::size_t i = 0; i < bytes; ++i)
+            h = (h ^ b[i]) * 1099511628211ull;
+        };
+        mix(&m.cell_mesh_index[c], sizeof m.cell_mesh_index[c]);
+        mix(&m.cell_region[c], sizeof m.cell_region[c]);
+        for (int j = 0; j < 3; ++j)
+          mix(&m.reference_position[2 * m.cell_nodes[3 * c + j]], 2 * sizeof(double));
+        digest += h;
+      }
+    if (m.partitioned && cfm::dynamics::mpi_size() > 1)
+      MPI_Allreduce(MPI_IN_PLACE, &digest, 1, MPI_UINT64_T, MPI_SUM, cfm::dynamics::solver_communicator());
+    return digest;
   }
 
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
@@ -464,6 +473,8 @@ namespace
         scene = io::read_scene(prm_file, restart && output_override.empty() ? restart->directory :
                                                                               output_override,
                                settings);
+        if (scene.mpi_model == "auto") // the whole model on one rank, each its part on several
+          scene.per_rank_model = ranks > 1;
         // Rank 0 writes: it checks that it can, before anything is written.
         {
           std::string failure;
@@ -737,20 +748,39 @@ namespace
     // --restart: the checkpoint, and the scene it was written by against this
     // one, before anything is written.
     if (restart && restart_refused([&] {
-          restart_state.emplace(io::read_checkpoint(restart->file, dynamics::solver_communicator()));
-          std::string written_by;
-          restart_state->text("run/used_parameters", written_by);
+          // The scene that wrote it first (rank 0's copy), then the state: on
+          // another rank count mapped onto these ranks by the entities' keys.
+          const auto written = io::read_checkpoint_header(restart->file, dynamics::solver_communicator());
           const auto differences = io::parameter_differences(
-            written_by, scene.used_parameters,
+            written.used_parameters, scene.used_parameters,
             {"Simulation/End time [s]", "Output/Checkpoint interval [s]", "Output/Directory"});
-          if (differences.empty())
-            return;
-          std::string text = "'" + prm_file + "' (with its --set) is not the scene that wrote the "
-                             "checkpoint '" + restart->file + "': ";
-          for (std::size_t i = 0; i < differences.size(); ++i)
-            text += (i ? "; " : "") + differences[i];
-          throw io::InputError(text + ". A restart continues the same scene; it may change "
-                                      "'Simulation/End time [s]' and 'Output/Checkpoint interval [s]'");
+          if (!differences.empty())
+            {
+              std::string text = "'" + prm_file + "' (with its --set) is not the scene that wrote the "
+                                 "checkpoint '" + restart->file + "': ";
+              for (std::size_t i = 0; i < differences.size(); ++i)
+                text += (i ? "; " : "") + differences[i];
+              throw io::InputError(text + ". A restart continues the same scene; it may change "
+                                          "'Simulation/End time [s]' and 'Output/Checkpoint interval [s]'");
+            }
+          // The replicated model on several ranks holds whole-model arrays of which
+          // each rank advances its share: not keyed by entity (the whole model on
+          // one rank and the per-rank model are).
+          if (written.ranks != ranks && scene.mpi_model == "replicated" && std::max(written.ranks, ranks) > 1)
+            throw io::InputError(
+              "--restart '" + restart->file + "': it was written on " + std::to_string(written.ranks) +
+              " rank" + (written.ranks == 1 ? "" : "s") + " and this run has " + std::to_string(ranks) +
+              ": with 'Simulation/MPI model = replicated' a checkpoint restarts on as many ranks "
+              "(with 'auto' or 'per rank' on any rank count)");
+          if (written.ranks != ranks && solver->contact_statistics())
+            throw io::InputError(
+              "--restart '" + restart->file + "': it was written on " + std::to_string(written.ranks) +
+              " rank" + (written.ranks == 1 ? "" : "s") + " and this run has " + std::to_string(ranks) +
+              ": a scene with contact restarts on as many ranks only (its contact pairs are "
+              "numbered by the ranks that found them; doc/design.md, Checkpoints)");
+          const auto indices = dynamics::checkpoint_indices(*model);
+          restart_state.emplace(io::read_checkpoint(restart->file, dynamics::solver_communicator(),
+                                                    written.ranks != ranks ? &indices : nullptr));
         }))
       return 2;
 
@@ -917,16 +947,16 @@ namespace
       a.value("next_field", next_field);
       a.value("next_checkpoint", next_checkpoint);
       double wall = wall_before + std::chrono::duration<double>(Clock::now() - start).count();
-      a.value("wall_time", wall);
+      a.value("wall_time", wall, io::StateArchive::root());
       a.value("watch_fragments", watch_fragments);
       a.value("broken_seen", broken_seen);
       a.value("bodies_at_start", bodies_at_start);
       std::string run_warnings; // the warnings of the run so far, one per line
       for (std::size_t i = warnings_before_loop; i < warnings.size(); ++i)
         run_warnings += warnings[i] + '\n';
-      a.text("warnings", run_warnings);
-      std::uint64_t series_bytes = series ? series->bytes() : 0;
-      a.value("time_series_bytes", series_bytes);
+      a.text("warnings", run_warnings, io::StateArchive::root());
+      std::uint64_t series_bytes = series ? series->bytes() : 0; // (rank 0 writes it)
+      a.value("time_series_bytes", series_bytes, io::StateArchive::root());
       a.leave();
       if (!a.saving())
         {
@@ -1310,7 +1340,7 @@ namespace
       .add("energy_balance_error", last.energy_error)
       .add("energy_balance_error_max", monitor.largest_error())
       .add("ranks", (long long)ranks)
-      .add("mpi_model", std::string(model->partitioned ? "per rank" : "replicated"))
+      .add("mpi_model", std::string(model->partitioned ? "per rank" : ranks > 1 ? "replicated" : "whole"))
       .add_raw("mesh", mesh_json.str());
     for (const auto &[key, json] : measured)
       summary.add_raw(key, json);

@@ -1068,6 +1068,8 @@ namespace cfm::dynamics
 
   void Contact::checkpoint(io::StateArchive &a)
   {
+    // Numbered by this rank's surfaces and imports: every item is its own (a
+    // restart on another rank count is refused before it gets here).
     a.enter("contact");
     // The free surfaces: mesh nodes and tool vertices, edges (broken interfaces'
     // faces join during the run).
@@ -1102,12 +1104,12 @@ namespace cfm::dynamics
     a.vector("passed", passed);
     a.vector("force", force);
     pairs(a, "candidates", candidates);
-    a.value("searched", searched);
-    a.value("needed", needed);
-    a.value("n_known", n_known);
-    a.value("several_bodies", several_bodies);
-    a.value("dissipated", dissipated);
-    a.value("statistics", stats);
+    a.value("searched", searched, io::StateArchive::own());
+    a.value("needed", needed, io::StateArchive::own());
+    a.value("n_known", n_known, io::StateArchive::own());
+    a.value("several_bodies", several_bodies, io::StateArchive::own());
+    a.value("dissipated", dissipated, io::StateArchive::own());
+    a.value("statistics", stats, io::StateArchive::own());
     // Identities, and across ranks what was imported and the exchange lists.
     a.vector("node_key", node_key);
     a.vector("node_owner", node_owner);
@@ -1118,9 +1120,9 @@ namespace cfm::dynamics
     a.nested("sent_nodes", sent_nodes);
     a.nested("received_nodes", received_nodes);
     a.nested("received_from_source", received_from_source);
-    a.value("released_since_search", released_since_search);
-    a.value("edges_added_here", edges_added_here);
-    a.value("most_active_over_ranks", most_active_over_ranks);
+    a.value("released_since_search", released_since_search, io::StateArchive::own());
+    a.value("edges_added_here", edges_added_here, io::StateArchive::own());
+    a.value("most_active_over_ranks", most_active_over_ranks, io::StateArchive::own());
     if (!a.saving())
       {
         local_of_key.clear(), imported_edge.clear();

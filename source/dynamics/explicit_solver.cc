@@ -10,6 +10,7 @@
 #include <cfm/model/kinematics.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -1972,11 +1973,13 @@ namespace cfm::dynamics
   namespace
   {
     /// A value the loaded state must share with this solver (its model, its step).
+    /// An item that must be the same at a restart (this rank's: saved as `own`).
     template <typename T>
-    void same(io::StateArchive &a, const std::string &name, T mine, const std::string &what)
+    void same(io::StateArchive &a, const std::string &name, T mine, const std::string &what,
+              const io::StateArchive::Tag &tag = io::StateArchive::own())
     {
       T saved = mine;
-      a.value(name, saved);
+      a.value(name, saved, tag);
       if (!(saved == mine))
         throw std::runtime_error("the checkpoint holds another " + what + " (" +
                                  std::to_string(saved) + " there, " + std::to_string(mine) +
@@ -1984,6 +1987,23 @@ namespace cfm::dynamics
     }
 
   } // namespace
+
+  std::map<std::string, io::StateArchive::Index> checkpoint_indices(const model::Model &m)
+  {
+    std::map<std::string, io::StateArchive::Index> indices;
+    auto &nodes = indices["node"], &points = indices["point"], &cells = indices["cell"],
+         &edges = indices["edge"];
+    nodes.keys  = m.node_key;
+    points.keys = m.point_key;
+    cells.keys.assign(m.cell_mesh_index.begin(), m.cell_mesh_index.end());
+    for (std::size_t e = 0; 2 * e < points.keys.size(); ++e)
+      edges.keys.push_back(points.keys[2 * e]);
+    nodes.owned  = m.owned_nodes;
+    points.owned = m.owned_points;
+    cells.owned  = m.owned_cells;
+    edges.owned  = m.owned_points / 2;
+    return indices;
+  }
 
   void checkpoint_measurements(io::StateArchive &a, const std::string &name, Measurements &x)
   {
@@ -2004,90 +2024,127 @@ namespace cfm::dynamics
     a.value("broken", x.broken);
     a.value("broken_in_tension", x.broken_in_tension);
     a.value("broken_in_shear", x.broken_in_shear);
-    a.vector("boundary_force", x.boundary_force);
-    a.vector("boundary_displacement", x.boundary_displacement);
-    a.vector("tool_force", x.tool_force);
-    a.vector("tool_displacement", x.tool_displacement);
-    a.vector("tool_work", x.tool_work);
+    a.vector("boundary_force", x.boundary_force, io::StateArchive::same());
+    a.vector("boundary_displacement", x.boundary_displacement, io::StateArchive::same());
+    a.vector("tool_force", x.tool_force, io::StateArchive::same());
+    a.vector("tool_displacement", x.tool_displacement, io::StateArchive::same());
+    a.vector("tool_work", x.tool_work, io::StateArchive::same());
     a.value("loading_time", x.loading_time);
     a.value("unbalanced_force_ratio", x.unbalanced_force_ratio);
-    a.vector("law_field_summary", x.law_field_summary);
+    a.vector("law_field_summary", x.law_field_summary, io::StateArchive::same());
     a.leave();
   }
 
   void ExplicitSolver::checkpoint(io::StateArchive &a)
   {
+    using A = io::StateArchive;
+    const bool remapped = a.remapped(); // written on another rank count (A::Spread)
+    if (remapped && contact)
+      throw std::runtime_error("restarting a scene with contact on another rank count is not "
+                               "available yet (its contact pairs are numbered by the ranks "
+                               "that found them): restart it on as many ranks as wrote it");
+    for (const auto &[name, entities] : checkpoint_indices(m)) // (the monitors' too)
+      a.index(name, entities);
     a.enter("solver");
-    // What the state belongs to: the same model (part) and time step.
-    same(a, "n_nodes", std::uint64_t(m.n_nodes), "number of nodes");
-    same(a, "n_interface_points", std::uint64_t(m.n_interface_points), "number of interface points");
-    same(a, "n_cells", std::uint64_t(m.n_cells), "number of cells");
-    same(a, "time_step", dt, "time step [s]");
+    // What the state belongs to: the same model (part) and time step (on another
+    // rank count the parts differ; the run compares the model's digest).
+    if (!remapped)
+      {
+        same(a, "n_nodes", std::uint64_t(m.n_nodes), "number of nodes");
+        same(a, "n_interface_points", std::uint64_t(m.n_interface_points), "number of interface points");
+        same(a, "n_cells", std::uint64_t(m.n_cells), "number of cells");
+      }
+    same(a, "time_step", dt, "time step [s]", A::same());
     // The clocks.
     a.value("step_count", step_count);
     a.value("loading_steps", loading_steps);
     a.value("relaxation_count", relaxation_count);
     a.value("staged_statistics", staged_stats);
     // Fields and loads (force: the last evaluation, which the next half step uses).
-    a.vector("u", u);
-    a.vector("v", v);
-    a.vector("force", force);
-    a.vector("external", external);
-    a.vector("point_force", point_force);
+    a.vector("u", u, A::per("node"));
+    a.vector("v", v, A::per("node"));
+    a.vector("force", force, A::per("node"));
+    a.vector("external", external, A::per("node"));
+    {
+      // Per point, then the always-zero point after them (not state).
+      std::vector<double> forces(point_force.begin(), point_force.end() - std::min<std::ptrdiff_t>(4, std::ptrdiff_t(point_force.size())));
+      a.vector("point_force", forces, A::per("point"));
+      if (!a.saving())
+        {
+          forces.resize(forces.size() + 4, 0.0);
+          point_force = std::move(forces);
+        }
+    }
     // Interfaces: history, release to contact, frames.
-    a.vector("history", state.values);
-    a.vector("broken", state.broken);
-    a.vector("dissipated", state.dissipated);
-    a.vector("released", released);
-    a.vector("contact_handle", contact_handle);
-    a.vector("paired_edges", paired_edges);
-    a.vector("frame_turn", frame_turn);
-    a.vector("frame_kind", frame_kind);
-    a.vector("edge_turned", edge_turned);
-    a.vector("turned_per_chunk", turned_per_chunk);
-    a.value("released_energy", released_energy);
-    a.vector("damage_time", damage_time);
-    a.vector("failure_time", failure_time);
+    a.vector("history", state.values, A::per("point", A::Layout::by_component));
+    a.vector("broken", state.broken, A::per("point"));
+    a.vector("dissipated", state.dissipated, A::per("point"));
+    a.vector("released", released, A::per("point"));
+    a.vector("contact_handle", contact_handle, A::rebuilt()); // (contact's numbers)
+    a.vector("paired_edges", paired_edges, A::rebuilt());
+    a.vector("frame_turn", frame_turn, A::per("edge"));
+    a.vector("frame_kind", frame_kind, A::per("edge"));
+    a.vector("edge_turned", edge_turned, A::per("edge"));
+    a.vector("turned_per_chunk", turned_per_chunk, A::rebuilt()); // (edge_turned's counts: below)
+    a.value("released_energy", released_energy, A::sum());
+    a.vector("damage_time", damage_time, A::per("point"));
+    a.vector("failure_time", failure_time, A::per("point"));
     // Contact, tools, absorbing boundaries, rigid bodies.
     if (contact)
       contact->checkpoint(a);
-    a.vector("contact_force", contact_force);
-    a.vector("tool_state", tool_state);
-    a.vector("dashpot_v_old", dashpot_v_old);
-    a.value("absorbed_work", absorbed_work);
-    a.value("absorbed_power_previous", absorbed_power_previous);
+    a.vector("contact_force", contact_force, A::per("node"));
+    a.vector("tool_state", tool_state, A::same());
+    // (the nodes' velocities at the start of the step: set again before use)
+    a.vector("dashpot_v_old", dashpot_v_old, A::rebuilt());
+    a.value("absorbed_work", absorbed_work, A::sum());
+    a.value("absorbed_power_previous", absorbed_power_previous, A::sum());
     std::vector<std::array<double, 2>> body_velocity;
     for (const auto &body : rigid_bodies)
       body_velocity.push_back(body.v);
-    a.vector("rigid_body_velocity", body_velocity);
-    std::vector<double> traction_force;
+    a.vector("rigid_body_velocity", body_velocity, A::same());
+    std::vector<double> traction_force; // (the step's: computed again before use)
     for (const auto &edge : traction_edges)
       traction_force.insert(traction_force.end(), {edge.force[0], edge.force[1]});
-    a.vector("traction_force", traction_force);
+    a.vector("traction_force", traction_force, A::rebuilt());
     // Constraints released so far (an impact's end): their dofs are free.
-    a.vector("constrained", constrained);
+    a.vector("constrained", constrained, A::per("node"));
     a.value("next_release", next_release);
-    // Energy accumulators and the last measurement.
+    // Energy accumulators (each rank integrates its own dofs' power) and the last
+    // measurement.
     a.value("energy_scale", energy_scale);
     a.value("floor_energy", floor_energy);
-    a.value("power_previous", power_previous);
-    a.value("external_work", external_work);
-    a.value("damping_power_previous", damping_power_previous);
-    a.value("damping_work", damping_work);
-    a.vector("reaction", reaction);
+    a.value("power_previous", power_previous, A::sum());
+    a.value("external_work", external_work, A::sum());
+    a.value("damping_power_previous", damping_power_previous, A::sum());
+    a.value("damping_work", damping_work, A::sum());
+    std::vector<double> reactions;
+    for (const auto &r : reaction)
+      reactions.insert(reactions.end(), {r[0], r[1]});
+    a.vector("reaction", reactions, A::sum());
     checkpoint_measurements(a, "last", last);
     a.leave();
     if (a.saving())
       return;
+    if (remapped)
+      {
+        // Derived from what was carried.
+        std::fill(turned_per_chunk.begin(), turned_per_chunk.end(), 0u);
+        for (std::size_t e = 0; e < edge_turned.size(); ++e)
+          if (edge_turned[e])
+            ++turned_per_chunk[e / turn_chunk];
+      }
     // Sizes the arrays must have kept (a checkpoint of another scene).
     if (body_velocity.size() != rigid_bodies.size() || traction_force.size() != 2 * traction_edges.size() ||
-        (!frame_turn.empty() && frame_turn.size() != m.n_interface_points) || u.size() != 2 * m.n_nodes)
+        (!frame_turn.empty() && frame_turn.size() != m.n_interface_points) || u.size() != 2 * m.n_nodes ||
+        reactions.size() != 2 * reaction.size() || state.values.size() != std::size_t(state.n_fields) * m.n_interface_points)
       throw std::runtime_error("the checkpoint holds the state of another scene (its boundaries, "
                                "tools or interfaces differ)");
     for (std::size_t b = 0; b < rigid_bodies.size(); ++b)
       rigid_bodies[b].v = body_velocity[b];
     for (std::size_t e = 0; e < traction_edges.size(); ++e)
       traction_edges[e].force[0] = traction_force[2 * e], traction_edges[e].force[1] = traction_force[2 * e + 1];
+    for (std::size_t b = 0; b < reaction.size(); ++b)
+      reaction[b] = {reactions[2 * b], reactions[2 * b + 1]};
     std::vector<Constraint> held;
     for (auto &c : constraints)
       if (constrained[c.dof])

@@ -404,7 +404,7 @@ namespace cfm::io
       std::string joined;
       for (const auto &l : lines)
         joined += l + '\n';
-      a.text(name, joined);
+      a.text(name, joined, StateArchive::root());
       if (a.saving())
         return;
       lines.clear();
@@ -418,7 +418,7 @@ namespace cfm::io
   {
     a.enter("fields");
     std::uint64_t written = frames;
-    a.value("frames", written);
+    a.value("frames", written, StateArchive::root()); // (the records are rank 0's)
     frames = std::size_t(written);
     // Every rank saves the same items (a replicated model's other ranks hold no
     // series): the three series by name, present or not.
@@ -433,20 +433,20 @@ namespace cfm::io
         Series empty{name, {}, {}};
         Series &series = s ? *s : empty;
         std::uint8_t present = s ? 1 : 0;
-        a.value("present", present);
+        a.value("present", present, StateArchive::root());
         std::vector<double>        times;
         std::vector<std::string>   files;
         std::vector<std::uint64_t> points, cells;
         for (const auto &f : series.frames)
           times.push_back(f.time), files.push_back(f.file), points.push_back(f.n_points),
             cells.push_back(f.n_cells);
-        a.vector("times", times);
+        a.vector("times", times, StateArchive::root());
         checkpoint_lines(a, "files", files);
-        a.vector("points", points);
-        a.vector("cells", cells);
+        a.vector("points", points, StateArchive::root());
+        a.vector("cells", cells, StateArchive::root());
         auto &layout = series.layout;
         std::int32_t nodes_per_cell = layout.nodes_per_cell;
-        a.value("nodes_per_cell", nodes_per_cell);
+        a.value("nodes_per_cell", nodes_per_cell, StateArchive::root());
         for (auto *arrays : {&layout.point_arrays, &layout.cell_arrays})
           {
             const std::string      kind = arrays == &layout.point_arrays ? "point_arrays" : "cell_arrays";
@@ -455,7 +455,7 @@ namespace cfm::io
             for (const auto &array : *arrays)
               names.push_back(array.name), components.push_back(array.components);
             checkpoint_lines(a, kind + "/names", names);
-            a.vector(kind + "/components", components);
+            a.vector(kind + "/components", components, StateArchive::root());
             if (!a.saving())
               {
                 arrays->clear();

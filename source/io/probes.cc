@@ -370,10 +370,10 @@ namespace cfm::io
             a.value(which + "step", snapshot->step);
             a.value(which + "t_u", snapshot->t_u);
             a.value(which + "t_v", snapshot->t_v);
-            a.vector(which + "values", snapshot->values);
+            a.vector(which + "values", snapshot->values, StateArchive::same()); // (every rank's, on every rank)
           }
         std::uint64_t bytes = probe.file ? std::uint64_t(probe.file->tellp()) : 0;
-        a.value("file_bytes", bytes);
+        a.value("file_bytes", bytes, StateArchive::root()); // (rank 0 writes it)
         a.leave();
         if (a.saving())
           continue;

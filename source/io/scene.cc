@@ -120,7 +120,7 @@ namespace cfm::io
       double      body_force[2]  = {0, 0};
       std::string initial_velocity[2] = {"0", "0"};
       std::string initial_state  = "rest";
-      std::string mpi_model      = "replicated";
+      std::string mpi_model      = "auto";
       double      relaxation_tolerance = 1e-6;
       double      relaxation_damping   = 0.8;
       long        relaxation_steps     = 2000000;
@@ -198,15 +198,17 @@ namespace cfm::io
                         "elastic contact; 0.05-0.2 calms resting contacts of undamped bodies.",
                         Patterns::Double(0, 1));
       prm.add_parameter("MPI model", e.mpi_model,
-                        "How a run on several MPI ranks holds the model. replicated: every "
-                        "rank holds the whole model and computes its share (every feature but "
-                        "contact). per rank: each rank holds only its METIS part of the mesh "
-                        "and one ghost layer, so that memory per rank falls with the ranks, "
-                        "and contact, probes, absorbing boundaries, every monitor and a "
-                        "damped-relaxation start run across the ranks (a static start solves "
-                        "on the ranks with Trilinos). Both give the "
-                        "answers of one rank to round-off.",
-                        Patterns::Selection("replicated|per rank"));
+                        "How a run on several MPI ranks holds the model. per rank: each "
+                        "rank holds only its METIS part of the mesh and one ghost layer, so "
+                        "that memory per rank falls with the ranks; contact, probes, "
+                        "absorbing boundaries, every monitor and a damped-relaxation start "
+                        "run across the ranks (a static start solves on the ranks with "
+                        "Trilinos), and a checkpoint restarts on any rank count. "
+                        "replicated: every rank holds the whole model and computes its share "
+                        "(no contact on several ranks; a checkpoint restarts on as many "
+                        "ranks). auto: the whole model on one rank, per rank on several. "
+                        "All give the answers of one rank to round-off.",
+                        Patterns::Selection("auto|per rank|replicated"));
       prm.add_parameter("Body force x [m/s^2]", e.body_force[0], "Acceleration of gravity, x.");
       prm.add_parameter("Body force y [m/s^2]", e.body_force[1], "Acceleration of gravity, y.");
       prm.add_parameter("Initial velocity x [m/s]", e.initial_velocity[0],
@@ -1351,7 +1353,8 @@ namespace cfm::io
       scene.warnings.push_back("'" + prm_file + "', subsection 'Quasi-static', entry 'Stage "
                                "duration [s]': ignored, as 'Loading' is continuous");
     scene.quasi_static = e.local_damping > 0 || e.mass_scaling > 1 || e.loading == "staged";
-    scene.per_rank_model = e.mpi_model == "per rank";
+    scene.mpi_model      = e.mpi_model;
+    scene.per_rank_model = e.mpi_model == "per rank"; // (auto: the run decides, by its ranks)
     scene.kinetic_energy_limit = e.kinetic_limit;
     scene.damping_work_limit   = e.damping_limit;
     s.contact           = e.contact;

@@ -376,7 +376,10 @@ namespace cfm::model
         model.ghost_nodes = counts[1];
       }
     else
-      model.owned_nodes = model.n_nodes;
+      {
+        model.owned_nodes = model.n_nodes;
+        model.node_key    = std::move(node_key); // (numbered in cell order: no renumbering)
+      }
     model.owned_cells = n_owned;
     model.total_cells = part ? 0 : n_triangles;
     for (const auto &[key, node] : elastic_node)
@@ -529,12 +532,10 @@ namespace cfm::model
         for (int k = 0; k < 2; ++k)
           {
             point_order.push_back({key_of_triangle[edge.cell[0]], 2 * j + unsigned(k)});
+            model.point_key.push_back(6 * std::uint64_t(global_triangle(cell_triangle[ca])) +
+                                      2 * j + std::uint64_t(k));
             if (part)
-              {
-                model.point_key.push_back(6 * std::uint64_t(global_triangle(cell_triangle[ca])) +
-                                          2 * j + std::uint64_t(k));
-                model.point_owner.push_back(owner_of_cell(ca));
-              }
+              model.point_owner.push_back(owner_of_cell(ca));
             model.point_nodes.push_back(nodes[2 * k]);
             model.point_nodes.push_back(nodes[2 * k + 1]);
             model.point_normal.push_back(dy / L);

@@ -65,9 +65,9 @@ namespace cfm::monitors
 
       void checkpoint(io::StateArchive &a) override
       {
-        a.vector("peak", peak);
-        a.vector("final_force", final_force);
-        a.vector("final_displacement", final_disp);
+        a.vector("peak", peak, io::StateArchive::same());
+        a.vector("final_force", final_force, io::StateArchive::same());
+        a.vector("final_displacement", final_disp, io::StateArchive::same());
       }
 
     private:

@@ -92,8 +92,8 @@ namespace cfm::monitors
         a.value("peak_displacement", peak_disp);
         a.value("last_force", last_force);
         a.value("kinetic_at_peak", kinetic_at_peak);
-        a.vector("curve/x", curve.x);
-        a.vector("curve/y", curve.y);
+        a.vector("curve/x", curve.x, io::StateArchive::same());
+        a.vector("curve/y", curve.y, io::StateArchive::same());
       }
 
     private:

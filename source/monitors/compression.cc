@@ -130,7 +130,7 @@ namespace cfm::monitors
       {
         a.value("peak", peak);
         a.value("kinetic_at_peak", kinetic_at_peak);
-        a.vector("samples", samples);
+        a.vector("samples", samples, io::StateArchive::same());
       }
 
     private:

@@ -349,14 +349,14 @@ namespace cfm::monitors
         a.value("fronts_at_start", fronts_at_start);
         a.value("most_junctions", most_junctions);
         a.value("junctions_at_start", junctions_at_start);
-        a.vector("first_damage", first_damage);
-        a.vector("failure", failure);
-        a.vector("mode", mode);
-        a.vector("times", times);
-        a.vector("lengths", lengths);
-        a.vector("tip_x", tip_x);
-        a.vector("tip_y", tip_y);
-        a.vector("speeds", speeds);
+        a.vector("first_damage", first_damage, io::StateArchive::per("point"));
+        a.vector("failure", failure, io::StateArchive::per("point"));
+        a.vector("mode", mode, io::StateArchive::per("point"));
+        a.vector("times", times, io::StateArchive::same());
+        a.vector("lengths", lengths, io::StateArchive::same());
+        a.vector("tip_x", tip_x, io::StateArchive::same());
+        a.vector("tip_y", tip_y, io::StateArchive::same());
+        a.vector("speeds", speeds, io::StateArchive::same());
         a.value("dissipated", dissipated);
       }
 

@@ -96,8 +96,8 @@ namespace cfm::monitors
         a.value("fragments", fragments);
         a.value("first_count", first_count);
         a.value("largest_fraction", largest_fraction);
-        a.vector("sizes", sizes);
-        a.vector("counted_sizes", counted_sizes);
+        a.vector("sizes", sizes, io::StateArchive::root()); // (rank 0 writes them)
+        a.vector("counted_sizes", counted_sizes, io::StateArchive::root());
       }
 
     private:

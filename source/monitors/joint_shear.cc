@@ -112,10 +112,10 @@ namespace cfm::monitors
           {"final_sigma", &final_sigma}};
         for (const auto &[name, x] : values)
           a.value(name, *x);
-        a.vector("stress/x", stress.x);
-        a.vector("stress/y", stress.y);
-        a.vector("dilation/x", dilation.x);
-        a.vector("dilation/y", dilation.y);
+        a.vector("stress/x", stress.x, io::StateArchive::same());
+        a.vector("stress/y", stress.y, io::StateArchive::same());
+        a.vector("dilation/x", dilation.x, io::StateArchive::same());
+        a.vector("dilation/y", dilation.y, io::StateArchive::same());
       }
 
     private:

@@ -38,7 +38,7 @@ namespace cfm::monitors
         out.emplace_back("law_fields", o.str());
       }
 
-      void checkpoint(io::StateArchive &a) override { a.vector("values", values); }
+      void checkpoint(io::StateArchive &a) override { a.vector("values", values, io::StateArchive::same()); }
 
     private:
       std::vector<std::string> names;

@@ -63,7 +63,7 @@ namespace cfm::monitors
 
       void checkpoint(io::StateArchive &a) override
       {
-        a.vector("peak", peak);
+        a.vector("peak", peak, io::StateArchive::same());
         dynamics::checkpoint_measurements(a, "last", last);
       }
 

@@ -13,9 +13,11 @@ trap 'rm -rf "$work"' EXIT
 "$solver" run "$scene" --output "$work/one" --quiet "$@"
 mpirun -np "$ranks" --oversubscribe "$solver" run "$scene" --output "$work/two" --quiet "$@"
 grep -q "\"ranks\": $ranks" "$work/two/summary.json" || { echo "FAIL: the $ranks-rank run did not run on $ranks ranks"; exit 1; }
-if [[ " $* " == *"MPI model = per rank"* ]]; then
-  grep -q '"mpi_model": "per rank"' "$work/two/summary.json" || { echo "FAIL: the run did not hold a per-rank model"; exit 1; }
-fi
+# The model it ran: replicated where named, else per rank (named, or the default
+# auto on several ranks).
+expected="per rank"
+if [[ " $* " == *"MPI model = replicated"* ]]; then expected="replicated"; fi
+grep -q "\"mpi_model\": \"$expected\"" "$work/two/summary.json" || { echo "FAIL: the run did not hold the $expected model"; exit 1; }
 # Relative 1e-10; an absolute floor of 1e-12 for entries that are round-off around
 # zero (e.g. 1e-60 m displacements ahead of a wave front) and for the energy error.
 status=0

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Restart from a checkpoint (issue 11, item 5): a run continued from a checkpoint
-equals the uninterrupted run, bit for bit, on the same rank count.
+equals the uninterrupted run, bit for bit, on the same rank count; on another
+(--restart-ranks M, the per-rank MPI model) within round-off.
 
-  restart_check.py SOLVER COMPARE SCENE.prm RANKS STOP [--interrupt|--kill] [--set 'P = v' ...]
+  restart_check.py SOLVER COMPARE SCENE.prm RANKS STOP [--interrupt|--kill]
+                   [--restart-ranks M] [--set 'P = v' ...]
 
 1. The whole run, to the scene's End time, writing checkpoints every
    'Output/Checkpoint interval [s]' (they must not change what it computes).
@@ -24,6 +26,12 @@ import glob, json, os, shutil, signal, subprocess, sys, tempfile, time
 solver, compare, scene, ranks, stop = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5])
 rest = sys.argv[6:]
 mode = "stop"
+restart_ranks = None
+if "--restart-ranks" in rest:
+    i = rest.index("--restart-ranks")
+    restart_ranks = int(rest[i + 1])
+    del rest[i:i + 2]
+per_rank = any("MPI model = per rank" in r for r in rest)
 for m in ("--interrupt", "--kill"):
     if m in rest:
         rest.remove(m)
@@ -63,12 +71,17 @@ def continued_step(directory):
         return "?"
 
 
+ranks_entries = ("ranks", "partition", "halo", "mpi", "mpi_model")
+
+
 def without_clock(x):
-    """summary.json without what the wall clock or the restart itself writes."""
+    """summary.json without what the wall clock or the restart itself writes (and,
+    restarted on another rank count, what the rank count is)."""
     if isinstance(x, dict):
         return {k: without_clock(v) for k, v in x.items()
                 if k not in ("wall_time_s", "seconds", "check_wall_time_s", "cell_steps_per_s",
-                             "restarted_from", "checkpoint", "scene")}
+                             "restarted_from", "checkpoint", "scene")
+                and not (restart_ranks is not None and k in ranks_entries)}
     if isinstance(x, list):
         return [without_clock(v) for v in x]
     return x
@@ -139,7 +152,7 @@ try:
     p = run(["--restart", part], ["--set", "Simulation/Safety factor = 0.123"], expect=2)
     check("another scene is refused", p.returncode == 2 and "is not the scene that wrote the checkpoint" in p.stderr
           and "Safety factor" in p.stderr, p.stderr.strip().splitlines()[-1][:300] if p.stderr.strip() else "")
-    if ranks > 1:
+    if ranks > 1 and not per_rank:
         p = run(["--restart", part], on_ranks=1, expect=2)
         check("another rank count is refused", p.returncode == 2 and "written on %d ranks" % ranks in p.stderr,
               p.stderr.strip().splitlines()[-1][:300] if p.stderr.strip() else "")
@@ -152,26 +165,72 @@ try:
     end_time = [l for l in open(os.path.join(full, "used.prm")) if "set End time [s]" in l][0]
     end_time = end_time.split("=")[1].split("#")[0].strip()
     started = time.time()
-    p = run(["--restart", part], ["--set", "Simulation/End time [s] = " + end_time])
-    check("the restart", p.returncode == 0, "exit %d in %.1f s, from step %s" % (p.returncode, time.time() - started, continued_step(part)))
+    p = run(["--restart", part], ["--set", "Simulation/End time [s] = " + end_time], on_ranks=restart_ranks)
+    check("the restart" + (" on %d ranks" % restart_ranks if restart_ranks else ""), p.returncode == 0,
+          "exit %d in %.1f s, from step %s" % (p.returncode, time.time() - started, continued_step(part)))
     continued = summary(part)
     check("restarted_from", stopped_at is None or continued.get("restarted_from", {}).get("step") == stopped_at,
           json.dumps(continued.get("restarted_from")))
 
+    def numbers_equal(x, y, path, bad):
+        """1e-10 relative, 1e-12 absolute (round-off around zero)."""
+        if isinstance(x, dict) and isinstance(y, dict):
+            for k in sorted(set(x) | set(y)):
+                numbers_equal(x.get(k), y.get(k), path + "/" + k, bad)
+        elif isinstance(x, list) and isinstance(y, list) and len(x) == len(y):
+            for i, (u, v) in enumerate(zip(x, y)):
+                numbers_equal(u, v, "%s[%d]" % (path, i), bad)
+        elif (isinstance(x, (int, float)) and isinstance(y, (int, float)) and not isinstance(x, bool)
+              and not isinstance(y, bool)):
+            if abs(x - y) > max(1e-10 * abs(x), 1e-12):
+                bad.append("%s: %r against %r" % (path, x, y))
+        elif x != y:
+            bad.append("%s: %r against %r" % (path, x, y))
+
+    def csv_equal(a, b):
+        if restart_ranks is None:
+            return a == b, ""
+        bad = []
+        if len(a) != len(b):
+            return False, "%d rows against %d" % (len(b), len(a))
+        for i, (ra, rb) in enumerate(zip(a, b)):
+            fa, fb = ra.split(","), rb.split(",")
+            if len(fa) != len(fb):
+                bad.append("line %d" % (i + 1))
+                continue
+            for u, v in zip(fa, fb):
+                try:
+                    numbers_equal(float(u), float(v), "line %d" % (i + 1), bad)
+                except ValueError:
+                    if u != v:
+                        bad.append("line %d: %r against %r" % (i + 1, u, v))
+        return not bad, "; ".join(bad[:3])
+
+    how = "byte for byte" if restart_ranks is None else "to 1e-10 on %d ranks against %d" % (restart_ranks, ranks)
     # time_series.csv
     a = open(os.path.join(full, "time_series.csv")).read().splitlines()
     b = open(os.path.join(part, "time_series.csv")).read().splitlines()
-    check("time_series.csv byte for byte", a == b, "%d rows against %d" % (len(b) - 1, len(a) - 1))
+    ok, detail = csv_equal(a, b)
+    check("time_series.csv " + how, ok, detail or "%d rows against %d" % (len(b) - 1, len(a) - 1))
     # Other CSVs: probes (sampled at exact times, so an interrupt changes nothing) and monitors'.
     for f in sorted(os.listdir(full)):
         if f.endswith(".csv") and f != "time_series.csv":
-            same = open(os.path.join(full, f)).read() == open(os.path.join(part, f)).read()
-            check(f + " byte for byte", same)
+            ok, detail = csv_equal(open(os.path.join(full, f)).read().splitlines(),
+                                   open(os.path.join(part, f)).read().splitlines())
+            check(f + " " + how, ok, detail)
+    for f in sorted(os.listdir(full)):
+        if f.endswith(".png"):
+            check(f + " byte for byte", os.path.exists(os.path.join(part, f)) and
+                  open(os.path.join(full, f), "rb").read() == open(os.path.join(part, f), "rb").read())
     # summary.json
     x, y = without_clock(whole), without_clock(continued)
-    differing = [k for k in sorted(set(x) | set(y)) if x.get(k) != y.get(k)]
+    if restart_ranks is None:
+        differing = [k for k in sorted(set(x) | set(y)) if x.get(k) != y.get(k)]
+    else:
+        differing = []
+        numbers_equal(x, y, "", differing)
     check("summary.json key for key", not differing,
-          "differing: " + ", ".join(differing) if differing else "%d entries; broken %s, energy error %.3g"
+          "differing: " + ", ".join(differing[:5]) if differing else "%d entries; broken %s, energy error %.3g"
           % (len(x), whole.get("interfaces", {}).get("broken"), whole["energy_balance_error"]))
     if "contact" in whole:
         print("     contact: %d searches, %d active pairs at most, friction work %.4g J"
@@ -181,7 +240,8 @@ try:
              whole["checkpoint"]["written"]))
     # Field frames.
     if (os.path.exists(os.path.join(full, "bulk.pvd")) or os.path.exists(os.path.join(full, "bulk.xdmf"))):
-        p = subprocess.run([compare, full, part, "--exact"], capture_output=True, text=True)
+        p = subprocess.run([compare, full, part] + (["--exact"] if restart_ranks is None else []),
+                           capture_output=True, text=True)
         check("field frames value for value", p.returncode == 0, (p.stdout + p.stderr).strip().replace("\n", "; "))
 finally:
     if not os.environ.get("RESTART_CHECK_KEEP"):

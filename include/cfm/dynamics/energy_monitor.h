@@ -182,7 +182,7 @@ namespace cfm::dynamics
     void checkpoint(io::StateArchive &a)
     {
       a.value("quasi_static_guard/stored_max", stored_max);
-      a.vector("quasi_static_guard/samples", samples);
+      a.vector("quasi_static_guard/samples", samples, io::StateArchive::same());
     }
 
     /// One warning per ratio past its limit, with when and by how much.

@@ -11,6 +11,7 @@
 #include <cfm/model/model.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <limits>
 #include <optional>
@@ -169,6 +170,11 @@ namespace cfm::dynamics
     std::vector<double> law_field_summary;
   };
 
+  /// The entities a checkpoint's per-entity state is indexed by (io::StateArchive::
+  /// Index): "node", "point", "cell" and "edge" (points 2e and 2e + 1), each by
+  /// its key in the whole mesh (Model::node_key, point_key), the same on any rank
+  /// count and for the whole model. ExplicitSolver::checkpoint declares them.
+  std::map<std::string, io::StateArchive::Index> checkpoint_indices(const model::Model &m);
   /// Saves or loads `m` as the items under `name` (a checkpoint: io/state_archive.h).
   void checkpoint_measurements(io::StateArchive &archive, const std::string &name, Measurements &m);
 

@@ -19,7 +19,22 @@ namespace cfm::io
   /// file cannot be written.
   void write_checkpoint(const std::string &file, const StateArchive &archive, MPI_Comm comm);
 
-  /// This rank's archive (Mode::load) from a file write_checkpoint wrote on as
-  /// many ranks; throws std::runtime_error naming the file otherwise.
-  StateArchive read_checkpoint(const std::string &file, MPI_Comm comm);
+  /// What a checkpoint says before its state is read (collective): the rank
+  /// count that wrote it and the scene's parameters as used (its item
+  /// "run/used_parameters", rank 0's).
+  struct CheckpointHeader
+  {
+    int         ranks = 0;
+    std::string used_parameters;
+  };
+  CheckpointHeader read_checkpoint_header(const std::string &file, MPI_Comm comm);
+
+  /// This rank's archive (Mode::load) from a file write_checkpoint wrote
+  /// (collective over comm). On as many ranks: each rank's own items, bitwise.
+  /// On another rank count, with `indices` (this run's entities: the indices the
+  /// writer declared, by the same names): the items mapped onto these ranks by
+  /// their spread (StateArchive::Spread), remapped() set; without: refused.
+  /// Throws std::runtime_error naming the file (on every rank) otherwise.
+  StateArchive read_checkpoint(const std::string &file, MPI_Comm comm,
+                               const std::map<std::string, StateArchive::Index> *indices = nullptr);
 } // namespace cfm::io

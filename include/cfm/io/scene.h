@@ -70,8 +70,10 @@ namespace cfm::io
     /// `Linear solver` of a static start: "auto" (CHOLMOD on one process, Amesos
     /// KLU on a per-rank model on several ranks), cholmod, amesos-klu or cg-ml.
     std::string                     static_solver = "auto";
-    /// `Simulation/MPI model = per rank`: each rank builds the model of its METIS
-    /// part (model::MeshPart) instead of the whole one.
+    /// `Simulation/MPI model`: auto, per rank or replicated.
+    std::string                     mpi_model = "auto";
+    /// Each rank builds the model of its METIS part (model::MeshPart) instead of
+    /// the whole one: `per rank`, or `auto` on several ranks (set by the run).
     bool                            per_rank_model = false;
   };
 

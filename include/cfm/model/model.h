@@ -135,10 +135,11 @@ namespace cfm::model
     /// part's, from the whole mesh it was cut from; contact searches only where
     /// there are several, or released interfaces, or tools).
     std::size_t bodies = 0;
-    /// Identities that do not depend on the partition (partitioned only): a node
-    /// of a breakable cell is (mesh triangle, corner), an elastic node (mesh vertex,
-    /// group); a point is (its first cell's mesh triangle, edge, end). What the
-    /// ranks agree on when they number nodes and points globally.
+    /// Identities that do not depend on the partition (a whole model's too): a
+    /// node of a breakable cell is (mesh triangle, corner), an elastic node (mesh
+    /// vertex, group); a point is (its first cell's mesh triangle, edge, end).
+    /// What the ranks agree on when they number nodes and points globally, and
+    /// what a checkpoint's rows are keyed by (any rank count can read them).
     std::vector<std::uint64_t> node_key, point_key;
     std::vector<unsigned>      node_owner, point_owner; ///< rank (partitioned only)
     /// Per cell, its Morton key in the whole mesh's box: the whole model orders its
