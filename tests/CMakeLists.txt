@@ -153,9 +153,18 @@ add_test(NAME mpi_restart_3_ranks_on_1 COMMAND ${restart_check} ${CMAKE_CURRENT_
 add_test(NAME mpi_restart_1_rank_on_2 COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 1 120e-6
          --restart-ranks 2 --set "Simulation/End time [s] = 300e-6" --set "Output/Checkpoint interval [s] = 50e-6"
          --set "Output/Field output interval [s] = 30e-6" --set "Output/Monitors = energy, fragments, crack tip")
+# R6's strip (elastic halves: nodes shared by cells of several ranks, their
+# forces summed over the ranks; a running crack; a probe sampled between steps,
+# interpolated between snapshots that are each rank's share) on the default
+# model, written on 2 ranks and continued on 3.
+add_test(NAME mpi_restart_pmma_strip_2_ranks_on_3 COMMAND ${restart_check} ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm 2 12e-6
+         --restart-ranks 3 --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
+         --set "Output/Checkpoint interval [s] = 5e-6" --set "Output/Write fields = false"
+         --set "Probe left/Points = 10, 8.5" --set "Probe left/Interval [s] = 0.37e-6"
+         --set "Probe left/Quantities = displacement, velocity, stress")
 add_test(NAME mpi_restart_contact_other_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/restart_ranks_refused.sh
          $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration/small_compression.prm)
-set_tests_properties(mpi_restart_2_ranks_on_3 mpi_restart_3_ranks_on_1 mpi_restart_1_rank_on_2 mpi_restart_contact_other_ranks PROPERTIES LABELS mpi PROCESSORS 2
+set_tests_properties(mpi_restart_2_ranks_on_3 mpi_restart_3_ranks_on_1 mpi_restart_1_rank_on_2 mpi_restart_pmma_strip_2_ranks_on_3 mpi_restart_contact_other_ranks PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 set_tests_properties(mpi_restart_2_ranks mpi_restart_per_rank_2_ranks PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

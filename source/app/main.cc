@@ -555,7 +555,8 @@ namespace
             if (scene.static_solver == "cholmod" && on_ranks)
               throw io::InputError("'" + prm_file + "', subsection 'Initial state', entry "
                                    "'Linear solver': cholmod runs in one process; a per-rank "
-                                   "model on " + std::to_string(ranks) + " ranks solves with "
+                                   "model on " + std::to_string(ranks) + " ranks (the default "
+                                   "'Simulation/MPI model' on several ranks) solves with "
                                    "amesos-klu or cg-ml (or auto)");
             options.method = scene.static_solver == "auto" ? (on_ranks ? "amesos-klu" : "cholmod") :
                                                              scene.static_solver;
@@ -941,7 +942,8 @@ namespace
       a.value("model_digest", saved);
       if (saved != digest)
         throw std::runtime_error("its model differs from this scene's (the same entries, but "
-                                 "another mesh: was the mesh file changed?)");
+                                 "another mesh: was the mesh file changed? or was it written by "
+                                 "another version of cfm?)");
       a.value("loop_step", n);
       a.value("next_series", next_series);
       a.value("next_field", next_field);

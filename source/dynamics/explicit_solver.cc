@@ -2054,7 +2054,18 @@ namespace cfm::dynamics
         same(a, "n_interface_points", std::uint64_t(m.n_interface_points), "number of interface points");
         same(a, "n_cells", std::uint64_t(m.n_cells), "number of cells");
       }
-    same(a, "time_step", dt, "time step [s]", A::same());
+    if (!remapped)
+      same(a, "time_step", dt, "time step [s]", A::same());
+    else
+      {
+        // Another partition sums the stable step's row sums in another order:
+        // the same step to round-off, continued with this run's.
+        double saved = dt;
+        a.value("time_step", saved);
+        if (!(std::abs(saved - dt) <= 1e-12 * dt))
+          throw std::runtime_error("the checkpoint holds another time step [s] (" + std::to_string(saved) +
+                                   " there, " + std::to_string(dt) + " here)");
+      }
     // The clocks.
     a.value("step_count", step_count);
     a.value("loading_steps", loading_steps);
@@ -2064,7 +2075,9 @@ namespace cfm::dynamics
     a.vector("u", u, A::per("node"));
     a.vector("v", v, A::per("node"));
     a.vector("force", force, A::per("node"));
-    a.vector("external", external, A::per("node"));
+    // (the loads of the step: computed again at its start; a ghost row holds
+    // only what this rank adds, which the owner's row is not)
+    a.vector("external", external, A::rebuilt());
     {
       // Per point, then the always-zero point after them (not state).
       std::vector<double> forces(point_force.begin(), point_force.end() - std::min<std::ptrdiff_t>(4, std::ptrdiff_t(point_force.size())));
@@ -2108,7 +2121,7 @@ namespace cfm::dynamics
     a.vector("traction_force", traction_force, A::rebuilt());
     // Constraints released so far (an impact's end): their dofs are free.
     a.vector("constrained", constrained, A::per("node"));
-    a.value("next_release", next_release);
+    a.value("next_release", next_release, A::rebuilt()); // (this rank's: recomputed below)
     // Energy accumulators (each rank integrates its own dofs' power) and the last
     // measurement.
     a.value("energy_scale", energy_scale);
@@ -2146,9 +2159,14 @@ namespace cfm::dynamics
     for (std::size_t b = 0; b < reaction.size(); ++b)
       reaction[b] = {reactions[2 * b], reactions[2 * b + 1]};
     std::vector<Constraint> held;
+    next_release = std::numeric_limits<double>::infinity();
     for (auto &c : constraints)
       if (constrained[c.dof])
-        held.push_back(c);
+        {
+          held.push_back(c);
+          if (c.release_time >= 0)
+            next_release = std::min(next_release, c.release_time);
+        }
     constraints = std::move(held);
   }
 } // namespace cfm::dynamics

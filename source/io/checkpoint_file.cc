@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -104,6 +105,12 @@ namespace cfm::io
       const int        ranks = int(out.size());
       std::vector<int> send_counts(ranks), send_at(ranks), receive_counts(ranks), receive_at(ranks);
       std::vector<T>   flat;
+      // MPI counts are ints: more than 2 GiB from one rank (a huge part restarted
+      // on far fewer ranks) is refused on every rank rather than overflowed.
+      std::size_t sent = 0;
+      for (const auto &o : out)
+        sent += o.size() * sizeof(T);
+      unsigned long long most[2] = {sent, 0};
       for (int r = 0; r < ranks; ++r)
         {
           send_at[r]     = int(flat.size() * sizeof(T));
@@ -111,6 +118,13 @@ namespace cfm::io
           flat.insert(flat.end(), out[r].begin(), out[r].end());
         }
       MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm);
+      for (int r = 0; r < ranks; ++r)
+        most[1] += (unsigned long long)(receive_counts[r] < 0 ? 0 : receive_counts[r]);
+      MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm);
+      if (most[0] > (unsigned long long)std::numeric_limits<int>::max() ||
+          most[1] > (unsigned long long)std::numeric_limits<int>::max())
+        throw std::runtime_error("restarting on this rank count moves more than 2 GiB through one "
+                                 "rank in one step; restart on more ranks");
       int total = 0;
       for (int r = 0; r < ranks; ++r)
         receive_at[r] = total, total += receive_counts[r];
@@ -169,9 +183,10 @@ namespace cfm::io
         // steps go on, so that no rank waits for another: read_checkpoint
         // agrees on the errors after each item.)
         auto read_of = [&](const int r) {
-          std::vector<unsigned char> bytes((offsets[r + 1] - offsets[r]) * unit_bytes);
+          std::vector<unsigned char> bytes;
           try
             {
+              bytes.resize((offsets[r + 1] - offsets[r]) * unit_bytes);
               read_range(set, offsets[r], offsets[r + 1] - offsets[r], item.type, bytes.data(), name);
             }
           catch (const std::exception &e)
@@ -226,13 +241,21 @@ namespace cfm::io
         const std::size_t k    = item.components;
         const std::size_t row  = k * item.element_bytes; // bytes per entity
         // This reader's owned rows, in slot order (interleaved).
-        std::vector<unsigned char> rows(plan.slots * row);
+        std::vector<unsigned char> rows;
+        try
+          {
+            rows.resize(plan.slots * row);
+          }
+        catch (const std::exception &e)
+          {
+            fail(e.what());
+          }
         for (std::size_t i = 0; i < mine.size() && row > 0; ++i)
           {
             const int         r       = mine[i];
             const auto        bytes   = read_of(r);
             const std::size_t n_local = bytes.size() / row, owned = plan.owned_of[i];
-            if (bytes.size() != n_local * row || owned > n_local)
+            if (bytes.size() != n_local * row || owned > n_local || rows.size() != plan.slots * row)
               {
                 fail(file + ": item " + name + " does not fit its index '" + item.tag.index +
                      "' on rank " + std::to_string(r));
@@ -332,16 +355,18 @@ namespace cfm::io
         std::vector<std::vector<std::uint64_t>> to_directory(static_cast<std::size_t>(ranks)), asks(static_cast<std::size_t>(ranks));
         for (const int r : mine)
           {
-            std::vector<std::uint64_t> keys(owned[r]);
+            std::vector<std::uint64_t> keys;
             try
               {
+                keys.resize(owned[r]);
                 read_range(set, offsets[r], owned[r], StateArchive::Type::u64, keys.data(), name);
               }
             catch (const std::exception &e)
               {
                 fail(e.what());
+                keys.clear(); // (the rows then read none of it)
               }
-            plan.owned_of.push_back(owned[r]);
+            plan.owned_of.push_back(keys.size());
             plan.slot_base.push_back(plan.slots);
             for (std::size_t e = 0; e < keys.size(); ++e)
               {
@@ -463,7 +488,8 @@ namespace cfm::io
       {
         mine.push_back(item->data.size() / unit(item->type));
         components.push_back(item->tag.spread == StateArchive::Spread::keyed ? item->components : 0);
-        lowest.push_back(fnv(1469598103934665603ull, item->data.data(), item->data.size()));
+        lowest.push_back(item->tag.spread != StateArchive::Spread::same ? 0 :
+                           fnv(1469598103934665603ull, item->data.data(), item->data.size()));
         bytes += double(item->data.size());
       }
     highest = lowest;
@@ -613,8 +639,8 @@ namespace cfm::io
               {
                 failure = e.what();
               }
-            if (failure.empty())
-              failure = remap.take_error();
+            if (auto first = remap.take_error(); !first.empty()) // (the cause, before what it led to)
+              failure = std::move(first);
             // Agreed: the lowest failing rank's message on every rank.
             int who = failure.empty() ? ranks : rank;
             MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, comm);

@@ -370,7 +370,7 @@ namespace cfm::io
             a.value(which + "step", snapshot->step);
             a.value(which + "t_u", snapshot->t_u);
             a.value(which + "t_v", snapshot->t_v);
-            a.vector(which + "values", snapshot->values, StateArchive::same()); // (every rank's, on every rank)
+            a.vector(which + "values", snapshot->values, StateArchive::sum()); // (this rank's nodes' share)
           }
         std::uint64_t bytes = probe.file ? std::uint64_t(probe.file->tellp()) : 0;
         a.value("file_bytes", bytes, StateArchive::root()); // (rank 0 writes it)

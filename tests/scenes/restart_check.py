@@ -31,7 +31,7 @@ if "--restart-ranks" in rest:
     i = rest.index("--restart-ranks")
     restart_ranks = int(rest[i + 1])
     del rest[i:i + 2]
-per_rank = any("MPI model = per rank" in r for r in rest)
+per_rank = not any("MPI model = replicated" in r for r in rest)  # (auto: per rank on several ranks)
 for m in ("--interrupt", "--kill"):
     if m in rest:
         rest.remove(m)
@@ -187,23 +187,40 @@ try:
         elif x != y:
             bad.append("%s: %r against %r" % (path, x, y))
 
-    def csv_equal(a, b):
+    def csv_equal(a, b, probe=False):
+        """probe: a probe samples the state, not its sums, and the state's round-off
+        differs with the rank count where nodes are shared (mpi_equal.sh): 1e-8 of
+        the value or 1e-11 of its column's largest magnitude."""
         if restart_ranks is None:
             return a == b, ""
         bad = []
         if len(a) != len(b):
             return False, "%d rows against %d" % (len(b), len(a))
+        scale = {}
+        if probe:
+            for row in a[1:]:
+                for j, u in enumerate(row.split(",")):
+                    try:
+                        scale[j] = max(scale.get(j, 0.0), abs(float(u)))
+                    except ValueError:
+                        pass
         for i, (ra, rb) in enumerate(zip(a, b)):
             fa, fb = ra.split(","), rb.split(",")
             if len(fa) != len(fb):
                 bad.append("line %d" % (i + 1))
                 continue
-            for u, v in zip(fa, fb):
+            for j, (u, v) in enumerate(zip(fa, fb)):
                 try:
-                    numbers_equal(float(u), float(v), "line %d" % (i + 1), bad)
+                    x, y = float(u), float(v)
                 except ValueError:
                     if u != v:
                         bad.append("line %d: %r against %r" % (i + 1, u, v))
+                    continue
+                if probe:
+                    if abs(x - y) > max(1e-8 * abs(x), 1e-11 * scale.get(j, 0.0)):
+                        bad.append("line %d: %r against %r" % (i + 1, x, y))
+                else:
+                    numbers_equal(x, y, "line %d" % (i + 1), bad)
         return not bad, "; ".join(bad[:3])
 
     how = "byte for byte" if restart_ranks is None else "to 1e-10 on %d ranks against %d" % (restart_ranks, ranks)
@@ -216,7 +233,7 @@ try:
     for f in sorted(os.listdir(full)):
         if f.endswith(".csv") and f != "time_series.csv":
             ok, detail = csv_equal(open(os.path.join(full, f)).read().splitlines(),
-                                   open(os.path.join(part, f)).read().splitlines())
+                                   open(os.path.join(part, f)).read().splitlines(), f.startswith("probe_"))
             check(f + " " + how, ok, detail)
     for f in sorted(os.listdir(full)):
         if f.endswith(".png"):
