@@ -764,21 +764,20 @@ namespace
               throw io::InputError(text + ". A restart continues the same scene; it may change "
                                           "'Simulation/End time [s]' and 'Output/Checkpoint interval [s]'");
             }
-          // The replicated model on several ranks holds whole-model arrays of which
-          // each rank advances its share: not keyed by entity (the whole model on
-          // one rank and the per-rank model are).
+          // What another rank count cannot carry: the replicated model on several
+          // ranks (whole-model arrays of which each rank advances its share, not
+          // keyed by entity) and contact (pairs numbered by the ranks).
+          auto other_count = [&](const std::string &why) {
+            return io::InputError("--restart '" + restart->file + "': it was written on " +
+                                  std::to_string(written.ranks) + " rank" + (written.ranks == 1 ? "" : "s") +
+                                  " and this run has " + std::to_string(ranks) + ": " + why);
+          };
           if (written.ranks != ranks && scene.mpi_model == "replicated" && std::max(written.ranks, ranks) > 1)
-            throw io::InputError(
-              "--restart '" + restart->file + "': it was written on " + std::to_string(written.ranks) +
-              " rank" + (written.ranks == 1 ? "" : "s") + " and this run has " + std::to_string(ranks) +
-              ": with 'Simulation/MPI model = replicated' a checkpoint restarts on as many ranks "
-              "(with 'auto' or 'per rank' on any rank count)");
+            throw other_count("with 'Simulation/MPI model = replicated' a checkpoint restarts on as many "
+                              "ranks (with 'auto' or 'per rank' on any rank count)");
           if (written.ranks != ranks && solver->contact_statistics())
-            throw io::InputError(
-              "--restart '" + restart->file + "': it was written on " + std::to_string(written.ranks) +
-              " rank" + (written.ranks == 1 ? "" : "s") + " and this run has " + std::to_string(ranks) +
-              ": a scene with contact restarts on as many ranks only (its contact pairs are "
-              "numbered by the ranks that found them; doc/design.md, Checkpoints)");
+            throw other_count("a scene with contact restarts on as many ranks only (its contact pairs "
+                              "are numbered by the ranks that found them; doc/design.md, Checkpoints)");
           const auto indices = dynamics::checkpoint_indices(*model);
           restart_state.emplace(io::read_checkpoint(restart->file, dynamics::solver_communicator(),
                                                     written.ranks != ranks ? &indices : nullptr));
