@@ -43,6 +43,7 @@ add_library(cfm_core STATIC
   source/mesh/gmsh_reader.cc
   source/mesh/gmsh_session.cc
   source/mesh/orientation.cc
+  source/mesh/pieces.cc
   source/model/model.cc
   source/model/fields.cc
   source/dynamics/static_solver.cc
@@ -90,7 +91,7 @@ target_link_libraries(cfm_core PUBLIC cfm_dealii)
 
 # The mesh distributed through deal.II (fully distributed triangulation, METIS):
 # a deal.II unit of its own, linked where a run distributes its mesh.
-add_library(cfm_distributed STATIC source/mesh/distributed.cc)
+add_library(cfm_distributed STATIC source/mesh/distributed.cc source/model/distributed_model.cc)
 target_include_directories(cfm_distributed SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_link_libraries(cfm_distributed PUBLIC cfm_core ${DEAL_II_TARGET_RELEASE})
 

@@ -5,6 +5,7 @@
 #include <cfm/io/output.h>
 #include <cfm/laws/cfm_law.h>
 #include <cfm/mesh/distributed.h>
+#include <cfm/model/distributed_model.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
 
@@ -205,12 +206,7 @@ namespace cfm::app
         std::optional<model::Model> part_model;
         if (world_size == 2)
           {
-            const auto local = mesh::distribute(mesh, MPI_COMM_WORLD, 1,
-                                                model::partition_weights(mesh, spec));
-            const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells,
-                                       local.ghost_owner};
-            part_model.emplace(model::build_model(mesh, spec, &part));
-            dynamics::count_over_ranks(*part_model);
+            part_model.emplace(model::build_part(root ? &mesh : nullptr, spec, MPI_COMM_WORLD));
           }
         for (const int configuration : {0, 1, 2})
           {
@@ -499,9 +495,10 @@ namespace cfm::app
     std::string       msh;
     if (rank == 0)
       msh = mesh::mesh_geo_file(square_geo(cache, h), cache);
-    // The mesh (rank 0 reads it; every rank holds it whole: issue 11 item 1's remainder) lives only
-    // while the part is built, so the RSS in the time loop is the part's. The
-    // resident memory after each stage (freed memory handed back first).
+    // The mesh (rank 0 reads it and alone holds it whole; each other rank receives
+    // its piece) lives only while the part is built, so the RSS in the time loop
+    // is the part's. The resident memory after each stage (freed memory handed
+    // back first).
     const auto resident = [] {
       malloc_trim(0);
       std::ifstream statm("/proc/self/statm");
@@ -512,21 +509,21 @@ namespace cfm::app
     double                      stage[4] = {0, 0, 0, 0}; // mesh read, distributed, model built, mesh freed
     std::optional<model::Model> model;
     {
-      // As `cfm run` does: rank 0 reads the mesh and sends it, rank 0 alone
-      // builds the serial triangulation (one group).
+      // As `cfm run` does (model::build_part, in its stages): rank 0 reads the
+      // mesh, alone builds the serial triangulation and sends each rank its piece.
       const MPI_Comm world = MPI_COMM_WORLD;
-      const auto     mesh  = mesh::read_gmsh_on_root(msh, 1.0, &world);
+      const auto     mesh  = mesh::read_gmsh_root_only(msh, 1.0, &world);
       const auto     spec  = bench_spec();
       stage[0]             = resident();
       if (ranks == 1)
         model.emplace(model::build_model(mesh, spec));
       else
         {
-          const auto local =
-            mesh::distribute(mesh, MPI_COMM_WORLD, unsigned(ranks), model::partition_weights(mesh, spec));
+          const auto piece = mesh::distribute_mesh(rank == 0 ? &mesh : nullptr, MPI_COMM_WORLD,
+                                                   rank == 0 ? model::partition_weights(mesh, spec) :
+                                                               std::vector<unsigned>{});
           stage[1] = resident();
-          const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};
-          model.emplace(model::build_model(mesh, spec, &part));
+          model.emplace(model::build_model(piece, spec));
           dynamics::count_over_ranks(*model);
         }
       stage[2] = resident();

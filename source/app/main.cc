@@ -22,6 +22,7 @@
 #include <cfm/mesh/distributed.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/fields.h>
+#include <cfm/model/distributed_model.h>
 #include <cfm/model/model.h>
 #include <cfm/mesh/particles.h>
 #include <cfm/monitors/monitor.h>
@@ -33,6 +34,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <type_traits>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -420,6 +422,35 @@ namespace
     return digest;
   }
 
+  /// The edge directions where cracks can run: inside breakable regions whose own
+  /// interface can break (a joint or a region boundary is straight by design, and
+  /// elastic regions have no interfaces inside); none if there is no such region.
+  std::optional<cfm::mesh::OrientationStatistics> breakable_orientation(const cfm::mesh::Mesh &mesh,
+                                                                        const cfm::model::ModelSpec &spec)
+  {
+    std::vector<int> tags;
+    for (const auto &r : spec.regions)
+      if (r.type == cfm::model::RegionType::breakable)
+        for (const auto &i : spec.interface_materials)
+          if (i.region_a == r.name && i.region_b == r.name && i.law->can_break())
+            if (const auto it = mesh.surface_tags.find(r.name); it != mesh.surface_tags.end())
+              tags.push_back(it->second);
+    if (tags.empty())
+      return std::nullopt;
+    return cfm::mesh::orientation_statistics(mesh, tags);
+  }
+
+  /// Rank 0's plain values (a trivially copyable type) on every rank.
+  template <typename T>
+  void broadcast_bytes(std::vector<T> &x)
+  {
+    static_assert(std::is_trivially_copyable_v<T>);
+    unsigned long long n = x.size();
+    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+    x.resize(n);
+    MPI_Bcast(x.data(), int(n * sizeof(T)), MPI_CHAR, 0, MPI_COMM_WORLD);
+  }
+
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
           const bool strict, const std::vector<std::string> &set_arguments,
           const std::string &restart_from)
@@ -431,22 +462,13 @@ namespace
     quiet            = quiet || !root; // one voice: rank 0 prints and writes
     // Whether some rank failed (collective); `failure` becomes the message of the
     // lowest rank that did.
-    auto first_failure = [&](std::string &failure) {
-      if (ranks == 1)
-        return !failure.empty();
-      int who = failure.empty() ? ranks : rank;
-      MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-      if (who == ranks)
-        return false;
-      int length = int(failure.size());
-      MPI_Bcast(&length, 1, MPI_INT, who, MPI_COMM_WORLD);
-      failure.resize(std::size_t(length));
-      MPI_Bcast(failure.data(), length, MPI_CHAR, who, MPI_COMM_WORLD);
-      return true;
+    auto first_failure = [](std::string &failure) {
+      return dynamics::first_failure(failure, MPI_COMM_WORLD);
     };
     install_interrupt_handler(); // a signal during the setup stops before anything is written
     io::Scene                                 scene;
-    mesh::Mesh                                mesh;
+    mesh::MeshStatistics                      mesh_stats;  // of the whole mesh
+    std::optional<mesh::OrientationStatistics> orientation; // in the breakable regions
     std::unique_ptr<model::Model>             model;
     std::unique_ptr<dynamics::ExplicitSolver> solver;
     std::unique_ptr<io::ProbeRecorder>        probes;
@@ -514,32 +536,67 @@ namespace
         MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
         if (failed)
           throw mesh::MeshError(root ? failure : "meshing failed on rank 0");
-        if (scene.particle_spacing > 0) // deterministic: every rank makes the same mesh
-          mesh = mesh::generate_particles(scene.mesh_file,
-                                          {scene.particle_spacing, scene.mesh_seed, scene.length_unit});
-        else // read on rank 0 and sent: the Gmsh API's transient on one rank only
+        // The mesh, on rank 0 (read through the Gmsh API, or packed particles). The
+        // whole and the replicated model take it whole on every rank; a per-rank
+        // model gives each rank its piece (mesh::distribute_mesh), so that no other
+        // rank ever holds the whole mesh. What needs the whole mesh (the tools'
+        // curves, its statistics) is done where it is and said to every rank.
+        const bool     whole_everywhere = !scene.per_rank_model;
+        const bool     holds_whole      = root || whole_everywhere;
+        const MPI_Comm world            = MPI_COMM_WORLD;
+        mesh::Mesh     mesh;
+        if (scene.particle_spacing == 0)
+          mesh = whole_everywhere ? mesh::read_gmsh_on_root(mesh_file, scene.length_unit, &world) :
+                                    mesh::read_gmsh_root_only(mesh_file, scene.length_unit, &world);
+        failure.clear();
+        if (holds_whole)
+          try
+            {
+              if (scene.particle_spacing > 0) // deterministic: each rank that needs it makes the same
+                mesh = mesh::generate_particles(scene.mesh_file, {scene.particle_spacing,
+                                                                  scene.mesh_seed, scene.length_unit});
+              for (auto &tool : scene.solver.tools)
+                if (!tool.curve.empty())
+                  tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
+              mesh_stats  = mesh::statistics(mesh);
+              orientation = breakable_orientation(mesh, scene.model);
+            }
+          catch (const io::InputError &e)
+            {
+              failure = std::string("I") + e.what(); // (an input error: said as it is)
+            }
+          catch (const std::exception &e)
+            {
+              failure = std::string("M") + e.what();
+            }
+        if (first_failure(failure))
           {
-            const MPI_Comm world = MPI_COMM_WORLD;
-            mesh                 = mesh::read_gmsh_on_root(mesh_file, scene.length_unit, &world);
+            if (failure[0] == 'I')
+              throw io::InputError(failure.substr(1));
+            throw mesh::MeshError(failure.substr(1));
           }
-        for (auto &tool : scene.solver.tools)
-          if (!tool.curve.empty())
-            tool.vertices = take_tool_curve(mesh, tool.name, tool.curve, tool.closed, prm_file);
-        if (scene.per_rank_model)
+        if (!whole_everywhere && ranks > 1)
           {
-            // METIS through deal.II's fully distributed triangulation: this rank's
-            // cells and their ghost layer, then the model of those alone. One
-            // group: rank 0 alone builds the serial triangulation and partitions
-            // it (the others' peak memory then holds no whole triangulation).
-            const auto local = mesh::distribute(mesh, MPI_COMM_WORLD, unsigned(ranks),
-                                                model::partition_weights(mesh, scene.model));
-            const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells,
-                                       local.ghost_owner};
-            model = std::make_unique<model::Model>(model::build_model(mesh, scene.model, &part));
-            dynamics::count_over_ranks(*model);
+            for (auto &tool : scene.solver.tools)
+              if (!tool.curve.empty())
+                broadcast_bytes(tool.vertices);
+            std::vector<mesh::MeshStatistics> s(1, mesh_stats);
+            broadcast_bytes(s);
+            mesh_stats = s[0];
+            std::vector<mesh::OrientationStatistics> o;
+            if (orientation)
+              o.push_back(*orientation);
+            broadcast_bytes(o);
+            orientation.reset();
+            if (!o.empty())
+              orientation = o[0];
           }
+        if (scene.per_rank_model) // METIS through deal.II's fully distributed triangulation
+          model = std::make_unique<model::Model>(
+            model::build_part(root ? &mesh : nullptr, scene.model, MPI_COMM_WORLD));
         else
           model = std::make_unique<model::Model>(model::build_model(mesh, scene.model));
+        mesh = mesh::Mesh(); // (the run holds its model alone)
         end_time      = scene.solver.end_time;
         local_damping = scene.solver.local_damping;
         staged        = scene.solver.staged.stage_duration > 0;
@@ -658,7 +715,7 @@ namespace
     // one or two points, and the crack's speed and path to the mesh.
     std::vector<std::string> cohesive_zones;
     {
-      const auto edges = mesh::statistics(mesh).edge_mean;
+      const auto edges = mesh_stats.edge_mean;
       for (const auto &i : scene.model.interface_materials)
         {
           if (!i.law->can_break() || !(i.law->fracture_energy() > 0))
@@ -694,25 +751,13 @@ namespace
                                std::to_string(dugdale / 3 * 1e3) + " mm");
         }
     }
-    // The edge directions where cracks can run: inside breakable regions whose own
-    // interface can break (a joint or a region boundary is straight by design, and
-    // elastic regions have no interfaces inside).
-    std::string orientation;
-    {
-      std::vector<int> tags;
-      for (const auto &r : scene.model.regions)
-        if (r.type == model::RegionType::breakable)
-          for (const auto &i : scene.model.interface_materials)
-            if (i.region_a == r.name && i.region_b == r.name && i.law->can_break())
-              tags.push_back(mesh.surface_tags.at(r.name));
-      if (!tags.empty())
-        {
-          const auto o = mesh::orientation_statistics(mesh, tags);
-          orientation  = "edge directions inside breakable regions: " + orientation_line(o);
-          if (o.anisotropic())
-            warnings.push_back("'" + prm_file + "', subsection 'Mesh': " + orientation_warning(o));
-        }
-    }
+    std::string orientation_text; // (breakable_orientation)
+    if (orientation)
+      {
+        orientation_text = "edge directions inside breakable regions: " + orientation_line(*orientation);
+        if (orientation->anisotropic())
+          warnings.push_back("'" + prm_file + "', subsection 'Mesh': " + orientation_warning(*orientation));
+      }
     if (root)
       for (const auto &w : warnings)
         std::cerr << "cfm: warning: " << w << '\n';
@@ -814,7 +859,7 @@ namespace
       if (failed)
         return 2;
     }
-    const auto stats = mesh::statistics(mesh);
+    const auto &stats = mesh_stats;
     std::ostream &log = std::cout;
     if (!quiet)
       {
@@ -825,8 +870,8 @@ namespace
           log << line << '\n';
         for (const auto &r : rate_checks)
           log << r.text << '\n';
-        if (!orientation.empty())
-          log << orientation << '\n';
+        if (!orientation_text.empty())
+          log << orientation_text << '\n';
         char buf[256];
         std::snprintf(buf, sizeof buf,
                       "time step %.4g s (%.2g x the stable bound %s s), %.0f %ssteps%s\n",

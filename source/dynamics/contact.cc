@@ -84,19 +84,26 @@ namespace cfm::dynamics
       n_vertices = std::max(n_vertices, v + 1);
     if (across_ranks)
       MPI_Allreduce(MPI_IN_PLACE, &n_vertices, 1, MPI_UNSIGNED, MPI_MAX, solver_communicator());
-    std::vector<unsigned> parent(n_vertices);
-    std::iota(parent.begin(), parent.end(), 0u);
-    for (std::size_t c = 0; c < m.n_cells; ++c)
-      for (int j = 1; j < 3; ++j)
-        parent[root(parent, m.node_vertex[m.cell_nodes[3 * c + j]])] =
-          root(parent, m.node_vertex[m.cell_nodes[3 * c]]);
-    std::size_t bodies = 0;
-    std::vector<unsigned char> used(n_vertices, 0);
-    for (const unsigned v : m.node_vertex)
-      used[v] = 1;
-    for (unsigned v = 0; v < n_vertices; ++v)
-      bodies += used[v] && root(parent, v) == v;
-    several_bodies = (m.partitioned ? m.bodies : bodies) > 1;
+    // (A part knows the whole mesh's count; counting here would take arrays the
+    // size of the whole mesh's vertices on every rank.)
+    if (m.partitioned)
+      several_bodies = m.bodies > 1;
+    else
+      {
+        std::vector<unsigned> parent(n_vertices);
+        std::iota(parent.begin(), parent.end(), 0u);
+        for (std::size_t c = 0; c < m.n_cells; ++c)
+          for (int j = 1; j < 3; ++j)
+            parent[root(parent, m.node_vertex[m.cell_nodes[3 * c + j]])] =
+              root(parent, m.node_vertex[m.cell_nodes[3 * c]]);
+        std::size_t                bodies = 0;
+        std::vector<unsigned char> used(n_vertices, 0);
+        for (const unsigned v : m.node_vertex)
+          used[v] = 1;
+        for (unsigned v = 0; v < n_vertices; ++v)
+          bodies += used[v] && root(parent, v) == v;
+        several_bodies = bodies > 1;
+      }
     // Tool vertices, after the mesh nodes.
     tool_displacement.assign(tools.size(), {0, 0});
     tool_forces.assign(tools.size(), {0, 0});

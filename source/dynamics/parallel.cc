@@ -69,6 +69,24 @@ namespace cfm::dynamics
 
   MPI_Comm solver_communicator() { return communicator; }
 
+  bool first_failure(std::string &failure, const MPI_Comm comm)
+  {
+    int rank = 0, ranks = 1;
+    if (mpi_active())
+      MPI_Comm_rank(comm, &rank), MPI_Comm_size(comm, &ranks);
+    if (ranks == 1)
+      return !failure.empty();
+    int who = failure.empty() ? ranks : rank;
+    MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, comm);
+    if (who == ranks)
+      return false;
+    int length = int(failure.size());
+    MPI_Bcast(&length, 1, MPI_INT, who, comm);
+    failure.resize(std::size_t(length));
+    MPI_Bcast(failure.data(), length, MPI_CHAR, who, comm);
+    return true;
+  }
+
   void count_over_ranks(model::Model &m)
   {
     unsigned long long counts[2] = {m.owned_cells, m.owned_points};

@@ -137,16 +137,23 @@ namespace cfm::mesh
     return s;
   }
 
-  LocalPart distribute(const Mesh &mesh, const MPI_Comm comm, const unsigned group_size,
-                       const std::vector<unsigned> &cell_weights)
+  namespace
+  {
+    /// distribute(), where only the first rank of each group needs the mesh.
+    LocalPart distribute_from(const Mesh *mesh, const MPI_Comm comm, const unsigned group_size,
+                              const std::vector<unsigned> &cell_weights)
   {
     const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm);
-    if (!cell_weights.empty() && cell_weights.size() != mesh.triangles.size())
+    if (mesh && !cell_weights.empty() && cell_weights.size() != mesh->triangles.size())
       throw MeshError("distribute: " + std::to_string(cell_weights.size()) + " cell weights for " +
-                      std::to_string(mesh.triangles.size()) + " triangles");
+                      std::to_string(mesh->triangles.size()) + " triangles");
     const auto description =
       TriangulationDescription::Utilities::create_description_from_triangulation_in_groups<2, 2>(
-        [&](Triangulation<2> &tria) { make_triangulation(mesh, tria); },
+        [&](Triangulation<2> &tria) {
+          if (!mesh)
+            throw MeshError("distribute: a group's first rank holds no mesh");
+          make_triangulation(*mesh, tria);
+        },
         [&](Triangulation<2> &tria, const MPI_Comm, const unsigned) {
           GridTools::partition_triangulation(n_ranks, cell_weights, tria,
                                              SparsityTools::Partitioner::metis);
@@ -177,5 +184,20 @@ namespace cfm::mesh
     for (const auto &[c, owner] : ghosts)
       part.ghost_cells.push_back(c), part.ghost_owner.push_back(owner);
     return part;
+  }
+  } // namespace
+
+  LocalPart distribute(const Mesh &mesh, const MPI_Comm comm, const unsigned group_size,
+                       const std::vector<unsigned> &cell_weights)
+  {
+    return distribute_from(&mesh, comm, group_size, cell_weights);
+  }
+
+  MeshPiece distribute_mesh(const Mesh *whole, const MPI_Comm comm,
+                            const std::vector<unsigned> &cell_weights)
+  {
+    const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    const auto     part    = distribute_from(whole, comm, n_ranks, cell_weights);
+    return scatter_piece(whole, part.owned_cells, part.ghost_cells, part.ghost_owner, &comm);
   }
 } // namespace cfm::mesh

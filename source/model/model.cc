@@ -71,7 +71,36 @@ namespace cfm::model
     return weights;
   }
 
-  Model build_model(const mesh::Mesh &file_mesh, const ModelSpec &spec, const MeshPart *part)
+  namespace
+  {
+    /// How the triangles of the mesh build_model reads sit in the whole mesh: a
+    /// rank's piece (its own first, then its ghost layer) or the whole mesh itself.
+    struct Layout
+    {
+      const mesh::MeshSummary     &whole;
+      const mesh::MeshPiece       *piece; ///< nullptr: the whole mesh
+      std::size_t owned() const { return piece ? piece->owned : whole.cells; }
+      unsigned triangle(const unsigned t) const { return piece ? piece->triangle_id[t] : t; }
+      unsigned vertex(const unsigned v) const { return piece ? piece->vertex_id[v] : v; }
+    };
+
+    Model build(const mesh::Mesh &file_mesh, const ModelSpec &spec, const Layout &layout);
+  } // namespace
+
+  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec)
+  {
+    const auto whole = mesh::summarize(mesh);
+    return build(mesh, spec, {whole, nullptr});
+  }
+
+  Model build_model(const mesh::MeshPiece &piece, const ModelSpec &spec)
+  {
+    return build(piece.mesh, spec, {piece.whole, &piece});
+  }
+
+  namespace
+  {
+  Model build(const mesh::Mesh &file_mesh, const ModelSpec &spec, const Layout &layout)
   {
     // The model is canonical: nothing in it depends on how the file numbers its
     // nodes, orders its elements or starts each triangle, so that the results are
@@ -82,39 +111,25 @@ namespace cfm::model
     // first, its edges in the order of their cells and of the edges in them.
     // A rank's part (issue 11) keeps the whole mesh's curve, side A and corners:
     // its owned cells come first, then its ghost cells, each in the curve's order.
-    const std::size_t     n_file = file_mesh.triangles.size();
-    std::vector<unsigned> local_triangles; // mesh triangle of each local one
-    std::vector<unsigned> triangle_owner;  // rank owning each local triangle
-    std::size_t           n_owned = n_file;
+    // What a part cannot see of the whole (the frame, the bodies, which regions
+    // meet) comes with it: layout.whole.
+    const mesh::MeshPiece *part    = layout.piece;
+    const std::size_t      n_owned = layout.owned();
+    if (part && (part->owned > file_mesh.triangles.size() ||
+                 part->ghost_owner.size() != file_mesh.triangles.size() - part->owned ||
+                 part->triangle_id.size() != file_mesh.triangles.size() ||
+                 part->vertex_id.size() != file_mesh.vertices.size()))
+      throw ModelError("mesh '" + file_mesh.source + "': an inconsistent piece of rank " +
+                       std::to_string(part->rank));
+    // The rank owning each triangle (a part's).
+    std::vector<unsigned> triangle_owner;
     if (part)
       {
-        local_triangles = part->owned;
-        local_triangles.insert(local_triangles.end(), part->ghost.begin(), part->ghost.end());
-        n_owned = part->owned.size();
         triangle_owner.assign(n_owned, part->rank);
         triangle_owner.insert(triangle_owner.end(), part->ghost_owner.begin(), part->ghost_owner.end());
-        for (const unsigned t : local_triangles)
-          if (t >= n_file)
-            throw ModelError("mesh '" + file_mesh.source + "': a part names triangle " +
-                             std::to_string(t) + " of " + std::to_string(n_file));
       }
-    mesh::Mesh mesh;
-    mesh.vertices       = file_mesh.vertices;
-    mesh.boundary_edges = file_mesh.boundary_edges;
-    mesh.surface_tags   = file_mesh.surface_tags;
-    mesh.curve_tags     = file_mesh.curve_tags;
-    mesh.source         = file_mesh.source;
-    if (part)
-      for (const unsigned t : local_triangles)
-        {
-          mesh.triangles.push_back(file_mesh.triangles[t]);
-          mesh.cell_region.push_back(file_mesh.cell_region[t]);
-        }
-    else
-      {
-        mesh.triangles   = file_mesh.triangles;
-        mesh.cell_region = file_mesh.cell_region;
-      }
+    // The triangles, each started at its smallest vertex.
+    mesh::Mesh mesh = file_mesh;
     auto       before = [&](const unsigned a, const unsigned b) {
       return mesh.vertices[a] < mesh.vertices[b]; // lexicographic (x, y)
     };
@@ -156,20 +171,17 @@ namespace cfm::model
       return it->second;
     };
     // Regions are checked on the whole mesh (a part may not hold every region).
-    std::vector<int> file_region(n_file);
-    for (std::size_t c = 0; c < n_file; ++c)
-      file_region[c] = region_of(file_mesh.cell_region[c]);
+    for (const int tag : layout.whole.surface_tags_used)
+      region_of(tag);
     const std::size_t n_triangles = mesh.triangles.size();
     std::vector<int>  triangle_region(n_triangles);
     for (std::size_t c = 0; c < n_triangles; ++c)
-      triangle_region[c] = part ? file_region[local_triangles[c]] : file_region[c];
+      triangle_region[c] = region_of(mesh.cell_region[c]);
 
     // Cell order: Morton curve of the centroids (neighbours near in memory), in
     // the whole mesh's bounding box.
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (const auto &v : mesh.vertices)
-      for (int d = 0; d < 2; ++d)
-        lo[d] = std::min(lo[d], v[d]), hi[d] = std::max(hi[d], v[d]);
+    const double lo[2] = {layout.whole.box[0], layout.whole.box[1]};
+    const double hi[2] = {layout.whole.box[2], layout.whole.box[3]};
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-300});
     struct Keyed
     {
@@ -208,7 +220,7 @@ namespace cfm::model
         model.cell_curve_key[c]             = keyed[c].key;
         cell_triangle[c]                    = keyed[c].triangle;
         cell_of_triangle[keyed[c].triangle] = c;
-        model.cell_mesh_index[c] = part ? local_triangles[keyed[c].triangle] : keyed[c].triangle;
+        model.cell_mesh_index[c] = layout.triangle(keyed[c].triangle);
       }
     // Side A of an interface: the cell that comes first in the model; in a part,
     // first along the whole mesh's curve (an owned cell is not always that).
@@ -247,21 +259,14 @@ namespace cfm::model
       return group[r] == r ? r : group[r] = root(group[r]);
     };
     {
-      // Regions that meet (share a mesh vertex): only those join.
+      // Regions that meet (share a mesh vertex) anywhere in the whole mesh: only
+      // those join (two regions may meet outside a rank's part).
       std::vector<std::vector<char>> meet(n_regions, std::vector<char>(n_regions, 0));
-      std::vector<std::vector<int>>  regions_at(mesh.vertices.size());
-      // (On the whole mesh: two regions may meet outside a rank's part.)
-      for (std::size_t t = 0; t < n_file; ++t)
-        for (const unsigned v : file_mesh.triangles[t])
-          {
-            auto &list = regions_at[v];
-            if (std::find(list.begin(), list.end(), file_region[t]) == list.end())
-              {
-                for (const int other : list)
-                  meet[other][file_region[t]] = meet[file_region[t]][other] = 1;
-                list.push_back(file_region[t]);
-              }
-          }
+      for (const auto &[ta, tb] : layout.whole.touching)
+        {
+          const int a = region_of(ta), b = region_of(tb);
+          meet[a][b] = meet[b][a] = 1;
+        }
       for (std::size_t a = 0; a < n_regions; ++a)
         for (std::size_t b = a + 1; b < n_regions; ++b)
           if (spec.regions[a].type == RegionType::elastic &&
@@ -285,7 +290,7 @@ namespace cfm::model
     std::unordered_map<std::uint64_t, unsigned> elastic_node;
     std::vector<std::uint64_t>                  node_key;
     constexpr std::uint64_t                     elastic_bit = std::uint64_t(1) << 63;
-    auto global_triangle = [&](const unsigned tri) { return part ? local_triangles[tri] : tri; };
+    auto global_triangle = [&](const unsigned tri) { return layout.triangle(tri); };
     for (unsigned c = 0; c < n_triangles; ++c)
       {
         const unsigned tri = cell_triangle[c];
@@ -302,7 +307,7 @@ namespace cfm::model
               }
             else
               {
-                const auto key  = (std::uint64_t(v) << 16) | std::uint64_t(root(r));
+                const auto key  = (std::uint64_t(layout.vertex(v)) << 16) | std::uint64_t(root(r));
                 const auto [it, inserted] = elastic_node.emplace(key, model.n_nodes);
                 if (inserted)
                   {
@@ -402,7 +407,7 @@ namespace cfm::model
             y[j] = mesh.vertices[t[j]][1];
             model.reference_position[2 * node]     = x[j];
             model.reference_position[2 * node + 1] = y[j];
-            model.node_vertex[node]                = t[j];
+            model.node_vertex[node]                = layout.vertex(t[j]);
           }
         const double two_area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
         double      *g        = &model.cell_gradients[6 * c];
@@ -447,6 +452,22 @@ namespace cfm::model
         law_of_pair[pair_key(ra, rb)] = model.laws.size();
         model.laws.push_back(m.law);
         model.law_names.push_back(m.region_a + "-" + m.region_b);
+      }
+
+    // Every pair of regions that meets along an edge anywhere in the whole mesh has
+    // its interface material (unless both are one continuous elastic body): said
+    // alike on every rank, whichever holds such an edge.
+    for (const auto &[ta, tb] : layout.whole.adjoining)
+      {
+        const int ra = region_of(ta), rb = region_of(tb);
+        if (spec.regions[ra].type == RegionType::elastic &&
+            spec.regions[rb].type == RegionType::elastic && root(ra) == root(rb))
+          continue;
+        if (!law_of_pair.count(pair_key(ra, rb)))
+          throw ModelError("regions '" + spec.regions[ra].name + "' and '" +
+                           spec.regions[rb].name + "' meet along interfaces but the parameter "
+                           "file has no 'subsection Interface " + spec.regions[ra].name + "-" +
+                           spec.regions[rb].name + "'");
       }
 
     // Pre-cracked curves: mesh edges on them.
@@ -579,6 +600,9 @@ namespace cfm::model
     std::unordered_map<std::uint64_t, std::size_t> edge_index;
     for (std::size_t e = 0; e < all_edges.size(); ++e)
       edge_index[edge_key(all_edges[e].vertex[0], all_edges[e].vertex[1])] = e;
+    if (layout.whole.stray_curve != 0)
+      throw ModelError("mesh '" + mesh.source + "': a line of physical curve '" +
+                       mesh.curve_name(layout.whole.stray_curve) + "' is not an edge of any triangle");
     for (const auto &[name, tag] : mesh.curve_tags)
       {
         Model::Boundary b;
@@ -589,15 +613,8 @@ namespace cfm::model
             if (be.physical_tag != tag)
               continue;
             const auto it = edge_index.find(edge_key(be.vertex[0], be.vertex[1]));
-            if (it == edge_index.end())
-              {
-                // A part holds every cell at the vertices of its own: a line
-                // between two of them that is no edge here is none anywhere.
-                if (part && !(at_owned_vertex[be.vertex[0]] && at_owned_vertex[be.vertex[1]]))
-                  continue;
-                throw ModelError("mesh '" + mesh.source + "': a line of physical curve '" + name +
-                                 "' is not an edge of any triangle");
-              }
+            if (it == edge_index.end()) // (a part's line whose triangles are elsewhere)
+              continue;
             const auto &edge = all_edges[it->second];
             for (int side = 0; side < 2; ++side)
               {
@@ -640,30 +657,12 @@ namespace cfm::model
           b.edge_nodes.insert(b.edge_nodes.end(), e.begin(), e.end());
         model.boundaries.push_back(std::move(b));
       }
-    // Bodies of the whole mesh (union-find over its vertices), so that every
-    // rank's part knows whether separate bodies can meet.
-    {
-      std::vector<unsigned> parent(file_mesh.vertices.size());
-      std::iota(parent.begin(), parent.end(), 0u);
-      auto root = [&](unsigned i) {
-        while (parent[i] != i)
-          i = parent[i] = parent[parent[i]];
-        return i;
-      };
-      std::vector<unsigned char> used(parent.size(), 0);
-      for (const auto &t : file_mesh.triangles)
-        for (int j = 0; j < 3; ++j)
-          {
-            used[t[j]] = 1;
-            if (j > 0)
-              parent[root(t[j])] = root(t[0]);
-          }
-      model.bodies = 0;
-      for (unsigned v = 0; v < parent.size(); ++v)
-        model.bodies += used[v] && root(v) == v;
-    }
+    // Bodies of the whole mesh, so that every rank's part knows whether separate
+    // bodies can meet.
+    model.bodies = layout.whole.bodies;
     return model;
   }
+  } // namespace
 
   void cell_stiffness(const Model &model, const std::size_t c, double K[6][6])
   {

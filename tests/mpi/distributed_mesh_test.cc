@@ -85,6 +85,55 @@ int main(int argc, char **argv)
           same = same && int(parts[c]) == owner[c];
         check(same, "metis_partition differs from the distributed owners");
       }
+    // The pieces (mesh::distribute_mesh): rank 0 alone holds the mesh and sends
+    // each rank the triangles of its part and ghost layer, with only the vertices
+    // and curve lines they use; what arrives is the piece cut from the whole mesh
+    // here (every rank of this test holds it), vertex for vertex.
+    {
+      const auto piece = mesh::distribute_mesh(rank == 0 ? &mesh : nullptr, MPI_COMM_WORLD);
+      const auto summary = mesh::summarize(mesh);
+      const auto expected =
+        mesh::cut_piece(mesh, summary, part.owned_cells, part.ghost_cells, part.ghost_owner, unsigned(rank));
+      check(piece.owned == part.owned_cells.size() && piece.triangle_id == expected.triangle_id &&
+              piece.ghost_owner == part.ghost_owner && piece.rank == unsigned(rank),
+            "the piece's triangles are its part and ghost layer");
+      check(piece.vertex_id == expected.vertex_id && piece.mesh.vertices == expected.mesh.vertices &&
+              piece.mesh.triangles == expected.mesh.triangles &&
+              piece.mesh.cell_region == expected.mesh.cell_region,
+            "the piece's vertices and triangles as cut from the whole mesh");
+      bool lines = piece.mesh.boundary_edges.size() == expected.mesh.boundary_edges.size();
+      for (std::size_t k = 0; lines && k < piece.mesh.boundary_edges.size(); ++k)
+        lines = piece.mesh.boundary_edges[k].vertex[0] == expected.mesh.boundary_edges[k].vertex[0] &&
+                piece.mesh.boundary_edges[k].vertex[1] == expected.mesh.boundary_edges[k].vertex[1] &&
+                piece.mesh.boundary_edges[k].physical_tag == expected.mesh.boundary_edges[k].physical_tag;
+      check(lines, "the piece's curve lines");
+      // (The source is rank 0's file: each rank of this test meshes in its own directory.)
+      check(piece.mesh.surface_tags == mesh.surface_tags && piece.mesh.curve_tags == mesh.curve_tags,
+            "the piece's names");
+      check(piece.whole.cells == n && piece.whole.box == summary.box &&
+              piece.whole.bodies == summary.bodies && piece.whole.touching == summary.touching &&
+              piece.whole.adjoining == summary.adjoining &&
+              piece.whole.surface_tags_used == summary.surface_tags_used,
+            "the piece's summary of the whole mesh");
+      // Each vertex of a piece is one of its triangles' (the piece holds no more).
+      std::vector<char> used(piece.mesh.vertices.size(), 0);
+      for (const auto &t : piece.mesh.triangles)
+        for (const unsigned v : t)
+          used[v] = 1;
+      check(std::all_of(used.begin(), used.end(), [](char u) { return u == 1; }),
+            "a piece's vertex no triangle of it uses");
+      if (size > 1)
+        check(double(piece.mesh.vertices.size()) <= bound * double(mesh.vertices.size()),
+              "the piece holds " + std::to_string(piece.mesh.vertices.size()) + " of " +
+                std::to_string(mesh.vertices.size()) + " vertices");
+      // The whole mesh's summary: two regions sharing a boundary (one pair touching
+      // and adjoining, each region adjoining itself), one body.
+      check(summary.bodies == 1 && summary.surface_tags_used.size() == 2 &&
+              summary.touching.size() == 1 && summary.adjoining.size() == 3 && summary.stray_curve == 0,
+            "summary of the two-region mesh: " + std::to_string(summary.bodies) + " bodies, " +
+              std::to_string(summary.touching.size()) + " touching, " +
+              std::to_string(summary.adjoining.size()) + " adjoining pairs");
+    }
     for (int r = 0; r < size; ++r)
       {
         if (r == rank)

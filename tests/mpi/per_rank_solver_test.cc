@@ -14,7 +14,7 @@
 #include <cfm/dynamics/explicit_solver.h>
 #include <cfm/dynamics/parallel.h>
 #include <cfm/io/checkpoint_file.h>
-#include <cfm/mesh/distributed.h>
+#include <cfm/model/distributed_model.h>
 #include <cfm/model/model.h>
 
 #include "../support/run_helpers.h"
@@ -65,11 +65,7 @@ int main(int argc, char **argv)
   {
     const auto       mesh = test::two_regions_mesh(0.04);
     const auto spec = test::two_regions_spec();
-    const auto local =
-      mesh::distribute(mesh, MPI_COMM_WORLD, 1, model::partition_weights(mesh, spec));
-    const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};
-    auto m = model::build_model(mesh, spec, &part);
-    dynamics::count_over_ranks(m);
+    auto m = model::build_part(rank == 0 ? &mesh : nullptr, spec, MPI_COMM_WORLD);
 
     const double             end_time = 150e-6;
     dynamics::ExplicitSolver whole(m, pulled(end_time));

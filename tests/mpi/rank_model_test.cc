@@ -14,6 +14,7 @@
 // Usage: mpirun -np N rank_model_test
 #include <cfm/dynamics/parallel.h>
 #include <cfm/mesh/distributed.h>
+#include <cfm/model/distributed_model.h>
 #include <cfm/mesh/mesh.h>
 #include <cfm/model/model.h>
 
@@ -27,6 +28,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -53,11 +55,8 @@ int main(int argc, char **argv)
     const auto spec = test::two_regions_spec();
 
     const auto whole = model::build_model(mesh, spec);
-    const auto local =
-      mesh::distribute(mesh, MPI_COMM_WORLD, 1, model::partition_weights(mesh, spec));
-    const model::MeshPart part{local.rank, local.owned_cells, local.ghost_cells, local.ghost_owner};
-    auto m = model::build_model(mesh, spec, &part);
-    dynamics::count_over_ranks(m);
+    // As a run builds it: the mesh on rank 0 alone, each rank its piece.
+    auto m = model::build_part(rank == 0 ? &mesh : nullptr, spec, MPI_COMM_WORLD);
 
     // Ownership: every item once over the ranks.
     unsigned long long owned[3] = {m.owned_cells, m.owned_nodes, m.owned_points};
@@ -72,10 +71,10 @@ int main(int argc, char **argv)
 
     // The whole model's nodes and points by key (the whole model built as a part
     // that owns everything: the same numbering, with keys).
-    model::MeshPart all{0, {}, {}, {}};
-    for (unsigned t = 0; t < mesh.triangles.size(); ++t)
-      all.owned.push_back(t);
-    const auto keyed = model::build_model(mesh, spec, &all);
+    std::vector<unsigned> every(mesh.triangles.size());
+    std::iota(every.begin(), every.end(), 0u);
+    const auto keyed =
+      model::build_model(mesh::cut_piece(mesh, mesh::summarize(mesh), every, {}, {}, 0), spec);
     check(keyed.n_nodes == whole.n_nodes && keyed.n_interface_points == whole.n_interface_points &&
             keyed.cell_nodes == whole.cell_nodes && keyed.point_nodes == whole.point_nodes,
           "a part that owns every cell is the whole model");

@@ -5,7 +5,7 @@
 // cells in Morton order, and the nodes and interface points whose first cell is in
 // that range (also contiguous, since nodes and points are numbered in cell order,
 // see model.cc). Per rank (issue 11): each rank holds the model of its METIS part
-// and one ghost layer (model::build_model with a MeshPart), whose owned cells,
+// and one ghost layer (model::build_model of a mesh::MeshPiece), whose owned cells,
 // nodes and points are prefixes of its arrays, and the exchanges run through
 // deal.II's Utilities::MPI::Partitioner (source/dynamics/halo_exchange.cc). Either
 // way each step exchanges only what neighbours need: interface forces, partial
@@ -17,6 +17,7 @@
 #include <mpi.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace cfm::dynamics
@@ -76,6 +77,10 @@ namespace cfm::dynamics
   /// points globally (owned ones contiguous per rank, in rank order, found by
   /// their keys) and exchange through deal.II partitioners.
   Partition make_rank_partition(const model::Model &model, int rank, int size, MPI_Comm comm);
+
+  /// Whether some rank of comm failed (a non-empty `failure`); if so, `failure`
+  /// becomes the lowest failing rank's message on every rank. Collective.
+  bool first_failure(std::string &failure, MPI_Comm comm);
 
   /// Sets a per-rank model's total_cells and total_points (collective).
   void count_over_ranks(model::Model &model);

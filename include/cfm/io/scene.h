@@ -72,7 +72,7 @@ namespace cfm::io
     std::string                     static_solver = "auto";
     /// `Simulation/MPI model`: auto, per rank or replicated.
     std::string                     mpi_model = "auto";
-    /// Each rank builds the model of its METIS part (model::MeshPart) instead of
+    /// Each rank builds the model of its METIS part (mesh::MeshPiece) instead of
     /// the whole one: `per rank`, or `auto` on several ranks (set by the run).
     bool                            per_rank_model = false;
   };

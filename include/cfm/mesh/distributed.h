@@ -87,4 +87,13 @@ namespace cfm::mesh
   /// model::partition_weights gives a model's).
   LocalPart distribute(const Mesh &mesh, MPI_Comm comm, unsigned group_size = 1,
                        const std::vector<unsigned> &cell_weights = {});
+
+  /// The mesh handed out in pieces (issue 11 item 1): rank 0 alone holds the whole
+  /// mesh (`whole`, nullptr on the other ranks) and alone builds the serial
+  /// triangulation and METIS's partition (cell_weights: rank 0's, per triangle);
+  /// deal.II's fully distributed triangulation decides each rank's cells and ghost
+  /// layer; each rank then receives from rank 0 the piece of those cells
+  /// (mesh::scatter_piece). No other rank ever holds the whole mesh. Collective.
+  MeshPiece distribute_mesh(const Mesh *whole, MPI_Comm comm,
+                            const std::vector<unsigned> &cell_weights = {});
 } // namespace cfm::mesh

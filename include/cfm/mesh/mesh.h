@@ -37,6 +37,54 @@ namespace cfm::mesh
     std::string curve_name(int tag) const;
   };
 
+  /// What a rank's part of a mesh cannot see of the whole, computed where the whole
+  /// mesh is (summarize) and handed to every part (issue 11 item 1): the model
+  /// built from a part decides with it as the whole model does.
+  struct MeshSummary
+  {
+    std::size_t cells = 0, vertices = 0;
+    std::array<double, 4> box{};     ///< x_lo, y_lo, x_hi, y_hi [m]: the cell order's frame
+    std::size_t           bodies = 0;///< cells joined through shared vertices
+    /// Physical surface tags of the triangles, ascending.
+    std::vector<int>                 surface_tags_used;
+    /// Pairs (a < b) of surface tags whose triangles share a vertex, and pairs
+    /// (a <= b) whose triangles share an edge, ascending.
+    std::vector<std::array<int, 2>>  touching, adjoining;
+    /// The first physical curve (its tag) with a line that is no triangle's edge;
+    /// 0 if there is none.
+    int                              stray_curve = 0;
+  };
+  MeshSummary summarize(const Mesh &mesh);
+
+  /// One MPI rank's piece of a mesh: its triangles (those it owns first, then its
+  /// ghost layer: the other ranks' triangles sharing a vertex with an owned one),
+  /// only the vertices they use and the physical-curve lines between those, with
+  /// the whole mesh's names and summary. Indices are the piece's; vertex_id and
+  /// triangle_id give the whole mesh's.
+  struct MeshPiece
+  {
+    Mesh                  mesh;
+    std::vector<unsigned> vertex_id, triangle_id;
+    std::size_t           owned = 0;   ///< triangles [0, owned) are this rank's
+    std::vector<unsigned> ghost_owner; ///< the rank of each triangle after them
+    unsigned              rank = 0;
+    MeshSummary           whole;
+  };
+
+  /// The piece of `whole` made of the triangles `owned` and `ghost` (indices into
+  /// it; ghost_owner: the rank of each ghost), as a rank would receive it.
+  MeshPiece cut_piece(const Mesh &whole, const MeshSummary &summary,
+                      const std::vector<unsigned> &owned, const std::vector<unsigned> &ghost,
+                      const std::vector<unsigned> &ghost_owner, unsigned rank);
+
+  /// On several ranks: this rank's piece, from rank 0, which alone holds the whole
+  /// mesh (`whole`; nullptr on the others) and sends each rank the piece of the
+  /// triangles it names (owned, ghost, ghost_owner: as mesh::distribute gives
+  /// them), one rank at a time. Collective; comm: an MPI_Comm.
+  MeshPiece scatter_piece(const Mesh *whole, const std::vector<unsigned> &owned,
+                          const std::vector<unsigned> &ghost,
+                          const std::vector<unsigned> &ghost_owner, const void *comm);
+
   /// Reads a Gmsh mesh file (what Gmsh reads: .msh 2.2 or 4.x, ASCII or binary)
   /// through the Gmsh API. Scales coordinates by length_unit (e.g. 1e-3 for mm).
   /// Triangles of a surface meshed clockwise are reordered; a triangle whose
@@ -51,6 +99,9 @@ namespace cfm::mesh
   /// arrays) is held on one rank only. A failure on rank 0 is thrown on every
   /// rank with its message. comm: an MPI_Comm (kept out of this header's types).
   Mesh read_gmsh_on_root(const std::string &filename, double length_unit, const void *comm);
+  /// The same, but the mesh stays on rank 0 (the others get an empty one): what
+  /// mesh::distribute_mesh hands out in pieces.
+  Mesh read_gmsh_root_only(const std::string &filename, double length_unit, const void *comm);
 
   /// Meshes a .geo file with the Gmsh API into cache_directory (reused while the
   /// .geo is unchanged) and returns the .msh path (ASCII 4.1).

@@ -116,7 +116,7 @@ namespace cfm::model
 
     std::vector<RegionSpec> regions;
 
-    // Ownership (issue 11). A model built from a MeshPart is one MPI rank's part
+    // Ownership (issue 11). A model built from a mesh::MeshPiece is one MPI rank's part
     // of the mesh: cells [0, owned_cells), nodes [0, owned_nodes) and interface
     // points [0, owned_points) are this rank's to compute and advance; nodes
     // [owned_nodes, owned_nodes + ghost_nodes) are neighbours' that this rank reads
@@ -149,27 +149,20 @@ namespace cfm::model
     const Boundary &boundary(const std::string &name) const;
   };
 
-  /// The cells of one MPI rank's part of a mesh (issue 11), as mesh::distribute
-  /// hands them out: global indices into Mesh::triangles.
-  struct MeshPart
-  {
-    unsigned              rank = 0;
-    std::vector<unsigned> owned;              ///< this rank's cells
-    std::vector<unsigned> ghost, ghost_owner; ///< the ghost layer and the rank owning each
-  };
-
   /// Per mesh triangle, what a step costs there, for the partition to balance:
   /// 4 in a breakable region (its CST, three nodes and about three interface
   /// points: 1.5 edges per cell), 1 in an elastic one (the CST and half a node).
   std::vector<unsigned> partition_weights(const mesh::Mesh &mesh, const ModelSpec &spec);
 
   /// Builds the model: cells sorted along a space-filling curve so that neighbours
-  /// are near in memory, then nodes numbered in cell order. With a part, the model
+  /// are near in memory, then nodes numbered in cell order. Of a piece: the model
   /// of that rank's cells and ghost layer only (owned cells first, each group in
   /// the curve's order of the whole mesh, so that side A of every interface and
   /// each cell's numbering are those of the whole model on any rank count).
-  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec,
-                    const MeshPart *part = nullptr);
+  Model build_model(const mesh::Mesh &mesh, const ModelSpec &spec);
+  /// The model of one rank's piece of a mesh (mesh::distribute_mesh): the same
+  /// cells, nodes and points, with the same keys, as the whole model holds there.
+  Model build_model(const mesh::MeshPiece &piece, const ModelSpec &spec);
 
   /// Stiffness of cell c, K_e = V B^T C B, dofs ordered (x0, y0, x1, y1, x2, y2).
   void cell_stiffness(const Model &model, std::size_t c, double K[6][6]);
