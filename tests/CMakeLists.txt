@@ -141,7 +141,7 @@ add_test(NAME mpi_restart_per_rank_2_ranks COMMAND ${restart_check} ${CMAKE_CURR
 # whole model on 1 rank): the fragmenting plate written on 2 ranks (killed)
 # continued on 3, written on 3 continued on 1, and written on 1 (whole model)
 # continued on 2, equal to the uninterrupted run to 1e-10 (restart_check.py
-# --restart-ranks); a scene with contact is refused there, its directory untouched.
+# --restart-ranks).
 add_test(NAME mpi_restart_2_ranks_on_3 COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/held/plate400.prm 2 120e-6 --kill
          --restart-ranks 3 --set "Simulation/MPI model = per rank" --set "Output/Field format = hdf5" --set "Simulation/End time [s] = 300e-6"
          --set "Output/Checkpoint interval [s] = 50e-6" --set "Output/Field output interval [s] = 30e-6"
@@ -162,9 +162,22 @@ add_test(NAME mpi_restart_pmma_strip_2_ranks_on_3 COMMAND ${restart_check} ${CMA
          --set "Output/Checkpoint interval [s] = 5e-6" --set "Output/Write fields = false"
          --set "Probe left/Points = 10, 8.5" --set "Probe left/Interval [s] = 0.37e-6"
          --set "Probe left/Quantities = displacement, velocity, stress")
-add_test(NAME mpi_restart_contact_other_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/restart_ranks_refused.sh
-         $<TARGET_FILE:cfm-solver> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration/small_compression.prm)
-set_tests_properties(mpi_restart_2_ranks_on_3 mpi_restart_3_ranks_on_1 mpi_restart_1_rank_on_2 mpi_restart_pmma_strip_2_ranks_on_3 mpi_restart_contact_other_ranks PROPERTIES LABELS mpi PROCESSORS 2
+# Contact on another rank count (its surfaces rebuilt, a fresh search, the pairs'
+# history by the nodes' keys): the fragmenting plate with contact written on 2
+# ranks (killed) continued on 3, written on 1 (the whole model) continued on 2,
+# and the compression specimen (platens with friction, 61 pairs at most, local
+# damping) written on 2 continued on 1; to 1e-10 of the uninterrupted run but
+# for contact's search counters (restart_check.py).
+add_test(NAME mpi_restart_contact_2_ranks_on_3 COMMAND ${restart_check} ${restart_plate} 2 120e-6 --kill
+         --restart-ranks 3 --set "Simulation/MPI model = per rank" --set "Simulation/End time [s] = 300e-6"
+         --set "Output/Checkpoint interval [s] = 50e-6")
+add_test(NAME mpi_restart_contact_1_rank_on_2 COMMAND ${restart_check} ${restart_plate} 1 120e-6
+         --restart-ranks 2 --set "Simulation/End time [s] = 300e-6" --set "Output/Checkpoint interval [s] = 50e-6")
+add_test(NAME mpi_restart_compression_2_ranks_on_1 COMMAND ${restart_check} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/calibration/small_compression.prm 2 1e-3
+         --restart-ranks 1 ${laboratory_restart}
+         --set "Output/Monitors = energy, tool forces, boundary forces, compression, failure modes, quasi-static, law fields")
+set_tests_properties(mpi_restart_2_ranks_on_3 mpi_restart_3_ranks_on_1 mpi_restart_1_rank_on_2 mpi_restart_pmma_strip_2_ranks_on_3
+  mpi_restart_contact_2_ranks_on_3 mpi_restart_contact_1_rank_on_2 mpi_restart_compression_2_ranks_on_1 PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 set_tests_properties(mpi_restart_2_ranks mpi_restart_per_rank_2_ranks PROPERTIES LABELS mpi PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

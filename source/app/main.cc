@@ -811,18 +811,13 @@ namespace
             }
           // What another rank count cannot carry: the replicated model on several
           // ranks (whole-model arrays of which each rank advances its share, not
-          // keyed by entity) and contact (pairs numbered by the ranks).
-          auto other_count = [&](const std::string &why) {
-            return io::InputError("--restart '" + restart->file + "': it was written on " +
-                                  std::to_string(written.ranks) + " rank" + (written.ranks == 1 ? "" : "s") +
-                                  " and this run has " + std::to_string(ranks) + ": " + why);
-          };
+          // keyed by entity).
           if (written.ranks != ranks && scene.mpi_model == "replicated" && std::max(written.ranks, ranks) > 1)
-            throw other_count("with 'Simulation/MPI model = replicated' a checkpoint restarts on as many "
-                              "ranks (with 'auto' or 'per rank' on any rank count)");
-          if (written.ranks != ranks && solver->contact_statistics())
-            throw other_count("a scene with contact restarts on as many ranks only (its contact pairs "
-                              "are numbered by the ranks that found them; doc/design.md, Checkpoints)");
+            throw io::InputError("--restart '" + restart->file + "': it was written on " +
+                                 std::to_string(written.ranks) + " rank" + (written.ranks == 1 ? "" : "s") +
+                                 " and this run has " + std::to_string(ranks) +
+                                 ": with 'Simulation/MPI model = replicated' a checkpoint restarts on as "
+                                 "many ranks (with 'auto' or 'per rank' on any rank count)");
           const auto indices = dynamics::checkpoint_indices(*model);
           restart_state.emplace(io::read_checkpoint(restart->file, dynamics::solver_communicator(),
                                                     written.ranks != ranks ? &indices : nullptr));

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -201,10 +202,12 @@ namespace cfm::dynamics
     return std::size_t(first);
   }
 
-  void Contact::release_interface_edge(const std::size_t handle)
+  void Contact::release_interface_edge(const std::size_t handle, const bool hand_over)
   {
     for (const std::size_t e : {handle, handle + 1})
       edges[e].partner = edges[e].partner_a = edges[e].partner_b = -1;
+    if (!hand_over)
+      return;
     // The search left out the pairs between the two faces; they are candidates now.
     // (Across ranks the faces' nodes may be paired elsewhere, and the neighbours
     // that imported the faces still see them paired: the next evaluation searches
@@ -776,6 +779,8 @@ namespace cfm::dynamics
       }
     update_positions(u);
     extend_history();
+    if (restore_pending)
+      restore_before_search();
     // Verlet list: search again once any node has moved skin/2 since.
     bool stale = !searched;
     for (std::size_t i = 0; i < fe.size() && !stale; ++i)
@@ -796,6 +801,8 @@ namespace cfm::dynamics
       }
     else if (stale)
       search();
+    if (restore_pending)
+      restore_after_search();
     const std::size_t n_local = fe.size();
 
     // Faces released while pressed together (the law's penalty held them a little
@@ -1073,11 +1080,20 @@ namespace cfm::dynamics
     }
   } // namespace
 
-  void Contact::checkpoint(io::StateArchive &a)
+  void Contact::checkpoint(io::StateArchive &a, const Exchange *ghosts_to_owners)
   {
-    // Numbered by this rank's surfaces and imports: every item is its own (a
-    // restart on another rank count is refused before it gets here).
     a.enter("contact");
+    // For another rank count: the pairs' history by the model's keys (always
+    // written; read only there).
+    if (a.saving())
+      save_keyed_history(a, ghosts_to_owners);
+    else if (a.remapped())
+      {
+        load_keyed_history(a);
+        a.leave();
+        return;
+      }
+    // Numbered by this rank's surfaces and imports: every item is its own.
     // The free surfaces: mesh nodes and tool vertices, edges (broken interfaces'
     // faces join during the run).
     a.vector("fe", fe);
@@ -1143,5 +1159,261 @@ namespace cfm::dynamics
         size_exchange_buffers();
       }
     a.leave();
+  }
+
+  // A restart on another rank count. The surfaces are the model's (free edges,
+  // the faces of released interfaces: the solver adds those again); what the run
+  // built on them is numbered by the ranks, so the history goes by keys: per model
+  // node its previous position (what a pair's step is measured from), and at the
+  // rank that pairs it the edge it was paired with (its nodes' keys), the depth,
+  // whether in contact, and the friction spring. The candidate list is not
+  // carried: the first evaluation searches afresh (a Verlet list holds every pair
+  // that can form, so a search at another step finds the same pairs; only their
+  // order, and so the sums' round-off, changes).
+
+  std::uint64_t Contact::model_key(const unsigned i) const
+  {
+    return fe[i] >= 0 ? m.node_key[std::size_t(fe[i])] : node_key[i];
+  }
+
+  namespace
+  {
+    /// The contact history carried to another rank count, one list for saving and
+    /// loading (per model node, then the tool vertices in local order, then the
+    /// run's sums and flags).
+    template <typename History>
+    struct KeyedHistory
+    {
+      std::vector<double>        x_previous;    ///< 2 per model node
+      std::vector<unsigned char> known;         ///< the node has a previous position
+      std::vector<std::uint64_t> last_edge;     ///< 2 per model node: its pair's edge's nodes' keys
+      std::vector<double>        last_depth, tangential;
+      std::vector<unsigned char> in_contact, tool_edge;
+      std::vector<double>        tool_x_previous; ///< 2 per tool vertex: alike on every rank
+      std::vector<History>       tool_history;    ///< rank 0's pairs of the tool vertices
+      std::vector<std::array<double, 2>> tool_displacement;
+      double            dissipated = 0;
+      ContactStatistics statistics;
+      int               needed      = 0;
+      std::size_t       most_active = 0;
+
+      void items(io::StateArchive &a)
+      {
+        using A = io::StateArchive;
+        a.vector("keyed/x_previous", x_previous, A::per("node"));
+        a.vector("keyed/known", known, A::per("node"));
+        a.vector("keyed/last_edge", last_edge, A::per("node"));
+        a.vector("keyed/last_depth", last_depth, A::per("node"));
+        a.vector("keyed/tangential", tangential, A::per("node"));
+        a.vector("keyed/in_contact", in_contact, A::per("node"));
+        a.vector("keyed/tool_edge", tool_edge, A::per("node"));
+        a.vector("keyed/tool_x_previous", tool_x_previous, A::same());
+        a.vector("keyed/tool_history", tool_history, A::root());
+        a.vector("keyed/tool_displacement", tool_displacement, A::same());
+        a.value("keyed/dissipated", dissipated, A::sum());
+        a.value("keyed/statistics", statistics, A::root()); // (the totals over the ranks)
+        a.value("keyed/needed", needed, A::same());
+        a.value("keyed/most_active", most_active, A::same());
+      }
+    };
+  } // namespace
+
+  void Contact::save_keyed_history(io::StateArchive &a, const Exchange *ghosts_to_owners)
+  {
+    const std::size_t n_nodes = m.n_nodes;
+    KeyedHistory<RestoredHistory> k;
+    // Previous positions: every rank that holds a node as a contact node has the
+    // same one; a ghost's goes to its owner, whose row is the one carried.
+    std::vector<double> sum(2 * n_nodes, 0.0), count(2 * n_nodes, 0.0);
+    const std::size_t   known = std::min(n_known, fe.size());
+    for (std::size_t i = 0; i < known; ++i)
+      if (fe[i] >= 0)
+        {
+          const auto n = std::size_t(fe[i]);
+          sum[2 * n] += x_previous[2 * i], sum[2 * n + 1] += x_previous[2 * i + 1];
+          count[2 * n] += 1;
+        }
+    const std::vector<double> own_sum = sum, own_count = count;
+    if (ghosts_to_owners && !ghosts_to_owners->empty())
+      {
+        ghosts_to_owners->run(sum, true);
+        ghosts_to_owners->run(count, true);
+      }
+    k.x_previous.assign(2 * n_nodes, 0.0);
+    k.known.assign(n_nodes, 0);
+    for (std::size_t n = 0; n < n_nodes; ++n)
+      {
+        // (its own value, exactly, where it has one)
+        const bool   own = own_count[2 * n] > 0;
+        const double c   = own ? own_count[2 * n] : count[2 * n];
+        if (!(c > 0))
+          continue;
+        k.known[n] = 1;
+        for (int d = 0; d < 2; ++d)
+          k.x_previous[2 * n + d] = (own ? own_sum[2 * n + d] : sum[2 * n + d]) / c;
+      }
+    // The pairs, where they are made (a mesh node's owner; the tool vertices: rank 0).
+    k.last_edge.assign(2 * n_nodes, no_key);
+    k.last_depth.assign(n_nodes, 0.0), k.tangential.assign(n_nodes, 0.0);
+    k.in_contact.assign(n_nodes, 0), k.tool_edge.assign(n_nodes, 0);
+    for (std::size_t i = 0; i < fe.size(); ++i)
+      {
+        RestoredHistory h;
+        if (i < known)
+          {
+            h.known         = 1;
+            h.x_previous[0] = x_previous[2 * i], h.x_previous[1] = x_previous[2 * i + 1];
+            if (pairs_here[i] && in_contact[i] && last_edge[i] >= 0)
+              {
+                const auto &e = edges[std::size_t(last_edge[i])];
+                h.in_contact = 1, h.last_a = model_key(e.a), h.last_b = model_key(e.b);
+                h.tool_edge  = tool_of[e.a] >= 0;
+                h.last_depth = last_depth[i], h.tangential = tangential[i];
+              }
+          }
+        if (tool_of[i] >= 0)
+          {
+            k.tool_history.push_back(h);
+            k.tool_x_previous.insert(k.tool_x_previous.end(), {h.x_previous[0], h.x_previous[1]});
+          }
+        else if (fe[i] >= 0 && h.in_contact)
+          {
+            const auto n = std::size_t(fe[i]);
+            k.last_edge[2 * n] = h.last_a, k.last_edge[2 * n + 1] = h.last_b;
+            k.last_depth[n] = h.last_depth, k.tangential[n] = h.tangential;
+            k.in_contact[n] = 1, k.tool_edge[n] = h.tool_edge;
+          }
+      }
+    k.tool_displacement = tool_displacement;
+    k.dissipated        = dissipated;
+    k.statistics        = statistics_over_ranks(); // (collective)
+    k.needed            = needed ? 1 : 0;
+    k.most_active       = across_ranks ? most_active_over_ranks : stats.max_active;
+    if (across_ranks)
+      {
+        unsigned long long most = k.most_active;
+        MPI_Allreduce(MPI_IN_PLACE, &k.needed, 1, MPI_INT, MPI_MAX, solver_communicator());
+        MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, solver_communicator());
+        k.most_active = std::size_t(most);
+      }
+    k.items(a);
+  }
+
+  void Contact::load_keyed_history(io::StateArchive &a)
+  {
+    const std::size_t n_nodes = m.n_nodes;
+    KeyedHistory<RestoredHistory> k;
+    k.items(a);
+    std::size_t n_tool_nodes = 0;
+    for (const int t : tool_of)
+      n_tool_nodes += t >= 0;
+    if (k.x_previous.size() != 2 * n_nodes || k.known.size() != n_nodes ||
+        k.last_edge.size() != 2 * n_nodes || k.last_depth.size() != n_nodes ||
+        k.tangential.size() != n_nodes || k.in_contact.size() != n_nodes || k.tool_edge.size() != n_nodes)
+      throw std::runtime_error("the checkpoint's contact history does not fit this model");
+    if (k.tool_x_previous.size() != 2 * n_tool_nodes || k.tool_history.size() != n_tool_nodes ||
+        k.tool_displacement.size() != tools.size())
+      throw std::runtime_error("the checkpoint's contact history holds other tools");
+    restored_nodes.assign(n_nodes, {});
+    for (std::size_t n = 0; n < n_nodes; ++n)
+      {
+        auto &h = restored_nodes[n];
+        h.known = k.known[n], h.x_previous[0] = k.x_previous[2 * n], h.x_previous[1] = k.x_previous[2 * n + 1];
+        h.in_contact = k.in_contact[n], h.tool_edge = k.tool_edge[n];
+        h.last_a = k.last_edge[2 * n], h.last_b = k.last_edge[2 * n + 1];
+        h.last_depth = k.last_depth[n], h.tangential = k.tangential[n];
+      }
+    // (rank 0's pairs of the tool vertices; every rank's positions of them)
+    restored_tools = std::move(k.tool_history);
+    for (std::size_t j = 0; j < n_tool_nodes; ++j)
+      {
+        restored_tools[j].x_previous[0] = k.tool_x_previous[2 * j];
+        restored_tools[j].x_previous[1] = k.tool_x_previous[2 * j + 1];
+      }
+    tool_displacement      = k.tool_displacement;
+    dissipated             = k.dissipated;
+    stats                  = rank == 0 ? k.statistics : ContactStatistics();
+    most_active_over_ranks = k.most_active;
+    stats.max_active       = rank == 0 ? k.most_active : 0;
+    // What the surfaces built here start from: no history yet (the first
+    // evaluation puts it back), a search everywhere.
+    const std::size_t n_local = fe.size();
+    x.assign(2 * n_local, 0.0);
+    x_previous.assign(2 * n_local, std::numeric_limits<double>::quiet_NaN());
+    x_at_search.assign(2 * n_local, 0.0);
+    last_edge.assign(n_local, -1);
+    last_depth.assign(n_local, 0.0);
+    in_contact.assign(n_local, 0);
+    tangential.assign(n_local, 0.0);
+    n_known  = n_local;
+    handed_over.clear();
+    candidates.clear();
+    searched              = false;
+    needed                = k.needed != 0;
+    released_since_search = true;
+    edges_added_here      = needed;
+    restore_pending       = true;
+    // The previous positions the surfaces' own nodes send with them at the search.
+    std::size_t tool_index = 0;
+    for (std::size_t i = 0; i < n_local; ++i)
+      {
+        const RestoredHistory *h = fe[i] >= 0 ? &restored_nodes[std::size_t(fe[i])] :
+                                   tool_of[i] >= 0 ? &restored_tools[tool_index++] : nullptr;
+        if (h && h->known)
+          x_previous[2 * i] = h->x_previous[0], x_previous[2 * i + 1] = h->x_previous[1];
+      }
+  }
+
+  void Contact::restore_before_search()
+  {
+    // A node with no previous position anywhere starts from where it is (as a node
+    // joining a surface does).
+    for (std::size_t k = 0; k < x_previous.size(); ++k)
+      if (std::isnan(x_previous[k]))
+        x_previous[k] = x[k];
+  }
+
+  void Contact::restore_after_search()
+  {
+    restore_pending = false;
+    // Mesh nodes that joined at the search (a neighbour's face at a node of this
+    // rank's model): their previous positions too.
+    std::size_t tool_index = 0;
+    std::vector<const RestoredHistory *> history(fe.size(), nullptr);
+    for (std::size_t i = 0; i < fe.size(); ++i)
+      {
+        history[i] = fe[i] >= 0 ? &restored_nodes[std::size_t(fe[i])] :
+                     tool_of[i] >= 0 ? &restored_tools[tool_index++] : nullptr;
+        if (fe[i] >= 0 && history[i]->known)
+          x_previous[2 * i] = history[i]->x_previous[0], x_previous[2 * i + 1] = history[i]->x_previous[1];
+      }
+    // The pairs, by their edges' nodes' keys (a pair in contact is within the
+    // skin of its node: its edge is here after the search).
+    std::map<std::tuple<std::uint64_t, std::uint64_t, bool>, unsigned> edge_of;
+    for (unsigned e = 0; e < edges.size(); ++e)
+      if (edges[e].active)
+        edge_of.emplace(std::make_tuple(model_key(edges[e].a), model_key(edges[e].b),
+                                        tool_of[edges[e].a] >= 0),
+                        e);
+    for (std::size_t i = 0; i < fe.size(); ++i)
+      {
+        const RestoredHistory *h = history[i];
+        if (!h || !pairs_here[i] || !h->in_contact)
+          continue;
+        const auto it = edge_of.find(std::make_tuple(h->last_a, h->last_b, h->tool_edge != 0));
+        if (it == edge_of.end())
+          {
+            // (Not expected: the pair ends, its spring's energy dissipated, as when
+            // a pair ends in a step.)
+            dissipated += 0.5 * h->tangential * h->tangential / k;
+            continue;
+          }
+        last_edge[i]  = int(it->second);
+        last_depth[i] = h->last_depth;
+        in_contact[i] = 1;
+        tangential[i] = h->tangential;
+      }
+    restored_nodes.clear(), restored_nodes.shrink_to_fit();
+    restored_tools.clear(), restored_tools.shrink_to_fit();
   }
 } // namespace cfm::dynamics

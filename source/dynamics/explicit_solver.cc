@@ -97,9 +97,14 @@ namespace cfm::dynamics
                              [&](const model::RegionSpec &r) { return r.name == name; }))
               throw std::invalid_argument("tool '" + t.name + "': '" + name +
                                           "' (friction angles by region) is not a region of the model");
+        // A tool's default mass: the whole model's (a part's owned nodes hold their
+        // complete masses; summed over the ranks, or each rank would move a
+        // force-driven tool with its own).
         double total_mass = 0;
-        for (const double mass : m.mass)
-          total_mass += mass;
+        for (std::size_t n = 0; n < m.owned_nodes; ++n)
+          total_mass += m.mass[n];
+        if (m.partitioned && !settings.tools.empty() && mpi_size() > 1)
+          MPI_Allreduce(MPI_IN_PLACE, &total_mass, 1, MPI_DOUBLE, MPI_SUM, solver_communicator());
         for (const auto &t : settings.tools)
           {
             if (t.vertices.size() < 2)
@@ -1331,6 +1336,28 @@ namespace cfm::dynamics
     paired_edges.resize(kept);
   }
 
+  void ExplicitSolver::rebuild_contact_surfaces()
+  {
+    // The faces of the interfaces handed to contact, from the released flags (a
+    // checkpoint on another rank count): paired ones still paired, the others
+    // released (their handover was long done). In edge order, not in the order
+    // they broke: contact numbers its edges otherwise, which changes only the
+    // order of its sums.
+    paired_edges.clear();
+    const std::size_t n_edges = (m.partitioned ? m.owned_points : m.n_interface_points) / 2;
+    for (std::size_t e = 0; e < n_edges; ++e)
+      if (released[2 * e] != 0)
+        {
+          const unsigned *pn = &m.point_nodes[4 * e];
+          contact_handle[e]  = contact->add_broken_interface_edge(
+            pn[0], pn[2], pn[1], pn[3], m.point_normal[4 * e], m.point_normal[4 * e + 1]);
+          if (released[2 * e] == 1)
+            paired_edges.push_back(e);
+          else
+            contact->release_interface_edge(contact_handle[e], false);
+        }
+  }
+
   void ExplicitSolver::step(const bool measure)
   {
     // Broken interfaces join contact, separated ones leave the law. (Frames are
@@ -2039,10 +2066,6 @@ namespace cfm::dynamics
   {
     using A = io::StateArchive;
     const bool remapped = a.remapped(); // written on another rank count (A::Spread)
-    if (remapped && contact)
-      throw std::runtime_error("restarting a scene with contact on another rank count is not "
-                               "available yet (its contact pairs are numbered by the ranks "
-                               "that found them): restart it on as many ranks as wrote it");
     for (const auto &[name, entities] : checkpoint_indices(m)) // (the monitors' too)
       a.index(name, entities);
     a.enter("solver");
@@ -2104,8 +2127,16 @@ namespace cfm::dynamics
     a.vector("failure_time", failure_time, A::per("point"));
     // Contact, tools, absorbing boundaries, rigid bodies.
     if (contact)
-      contact->checkpoint(a);
-    a.vector("contact_force", contact_force, A::per("node"));
+      {
+        if (remapped && !a.saving())
+          rebuild_contact_surfaces();
+        contact->checkpoint(a, m.partitioned ? &partition.displacement : nullptr);
+      }
+    // (the last evaluation's; each evaluation sets it again at contact's nodes
+    // before it is used. Not keyed: an owner's row adds its ghosts' shares, and a
+    // node joining this rank's contact at the first search after a remap would
+    // start from that total and count it twice)
+    a.vector("contact_force", contact_force, A::rebuilt());
     a.vector("tool_state", tool_state, A::same());
     // (the nodes' velocities at the start of the step: set again before use)
     a.vector("dashpot_v_old", dashpot_v_old, A::rebuilt());

@@ -72,6 +72,12 @@ def continued_step(directory):
 
 
 ranks_entries = ("ranks", "partition", "halo", "mpi", "mpi_model")
+# Contact's counters of its searches, on another rank count: the restart searches
+# afresh at its first step (the surfaces are rebuilt there: doc/design.md,
+# Checkpoints), on several ranks a release on any rank makes every rank search,
+# and what ranks import is their partition's. (The pairs found, the forces and the
+# friction work are compared with the rest.)
+contact_search_entries = ("searches", "imported_edges_total")
 
 
 def without_clock(x):
@@ -81,7 +87,7 @@ def without_clock(x):
         return {k: without_clock(v) for k, v in x.items()
                 if k not in ("wall_time_s", "seconds", "check_wall_time_s", "cell_steps_per_s",
                              "restarted_from", "checkpoint", "scene")
-                and not (restart_ranks is not None and k in ranks_entries)}
+                and not (restart_ranks is not None and (k in ranks_entries or k in contact_search_entries))}
     if isinstance(x, list):
         return [without_clock(v) for v in x]
     return x

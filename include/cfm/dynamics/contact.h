@@ -19,6 +19,8 @@
 
 namespace cfm::dynamics
 {
+  struct Exchange; // (parallel.h)
+
   struct ContactStatistics
   {
     std::size_t searches = 0;              ///< broad-phase searches made
@@ -79,7 +81,9 @@ namespace cfm::dynamics
     std::size_t add_broken_interface_edge(unsigned a0, unsigned a1, unsigned b0, unsigned b1,
                                           double nx, double ny);
     /// The paired faces no longer face each other: contact takes over between them.
-    void release_interface_edge(std::size_t handle);
+    /// hand_over = false: no handover of their nodes (a restart rebuilding the
+    /// surfaces of faces released long ago).
+    void release_interface_edge(std::size_t handle, bool hand_over = true);
 
     void set_tool_displacement(std::size_t tool, double dx, double dy)
     {
@@ -110,8 +114,15 @@ namespace cfm::dynamics
 
     /// Saves or loads what changes during a run (io/state_archive.h): the free
     /// surfaces (nodes and edges join as interfaces break), the pairs' history,
-    /// the candidate list and where it was searched, the tools' state.
-    void checkpoint(io::StateArchive &archive);
+    /// the candidate list and where it was searched, the tools' state. On as many
+    /// ranks, all of it as numbered here (bitwise). For another rank count, the
+    /// pairs' history per model node, keyed (collective on a per-rank model:
+    /// `ghosts_to_owners`, the solver's displacement exchange run backwards,
+    /// brings a ghost's previous position to its owner): a remapped load, onto
+    /// surfaces the solver has rebuilt (add_broken_interface_edge), searches
+    /// afresh at the next evaluation and then puts each pair back by its nodes'
+    /// keys (doc/design.md, "Checkpoints").
+    void checkpoint(io::StateArchive &archive, const Exchange *ghosts_to_owners = nullptr);
 
   private:
     struct Edge
@@ -142,6 +153,12 @@ namespace cfm::dynamics
     void refresh_imported_positions();
     void return_imported_forces();
     void sum_tool_forces_over_ranks();
+    // A restart on another rank count (checkpoint, remapped).
+    void save_keyed_history(io::StateArchive &archive, const Exchange *ghosts_to_owners);
+    void load_keyed_history(io::StateArchive &archive);
+    void restore_before_search();
+    void restore_after_search();
+    std::uint64_t model_key(unsigned local) const;
 
     const model::Model      &m;
     double                   k, skin, damping_ratio;
@@ -219,6 +236,18 @@ namespace cfm::dynamics
                                const double reference[2], double mass);
     bool released_since_search = false; ///< a face pair released here since the last search
     bool edges_added_here      = false; ///< faces joined here (before contact was needed)
+
+    /// A remapped checkpoint's pair history, per model node and per tool vertex
+    /// (in local order), until the first evaluation has put it back.
+    struct RestoredHistory
+    {
+      double        x_previous[2] = {0, 0};
+      std::uint64_t last_a = 0, last_b = 0; ///< the paired edge's nodes' keys, a -> b
+      double        last_depth = 0, tangential = 0;
+      unsigned char known = 0, in_contact = 0, tool_edge = 0;
+    };
+    std::vector<RestoredHistory> restored_nodes, restored_tools;
+    bool                         restore_pending = false;
 
     bool   searched = false, needed = false;
     std::size_t n_known = 0; ///< local nodes with a history (x_previous, pair)

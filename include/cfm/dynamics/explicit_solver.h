@@ -410,6 +410,7 @@ namespace cfm::dynamics
     double            released_energy_overall = 0; ///< over the ranks, last measured step
     ContactStatistics contact_totals;              ///< over the ranks, last measured step
     std::vector<double>        damage_time, failure_time; ///< per point [s], -1: not yet
+    void rebuild_contact_surfaces(); ///< after a checkpoint of another rank count
     void release_separated_interfaces();
     InterfaceState      state;
     std::vector<LawFieldSummary> law_summary_list;
