@@ -321,7 +321,15 @@ add_test(NAME mpi_static_start_4_ranks_cg_ml COMMAND ${static_ranks} ${CMAKE_CUR
 add_test(NAME mpi_static_start_pmma_strip_2 COMMAND ${static_ranks} ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm 2
          --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
          --set "Output/Monitors = energy, boundary forces, law fields" --set "Output/Write fields = false")
-set_tests_properties(mpi_static_start_2_ranks mpi_static_start_4_ranks_cg_ml mpi_static_start_pmma_strip_2 PROPERTIES
+# A pre-cracked specimen cut into free pieces: each body's free rigid modes are
+# found over the ranks (the whole mesh's bodies) and pinned at the nodes 1 rank
+# pins (the probes see a pin elsewhere: 6.7e-2 of the largest displacement);
+# with gravity the piece free in y has no equilibrium and every rank count stops
+# with the same message.
+add_test(NAME mpi_static_start_cut_pieces_3 COMMAND ${static_ranks} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/cut_blocks.prm 3)
+add_test(NAME mpi_static_no_equilibrium_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/static_no_equilibrium.sh $<TARGET_FILE:cfm-solver> 2)
+set_tests_properties(mpi_static_start_2_ranks mpi_static_start_4_ranks_cg_ml mpi_static_start_pmma_strip_2
+  mpi_static_start_cut_pieces_3 mpi_static_no_equilibrium_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # Contact across ranks (issue 11, item 3): each rank pairs its own nodes with its
 # own edges and the edges its neighbours send it at each search; N ranks give the

@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace cfm::dynamics
@@ -85,6 +86,43 @@ namespace cfm::dynamics
     failure.resize(std::size_t(length));
     MPI_Bcast(failure.data(), length, MPI_CHAR, who, comm);
     return true;
+  }
+
+  std::vector<char> exchange_bytes(const std::vector<std::vector<char>> &out,
+                                   std::vector<std::size_t> &bytes_from)
+  {
+    const int        ranks = int(out.size());
+    std::vector<int> send_counts(ranks), send_at(ranks), receive_counts(ranks), receive_at(ranks);
+    unsigned long long most[2] = {0, 0}; // sent, received: MPI counts are ints
+    for (int r = 0; r < ranks; ++r)
+      most[0] += out[r].size();
+    const bool        fits = most[0] < (1ull << 31);
+    std::vector<char> flat;
+    if (fits)
+      {
+        flat.reserve(std::size_t(most[0]));
+        for (int r = 0; r < ranks; ++r)
+          {
+            send_at[r]     = int(flat.size());
+            send_counts[r] = int(out[r].size());
+            flat.insert(flat.end(), out[r].begin(), out[r].end());
+          }
+      }
+    MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, communicator);
+    for (int r = 0; r < ranks; ++r)
+      most[1] += (unsigned long long)receive_counts[r];
+    MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_UNSIGNED_LONG_LONG, MPI_MAX, communicator);
+    if (most[0] >= (1ull << 31) || most[1] >= (1ull << 31))
+      throw std::runtime_error("an exchange between the ranks moves more than 2 GiB through one "
+                               "rank; run on more ranks");
+    int total = 0;
+    for (int r = 0; r < ranks; ++r)
+      receive_at[r] = total, total += receive_counts[r];
+    std::vector<char> in(static_cast<std::size_t>(total));
+    MPI_Alltoallv(flat.data(), send_counts.data(), send_at.data(), MPI_BYTE, in.data(),
+                  receive_counts.data(), receive_at.data(), MPI_BYTE, communicator);
+    bytes_from.assign(receive_counts.begin(), receive_counts.end());
+    return in;
   }
 
   void count_over_ranks(model::Model &m)

@@ -12,9 +12,14 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <map>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace cfm::dynamics
 {
@@ -63,239 +68,321 @@ namespace cfm::dynamics
         }
     }
 
+    /// What one rank knows of one body, sent to the body's home rank (its label
+    /// modulo the ranks), which decides for it. Labels are the body's lowest mesh
+    /// triangle on any rank count.
+    struct BodyBox
+    {
+      unsigned label;
+      double   lo[2], hi[2];
+    };
+    /// A node that could carry a pin: (distance from the body's frame centre,
+    /// key) ordered, the farthest's distance negated so that both are minima.
+    struct Candidate
+    {
+      double        distance = 1e300;
+      std::uint64_t key      = ~std::uint64_t(0);
+      double        x = 0, y = 0;
+      unsigned char fixed[2] = {1, 1};
+      bool          before(const Candidate &o) const
+      {
+        return distance != o.distance ? distance < o.distance : key < o.key;
+      }
+    };
+    struct BodyShare
+    {
+      unsigned  label;
+      double    gram[9], work[3], work_scale[3];
+      Candidate nearest, farthest;
+    };
+    struct BodyPin
+    {
+      unsigned      label;
+      std::uint64_t key;
+      unsigned char component;
+    };
+    /// A body left free: its frame centre, its free modes (bit per main axis) and
+    /// the mode its loads push on (-1: none, they balance).
+    struct BodyOutcome
+    {
+      unsigned      label;
+      double        x, y;
+      unsigned char free_modes;
+      signed char   pushed;
+    };
+
+    constexpr unsigned no_body = unsigned(-1);
+
+    int rank_of(const Eigen::Matrix3d &g)
+    {
+      constexpr double rank_tolerance = 1e-9;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(g);
+      int r = 0;
+      for (int k = 0; k < 3; ++k)
+        r += e.eigenvalues()[k] > rank_tolerance * std::max(e.eigenvalues().maxCoeff(), 1.0);
+      return r;
+    }
+
+    std::string coordinates(const double x, const double y)
+    {
+      char text[64];
+      std::snprintf(text, sizeof text, "(%.4g, %.4g) m", x, y);
+      return text;
+    }
+
     /// The rigid motions the constraints leave free, body by body (bodies: cells
-    /// joined by shared nodes or intact interface points). A body's three rigid
-    /// modes (x, y translation; rotation about its centroid, scaled by its size)
+    /// joined by shared nodes or intact interface points; on a per-rank model the
+    /// whole mesh's, dynamics::bodies_over_ranks). A body's three rigid modes
+    /// (x, y translation; rotation about its frame's centre, scaled by the frame)
     /// evaluated at its constrained dofs span a space of rank < 3 when some
     /// combination moves it without touching a constraint. K is then singular and
     /// the static problem has a solution only if the loads do no work on that
     /// motion (else: thrown, naming the body); when they do none, the solution is
     /// defined up to the motion, and one dof per free mode is pinned at 0 to pick
-    /// one member of the family. The pinned dofs carry no reaction (the load is
-    /// orthogonal to the motion), so the displacement field differs from any other
-    /// solution only by a rigid motion. (R6's strip: held in y on two edges, free
-    /// in x — a free x translation that CHOLMOD's round-off pivot made 'not
-    /// positive definite' on one mesh in five.)
-    std::vector<std::pair<unsigned, double>>
-    pins_for_free_rigid_modes(const model::Model &m, const std::vector<double> &load,
-                              const std::vector<int> &free_index, std::string &note)
+    /// one member of the family: of the node nearest the frame's centre, then of
+    /// the farthest, taken while they raise the rank. The pinned dofs carry no
+    /// reaction (the load is orthogonal to the motion), so the displacement field
+    /// differs from any other solution only by a rigid motion. (R6's strip: held
+    /// in y on two edges, free in x — a free x translation that CHOLMOD's
+    /// round-off pivot made 'not positive definite' on one mesh in five.)
+    ///
+    /// On ranks each body's sums meet at its home rank. The frame is the body's
+    /// bounding box (minima and maxima: the same numbers on any rank count, where
+    /// a centroid's sum is not) and the candidates are ordered by (distance, node
+    /// key), so every rank count pins the same nodes. `fixed` flags the
+    /// constrained dofs (the owned ones are read); returns the local dofs to pin.
+    /// Collective when `ranks` is given and parallel.
+    std::vector<unsigned> pins_for_free_rigid_modes(const model::Model &m, const std::vector<double> &load,
+                                                    const std::vector<unsigned char> &fixed,
+                                                    const Partition *ranks, std::string &note)
     {
-      const model::Bodies bodies = model::bodies(m, m.initially_broken);
-      const std::size_t   nb     = bodies.count;
-      std::vector<unsigned> body_of_node(m.n_nodes, unsigned(-1));
+      const bool        spread = ranks && m.partitioned && ranks->parallel();
+      const int         size   = spread ? ranks->size : 1;
+      const std::size_t nodes  = m.partitioned ? m.owned_nodes : m.n_nodes;
+      const auto triangle = [&](const std::size_t c) {
+        return c < m.cell_mesh_index.size() ? m.cell_mesh_index[c] : unsigned(c);
+      };
+      const auto key_of = [&](const std::size_t n) {
+        return n < m.node_key.size() ? m.node_key[n] : std::uint64_t(n);
+      };
+      std::vector<unsigned> label_of_cell(m.n_cells);
+      if (spread)
+        label_of_cell = bodies_over_ranks(m, m.initially_broken, *ranks).of_cell;
+      else
+        {
+          const model::Bodies   b = model::bodies(m, m.initially_broken);
+          std::vector<unsigned> lowest(b.count, no_body);
+          for (std::size_t c = 0; c < m.n_cells; ++c)
+            lowest[b.of_cell[c]] = std::min(lowest[b.of_cell[c]], triangle(c));
+          for (std::size_t c = 0; c < m.n_cells; ++c)
+            label_of_cell[c] = lowest[b.of_cell[c]];
+        }
+      // The bodies of this rank's nodes, in slots.
+      std::unordered_map<unsigned, unsigned> slot_of;
+      std::vector<unsigned>                  label_of_slot, slot_of_node(nodes, no_body);
       for (std::size_t c = 0; c < m.n_cells; ++c)
         for (int k = 0; k < 3; ++k)
-          body_of_node[m.cell_nodes[3 * c + k]] = bodies.of_cell[c];
-      // Centroid and size of each body (its nodes).
-      std::vector<double> cx(nb, 0), cy(nb, 0), count(nb, 0), size(nb, 0);
-      for (unsigned n = 0; n < m.n_nodes; ++n)
-        if (const unsigned b = body_of_node[n]; b != unsigned(-1))
-          cx[b] += m.reference_position[2 * n], cy[b] += m.reference_position[2 * n + 1], count[b] += 1;
-      for (std::size_t b = 0; b < nb; ++b)
-        cx[b] /= std::max(count[b], 1.0), cy[b] /= std::max(count[b], 1.0);
-      for (unsigned n = 0; n < m.n_nodes; ++n)
-        if (const unsigned b = body_of_node[n]; b != unsigned(-1))
-          size[b] = std::max(size[b], std::hypot(m.reference_position[2 * n] - cx[b],
-                                                 m.reference_position[2 * n + 1] - cy[b]));
-      // The rigid modes' values at dof d: x dof (1, 0, -y'), y dof (0, 1, x'),
-      // x', y' relative to the centroid over the size.
-      auto row = [&](const unsigned d) {
-        const unsigned n = d / 2, b = body_of_node[n];
-        const double   s  = size[b] > 0 ? size[b] : 1.0;
-        const double   xr = (m.reference_position[2 * n] - cx[b]) / s,
-                     yr = (m.reference_position[2 * n + 1] - cy[b]) / s;
-        return d % 2 == 0 ? Eigen::Vector3d(1, 0, -yr) : Eigen::Vector3d(0, 1, xr);
+          if (const unsigned n = m.cell_nodes[3 * c + k]; n < nodes && slot_of_node[n] == no_body)
+            {
+              const auto [it, added] = slot_of.emplace(label_of_cell[c], unsigned(label_of_slot.size()));
+              if (added)
+                label_of_slot.push_back(label_of_cell[c]);
+              slot_of_node[n] = it->second;
+            }
+      const std::size_t slots = label_of_slot.size();
+      const auto home = [&](const unsigned label) { return int(label % unsigned(size)); };
+
+      // 1. The frames: this rank's boxes, merged at home (kept there), sent back.
+      std::vector<BodyBox> box(slots);
+      for (std::size_t s = 0; s < slots; ++s)
+        box[s] = {label_of_slot[s], {1e300, 1e300}, {-1e300, -1e300}};
+      for (std::size_t n = 0; n < nodes; ++n)
+        if (const unsigned s = slot_of_node[n]; s != no_body)
+          for (int d = 0; d < 2; ++d)
+            box[s].lo[d] = std::min(box[s].lo[d], m.reference_position[2 * n + d]),
+            box[s].hi[d] = std::max(box[s].hi[d], m.reference_position[2 * n + d]);
+      std::unordered_map<unsigned, BodyBox> frame_at_home;
+      {
+        std::vector<std::vector<BodyBox>> out(size);
+        for (const auto &b : box)
+          out[home(b.label)].push_back(b);
+        std::vector<int> from;
+        const auto       in = exchange_records(out, &from);
+        for (const auto &b : in)
+          if (const auto [it, added] = frame_at_home.emplace(b.label, b); !added)
+            for (int d = 0; d < 2; ++d)
+              it->second.lo[d] = std::min(it->second.lo[d], b.lo[d]),
+              it->second.hi[d] = std::max(it->second.hi[d], b.hi[d]);
+        std::vector<std::vector<BodyBox>> back(size);
+        for (std::size_t i = 0; i < in.size(); ++i)
+          back[from[i]].push_back(frame_at_home.at(in[i].label));
+        for (const auto &b : exchange_records(back))
+          box[slot_of.at(b.label)] = b;
+      }
+      const auto centre = [](const BodyBox &b, const int d) { return 0.5 * (b.lo[d] + b.hi[d]); };
+      // The rigid modes' values at a dof: x (1, 0, -y'), y (0, 1, x'), x' and y'
+      // relative to the frame's centre over its half diagonal.
+      const auto row = [&](const BodyBox &b, const double x, const double y, const int component) {
+        const double half = 0.5 * std::hypot(b.hi[0] - b.lo[0], b.hi[1] - b.lo[1]);
+        const double s = half > 0 ? half : 1.0, xr = (x - centre(b, 0)) / s, yr = (y - centre(b, 1)) / s;
+        return component == 0 ? Eigen::Vector3d(1, 0, -yr) : Eigen::Vector3d(0, 1, xr);
       };
-      std::vector<Eigen::Matrix3d> gram(nb, Eigen::Matrix3d::Zero());
-      std::vector<Eigen::Vector3d> work(nb, Eigen::Vector3d::Zero()), work_scale(nb, Eigen::Vector3d::Zero());
-      for (unsigned d = 0; d < 2 * m.n_nodes; ++d)
+
+      // 2. The sums and the candidates, merged at home, which decides.
+      std::vector<BodyShare>               share(slots);
+      std::vector<std::array<unsigned, 2>> candidate_node(slots, {no_body, no_body});
+      for (std::size_t s = 0; s < slots; ++s)
+        share[s] = BodyShare{label_of_slot[s], {}, {}, {}, Candidate{}, Candidate{}};
+      for (std::size_t n = 0; n < nodes; ++n)
         {
-          if (body_of_node[d / 2] == unsigned(-1))
+          const unsigned s = slot_of_node[n];
+          if (s == no_body)
             continue;
-          const Eigen::Vector3d r = row(d);
-          const unsigned        b = body_of_node[d / 2];
-          if (free_index[d] < 0)
-            gram[b] += r * r.transpose();
-          else
-            work[b] += load[d] * r, work_scale[b] += std::abs(load[d]) * r.cwiseAbs();
+          const double x = m.reference_position[2 * n], y = m.reference_position[2 * n + 1];
+          auto        &z = share[s];
+          Eigen::Map<Eigen::Matrix3d> gram(z.gram);
+          Eigen::Map<Eigen::Vector3d> work(z.work), work_scale(z.work_scale);
+          for (int d = 0; d < 2; ++d)
+            {
+              const Eigen::Vector3d r = row(box[s], x, y, d);
+              if (fixed[2 * n + d])
+                gram += r * r.transpose();
+              else
+                work += load[2 * n + d] * r, work_scale += std::abs(load[2 * n + d]) * r.cwiseAbs();
+            }
+          Candidate c{std::hypot(x - centre(box[s], 0), y - centre(box[s], 1)), key_of(n), x, y,
+                      {fixed[2 * n], fixed[2 * n + 1]}};
+          if (c.before(z.nearest))
+            z.nearest = c, candidate_node[s][0] = unsigned(n);
+          c.distance = -c.distance;
+          if (c.before(z.farthest))
+            z.farthest = c, candidate_node[s][1] = unsigned(n);
         }
-      std::vector<std::pair<unsigned, double>> pins;
-      constexpr double rank_tolerance = 1e-9;
-      for (std::size_t b = 0; b < nb; ++b)
+      std::vector<BodyOutcome>          outcomes; // of the bodies at home here, by label
+      std::vector<std::vector<BodyPin>> pins_out(size);
+      {
+        std::vector<std::vector<BodyShare>> out(size);
+        for (const auto &z : share)
+          out[home(z.label)].push_back(z);
+        std::vector<int> from;
+        const auto       in = exchange_records(out, &from);
+        struct Merged
         {
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(gram[b]);
-          const double largest = std::max(eig.eigenvalues().maxCoeff(), 1.0);
-          std::vector<Eigen::Vector3d> free_modes;
-          for (int k = 0; k < 3; ++k)
-            if (eig.eigenvalues()[k] <= rank_tolerance * largest)
-              free_modes.push_back(eig.eigenvectors().col(k));
-          if (free_modes.empty())
-            continue;
+          BodyShare sum;
+          int       nearest_from, farthest_from;
+        };
+        std::map<unsigned, Merged> merged; // by label
+        for (std::size_t i = 0; i < in.size(); ++i)
+          {
+            const auto &z = in[i];
+            const auto [it, added] = merged.emplace(z.label, Merged{z, from[i], from[i]});
+            if (added)
+              continue;
+            auto &sum = it->second.sum;
+            for (int k = 0; k < 9; ++k)
+              sum.gram[k] += z.gram[k];
+            for (int k = 0; k < 3; ++k)
+              sum.work[k] += z.work[k], sum.work_scale[k] += z.work_scale[k];
+            if (z.nearest.before(sum.nearest))
+              sum.nearest = z.nearest, it->second.nearest_from = from[i];
+            if (z.farthest.before(sum.farthest))
+              sum.farthest = z.farthest, it->second.farthest_from = from[i];
+          }
+        for (const auto &[label, body] : merged)
+          {
+            const BodyBox        &frame = frame_at_home.at(label);
+            Eigen::Matrix3d       gram  = Eigen::Map<const Eigen::Matrix3d>(body.sum.gram);
+            const Eigen::Vector3d work  = Eigen::Map<const Eigen::Vector3d>(body.sum.work),
+                                  work_scale = Eigen::Map<const Eigen::Vector3d>(body.sum.work_scale);
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(gram);
+            const double largest = std::max(eig.eigenvalues().maxCoeff(), 1.0);
+            BodyOutcome  outcome{label, centre(frame, 0), centre(frame, 1), 0, -1};
+            int          free_count = 0;
+            for (int k = 0; k < 3; ++k)
+              if (eig.eigenvalues()[k] <= 1e-9 * largest)
+                {
+                  const Eigen::Vector3d mode = eig.eigenvectors().col(k);
+                  int                   axis = 0;
+                  mode.cwiseAbs().maxCoeff(&axis);
+                  outcome.free_modes |= (unsigned char)(1u << axis);
+                  ++free_count;
+                  const double w = std::abs(mode.dot(work)), scale = mode.cwiseAbs().dot(work_scale);
+                  if (w > 1e-9 * scale && w > 0 && outcome.pushed < 0)
+                    outcome.pushed = (signed char)axis;
+                }
+            if (free_count == 0)
+              continue;
+            outcomes.push_back(outcome);
+            if (outcome.pushed >= 0)
+              continue; // no equilibrium: thrown below, on every rank
+            int rank = 3 - free_count;
+            const std::pair<const Candidate *, int> candidates[2] = {
+              {&body.sum.nearest, body.nearest_from}, {&body.sum.farthest, body.farthest_from}};
+            for (const auto &[c, sender] : candidates)
+              for (int d = 0; d < 2; ++d)
+                {
+                  if (rank == 3 || c->fixed[d])
+                    continue;
+                  const Eigen::Vector3d r  = row(frame, c->x, c->y, d);
+                  const Eigen::Matrix3d g2 = gram + r * r.transpose();
+                  if (const int r2 = rank_of(g2); r2 > rank)
+                    gram = g2, rank = r2, pins_out[sender].push_back({label, c->key, (unsigned char)d});
+                }
+          }
+      }
+
+      // 3. The pins to the ranks that own their nodes.
+      std::vector<unsigned> pinned;
+      for (const auto &pin : exchange_records(pins_out))
+        {
+          const auto &node = candidate_node[slot_of.at(pin.label)];
+          const unsigned n  = key_of(node[0]) == pin.key ? node[0] : node[1];
+          pinned.push_back(2 * n + pin.component);
+        }
+
+      // 4. What was found, the same on every rank: the free bodies of lowest
+      // labels, the lowest one that cannot be in equilibrium first.
+      constexpr std::size_t shown = 5;
+      std::vector<BodyOutcome> told;
+      for (const auto &o : outcomes)
+        if (o.pushed >= 0)
+          {
+            told.push_back(o);
+            break;
+          }
+      for (std::size_t i = 0; i < outcomes.size() && i < shown; ++i)
+        told.push_back(outcomes[i]);
+      double free_bodies = double(outcomes.size());
+      if (spread)
+        {
+          sum_over_ranks(&free_bodies, 1, *ranks);
+          told = exchange_records(std::vector<std::vector<BodyOutcome>>(size, told));
+        }
+      std::sort(told.begin(), told.end(), [](const BodyOutcome &a, const BodyOutcome &b) { return a.label < b.label; });
+      told.erase(std::unique(told.begin(), told.end(),
+                             [](const BodyOutcome &a, const BodyOutcome &b) { return a.label == b.label; }),
+                 told.end());
+      for (const auto &o : told)
+        if (o.pushed >= 0)
+          throw std::runtime_error("static solve: the body of cells near " + coordinates(o.x, o.y) +
+                                   " can move freely (" + mode_name[o.pushed] +
+                                   ": no prescribed displacement stops it) and its loads push it "
+                                   "that way; there is no static equilibrium: prescribe a "
+                                   "displacement there");
+      for (std::size_t i = 0; i < told.size() && i < shown; ++i)
+        {
           std::string what;
-          for (const auto &mode : free_modes)
-            {
-              int main_axis = 0;
-              mode.cwiseAbs().maxCoeff(&main_axis);
-              what += (what.empty() ? "" : ", ") + std::string(mode_name[main_axis]);
-              const double w = std::abs(mode.dot(work[b])), scale = mode.cwiseAbs().dot(work_scale[b]);
-              if (w > 1e-9 * scale && w > 0)
-                throw std::runtime_error(
-                  "static solve: the body of cells near (" + std::to_string(cx[b]) + ", " +
-                  std::to_string(cy[b]) + ") m can move freely (" + mode_name[main_axis] +
-                  ": no prescribed displacement stops it) and its loads push it that way; "
-                  "there is no static equilibrium: prescribe a displacement there");
-            }
-          // Pins: candidate dofs (the x and y dofs of the node nearest the centroid,
-          // then of the farthest) taken while they raise the rank.
-          unsigned near = unsigned(-1), far = unsigned(-1);
-          double   dn = 1e300, df = -1;
-          for (unsigned n = 0; n < m.n_nodes; ++n)
-            if (body_of_node[n] == b)
-              {
-                const double r = std::hypot(m.reference_position[2 * n] - cx[b],
-                                            m.reference_position[2 * n + 1] - cy[b]);
-                if (r < dn)
-                  dn = r, near = n;
-                if (r > df)
-                  df = r, far = n;
-              }
-          Eigen::Matrix3d g = gram[b];
-          int             rank = 3 - int(free_modes.size());
-          for (const unsigned d : {2 * near, 2 * near + 1, 2 * far, 2 * far + 1})
-            {
-              if (rank == 3 || free_index[d] < 0)
-                continue;
-              const Eigen::Vector3d r  = row(d);
-              const Eigen::Matrix3d g2 = g + r * r.transpose();
-              Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e2(g2);
-              int r2 = 0;
-              for (int k = 0; k < 3; ++k)
-                r2 += e2.eigenvalues()[k] > rank_tolerance * std::max(e2.eigenvalues().maxCoeff(), 1.0);
-              if (r2 > rank)
-                g = g2, rank = r2, pins.emplace_back(d, 0.0);
-            }
-          note += (note.empty() ? "" : "; ") + std::string("the body near (") +
-                  std::to_string(cx[b]) + ", " + std::to_string(cy[b]) + ") m is free in " + what +
+          for (int axis = 0; axis < 3; ++axis)
+            if (told[i].free_modes & (1u << axis))
+              what += (what.empty() ? "" : ", ") + std::string(mode_name[axis]);
+          note += (note.empty() ? "" : "; ") + std::string("the body near ") +
+                  coordinates(told[i].x, told[i].y) + " is free in " + what +
                   " (its loads balance): the solution is defined up to that rigid motion, pinned "
                   "at one node";
         }
-      return pins;
-    }
-  } // namespace
-
-  namespace
-  {
-    /// pins_for_free_rigid_modes on a per-rank model (collective), for the model
-    /// as one body: the bodies are the whole mesh's graph, which no rank holds, so
-    /// a scene whose pre-cracked interfaces cut it into pieces gets its rigid
-    /// modes pinned as a whole (a free piece then fails the solve). The rigid
-    /// modes at the owned constrained dofs summed over the ranks; a free one is
-    /// refused if the loads work on it, else pinned at the node nearest the
-    /// centroid, then the farthest (ties by the node's key, so that every rank
-    /// count pins the same node).
-    void pin_free_rigid_modes_on_ranks(const model::Model &m, const std::vector<double> &load,
-                                       std::vector<double> &fixed, const MPI_Comm comm,
-                                       std::string &note)
-    {
-      double c[4] = {0, 0, double(m.owned_nodes), 0}; // centroid sums, count, size
-      for (std::size_t n = 0; n < m.owned_nodes; ++n)
-        c[0] += m.reference_position[2 * n], c[1] += m.reference_position[2 * n + 1];
-      MPI_Allreduce(MPI_IN_PLACE, c, 3, MPI_DOUBLE, MPI_SUM, comm);
-      const double cx = c[0] / std::max(c[2], 1.0), cy = c[1] / std::max(c[2], 1.0);
-      for (std::size_t n = 0; n < m.owned_nodes; ++n)
-        c[3] = std::max(c[3], std::hypot(m.reference_position[2 * n] - cx, m.reference_position[2 * n + 1] - cy));
-      MPI_Allreduce(MPI_IN_PLACE, &c[3], 1, MPI_DOUBLE, MPI_MAX, comm);
-      const double size = c[3] > 0 ? c[3] : 1.0;
-      auto row = [&](const std::size_t d) {
-        const std::size_t n = d / 2;
-        const double xr = (m.reference_position[2 * n] - cx) / size, yr = (m.reference_position[2 * n + 1] - cy) / size;
-        return d % 2 == 0 ? Eigen::Vector3d(1, 0, -yr) : Eigen::Vector3d(0, 1, xr);
-      };
-      Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d work = Eigen::Vector3d::Zero(), work_scale = Eigen::Vector3d::Zero();
-      for (std::size_t d = 0; d < 2 * m.owned_nodes; ++d)
-        {
-          const Eigen::Vector3d r = row(d);
-          if (fixed[d])
-            gram += r * r.transpose();
-          else
-            work += load[d] * r, work_scale += std::abs(load[d]) * r.cwiseAbs();
-        }
-      MPI_Allreduce(MPI_IN_PLACE, gram.data(), 9, MPI_DOUBLE, MPI_SUM, comm);
-      MPI_Allreduce(MPI_IN_PLACE, work.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
-      MPI_Allreduce(MPI_IN_PLACE, work_scale.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
-      constexpr double rank_tolerance = 1e-9;
-      auto rank_of = [&](const Eigen::Matrix3d &g) {
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(g);
-        int r = 0;
-        for (int k = 0; k < 3; ++k)
-          r += e.eigenvalues()[k] > rank_tolerance * std::max(e.eigenvalues().maxCoeff(), 1.0);
-        return r;
-      };
-      int rank = rank_of(gram);
-      if (rank == 3)
-        return;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(gram);
-      const double largest = std::max(eig.eigenvalues().maxCoeff(), 1.0);
-      std::string  what;
-      for (int k = 0; k < 3; ++k)
-        if (eig.eigenvalues()[k] <= rank_tolerance * largest)
-          {
-            const Eigen::Vector3d mode = eig.eigenvectors().col(k);
-            int                   axis = 0;
-            mode.cwiseAbs().maxCoeff(&axis);
-            what += (what.empty() ? "" : ", ") + std::string(mode_name[axis]);
-            const double w = std::abs(mode.dot(work)), scale = mode.cwiseAbs().dot(work_scale);
-            if (w > 1e-9 * scale && w > 0)
-              throw std::runtime_error("static solve: the body can move freely (" +
-                                       std::string(mode_name[axis]) +
-                                       ": no prescribed displacement stops it) and its loads push "
-                                       "it that way; there is no static equilibrium: prescribe a "
-                                       "displacement there");
-          }
-      // The nearest and the farthest node: (distance, key) ordered over the ranks.
-      auto pick = [&](const bool nearest) {
-        struct
-        {
-          double        distance;
-          std::uint64_t key;
-          std::size_t   node;
-        } best = {nearest ? 1e300 : -1.0, std::uint64_t(-1), std::size_t(-1)};
-        for (std::size_t n = 0; n < m.owned_nodes; ++n)
-          {
-            const double r = std::hypot(m.reference_position[2 * n] - cx, m.reference_position[2 * n + 1] - cy);
-            const bool better = nearest ? r < best.distance : r > best.distance;
-            if (better || (r == best.distance && m.node_key[n] < best.key))
-              best = {r, m.node_key[n], n};
-          }
-        double ranked[2] = {nearest ? best.distance : -best.distance, 0};
-        double mine      = ranked[0];
-        MPI_Allreduce(MPI_IN_PLACE, &ranked[0], 1, MPI_DOUBLE, MPI_MIN, comm);
-        std::uint64_t key = mine == ranked[0] ? best.key : std::uint64_t(-1);
-        MPI_Allreduce(MPI_IN_PLACE, &key, 1, MPI_UINT64_T, MPI_MIN, comm);
-        return key == best.key && mine == ranked[0] ? best.node : std::size_t(-1);
-      };
-      const std::size_t near = pick(true), far = pick(false);
-      for (const std::size_t node : {near, far})
-        for (int d = 0; d < 2; ++d)
-          {
-            // Whether this dof raises the rank, decided where it is owned, agreed.
-            double take = 0;
-            Eigen::Vector3d r = Eigen::Vector3d::Zero();
-            if (node != std::size_t(-1) && !fixed[2 * node + d])
-              r = row(2 * node + d);
-            MPI_Allreduce(MPI_IN_PLACE, r.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
-            if (rank < 3 && r.squaredNorm() > 0)
-              {
-                const Eigen::Matrix3d g2 = gram + r * r.transpose();
-                if (const int r2 = rank_of(g2); r2 > rank)
-                  gram = g2, rank = r2, take = 1;
-              }
-            if (take && node != std::size_t(-1))
-              fixed[2 * node + d] = 1; // at 0 (value[] is 0 there)
-          }
-      note = "the body is free in " + what + " (its loads balance): the solution is defined up "
-             "to that rigid motion, pinned at one node";
+      if (const auto more = std::size_t(free_bodies + 0.5); more > shown)
+        note += "; and " + std::to_string(more - shown) + " more bodies free the same way";
+      return pinned;
     }
 
     /// A per-rank model's static solve on the ranks (issue 11, item 6): each rank
@@ -329,7 +416,11 @@ namespace cfm::dynamics
         if (dof < 2 * m.owned_nodes)
           fixed[dof] = 1, value[dof] = v;
       std::string pinned_note;
-      pin_free_rigid_modes_on_ranks(m, load, fixed, comm, pinned_note);
+      {
+        const std::vector<unsigned char> held(fixed.begin(), fixed.end());
+        for (const unsigned dof : pins_for_free_rigid_modes(m, load, held, &part, pinned_note))
+          fixed[dof] = 1; // at 0 (value[] is 0 there)
+      }
       part.displacement.run(global, false);
       part.displacement.run(fixed, false);
       part.displacement.run(value, false);
@@ -410,8 +501,13 @@ namespace cfm::dynamics
     for (const auto &[dof, value] : constraints)
       free_index[dof] = -1, prescribed[dof] = value;
     std::string pinned_note;
-    for (const auto &[dof, value] : pins_for_free_rigid_modes(m, load, free_index, pinned_note))
-      free_index[dof] = -1, prescribed[dof] = value;
+    {
+      std::vector<unsigned char> held(n_dofs);
+      for (std::size_t d = 0; d < n_dofs; ++d)
+        held[d] = free_index[d] < 0;
+      for (const unsigned dof : pins_for_free_rigid_modes(m, load, held, nullptr, pinned_note))
+        free_index[dof] = -1, prescribed[dof] = 0.0;
+    }
     int n_free = 0;
     for (auto &f : free_index)
       if (f >= 0)

@@ -161,6 +161,49 @@ TEST(PatchTest, FreeRigidMotionIsPinnedWhenTheLoadsBalance)
     }
 }
 
+TEST(PatchTest, EveryLooseFragmentIsPinnedOnItsOwn)
+{
+  // Every interface of the patch broken before the start: each cell is a body of
+  // its own (its three DG nodes), the left edge's held in x, the others free in
+  // every rigid mode, and no load. Pinned body by body the reduced stiffness is
+  // regular: the solve must succeed (CHOLMOD refuses a singular one) with u = 0,
+  // and the note names the first five bodies and counts the rest (a note per
+  // fragment of a fragmented start would be pages long).
+  const std::string geo   = std::string(CFM_TEST_DATA) + "/patch_square.geo";
+  const std::string cache = (std::filesystem::temp_directory_path() / "cfm-test-meshes").string();
+  const auto mesh = mesh::read_gmsh(mesh::mesh_geo_file(geo, cache), 1.0);
+  model::ModelSpec spec;
+  spec.regions = {test::region("body", model::RegionType::breakable, 20e9, 0.25, 2500)};
+  spec.interface_materials = {{"body", "body", test::springs(1e13, 4e12)}};
+  auto model = model::build_model(mesh, spec);
+  model.initially_broken.assign(model.n_interface_points, 1);
+  std::vector<double>                      load(2 * model.n_nodes, 0.0);
+  std::vector<std::pair<unsigned, double>> left;
+  for (const unsigned n : model.boundary("left").nodes)
+    left.emplace_back(2 * n, 0.0);
+  const auto s = dynamics::solve_linear_static(model, load, left);
+  test::report("%zu loose cells: %.200s...", model.n_cells, s.note.c_str());
+  EXPECT_NE(s.note.find("and " + std::to_string(model.n_cells - 5) + " more bodies"), std::string::npos) << s.note;
+  double largest = 0;
+  for (const double u : s.displacement)
+    largest = std::max(largest, std::abs(u));
+  EXPECT_EQ(largest, 0.0);
+  // Each body's free modes pinned once: 3 per cell less what the left edge holds.
+  // (A cell at the edge by a corner alone is not the edge's: its node is free.)
+  std::vector<char> held(model.n_nodes, 0);
+  for (const auto &[dof, value] : left)
+    held[dof / 2] = 1;
+  std::size_t held_modes = 0;
+  for (std::size_t c = 0; c < model.n_cells; ++c)
+    {
+      int on_left = 0;
+      for (int k = 0; k < 3; ++k)
+        on_left += held[model.cell_nodes[3 * c + k]];
+      held_modes += std::min(on_left, 2); // one node stops x; two also the rotation
+    }
+  EXPECT_EQ(s.free_dofs, 2 * model.n_nodes - left.size() - (3 * model.n_cells - held_modes));
+}
+
 TEST(PatchTest, TrilinosSolversAgreeWithCholmod)
 {
   // The static solve's Trilinos paths (issue 11 item 6) on the patch test at

@@ -16,8 +16,10 @@
 
 #include <mpi.h>
 
+#include <cstring>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace cfm::dynamics
@@ -81,6 +83,45 @@ namespace cfm::dynamics
   /// Whether some rank of comm failed (a non-empty `failure`); if so, `failure`
   /// becomes the lowest failing rank's message on every rank. Collective.
   bool first_failure(std::string &failure, MPI_Comm comm);
+
+  /// Plain records sent to other ranks of the solver's communicator (one
+  /// MPI_Alltoallv): out[r] goes to rank r; returns what every rank sent here,
+  /// end to end in rank order, and with `from` each record's source rank. With
+  /// one entry in `out` (one rank, or a whole model on this process alone) no
+  /// MPI call: out[0] itself. More than 2 GiB through one rank is refused on
+  /// every rank. Collective.
+  std::vector<char> exchange_bytes(const std::vector<std::vector<char>> &out,
+                                   std::vector<std::size_t> &bytes_from);
+  template <typename T>
+  std::vector<T> exchange_records(const std::vector<std::vector<T>> &out, std::vector<int> *from = nullptr)
+  {
+    static_assert(std::is_trivially_copyable_v<T>, "records travel as bytes");
+    if (out.size() == 1)
+      {
+        if (from)
+          from->assign(out[0].size(), 0);
+        return out[0];
+      }
+    std::vector<std::vector<char>> bytes(out.size());
+    for (std::size_t r = 0; r < out.size(); ++r)
+      {
+        bytes[r].resize(out[r].size() * sizeof(T));
+        if (!out[r].empty())
+          std::memcpy(bytes[r].data(), out[r].data(), bytes[r].size());
+      }
+    std::vector<std::size_t> bytes_from;
+    const auto               in = exchange_bytes(bytes, bytes_from);
+    std::vector<T>           records(in.size() / sizeof(T));
+    if (!records.empty())
+      std::memcpy(records.data(), in.data(), in.size());
+    if (from)
+      {
+        from->clear();
+        for (std::size_t r = 0; r < bytes_from.size(); ++r)
+          from->insert(from->end(), bytes_from[r] / sizeof(T), int(r));
+      }
+    return records;
+  }
 
   /// Sets a per-rank model's total_cells and total_points (collective).
   void count_over_ranks(model::Model &model);
