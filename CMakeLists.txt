@@ -18,6 +18,7 @@ find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # defines the imported deal.ii target
 find_package(GTest REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX) # the thread limit of ranks sharing a machine (main.cc)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
@@ -126,7 +127,7 @@ add_library(cfm_monitors OBJECT
 target_link_libraries(cfm_monitors PUBLIC cfm_core)
 
 add_executable(cfm-solver source/app/main.cc source/app/bench.cc source/app/params.cc source/app/law_tool.cc)
-target_link_libraries(cfm-solver PRIVATE cfm_input cfm_distributed cfm_monitors cfm_laws)
+target_link_libraries(cfm-solver PRIVATE cfm_input cfm_distributed cfm_monitors cfm_laws OpenMP::OpenMP_CXX)
 
 enable_testing()
 add_subdirectory(tests)

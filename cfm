@@ -3,7 +3,7 @@
 #   ./cfm run SCENE.prm [-n RANKS] [--output DIR] [--quiet] [--strict] [--set 'Path/Entry = v']
 #   ./cfm run --help-parameters                               every documented entry
 #   ./cfm test                                                the CI test suites
-#   ./cfm reproduce R1 [--quick] | R2 | R3 | R4 | R5 | R6     a thesis reference case
+#   ./cfm reproduce R1 [--quick] [-n RANKS] | R2 | R3 | R4 | R5 | R6     a thesis reference case
 #   ./cfm bench [--quick]                                     throughput -> output/bench/
 #   ./cfm bench --scaling [CELLS]                             1, 2, 4, 8 ranks + projection
 #   ./cfm mesh-stats MESH.(msh|geo) [--unit mm]               mesh statistics
@@ -113,8 +113,24 @@ case "$command" in
         --output "output/reproduce/$case_name" "$@"
     fi
     [ $# -ge 1 ] || exec "$build/cfm-solver" reproduce
+    # R1 -n RANKS: the per-rank model and the distributed static solve.
+    case_name="$1"; shift
+    ranks=1 rest=()
+    while [ $# -gt 0 ]; do
+      case "$1" in
+        -n) ranks="${2:-}"; shift 2 || shift ;;
+        *) rest+=("$1"); shift ;;
+      esac
+    done
+    case "$ranks" in
+      ''|*[!0-9]*|0) echo "cfm: error: -n '$ranks': the number of ranks must be a positive integer" >&2; exit 2 ;;
+    esac
+    if [ "$ranks" != 1 ]; then
+      [ "$case_name" = R1 ] || { echo "cfm: error: reproduce -n: only R1 runs on several ranks (R2 generates one mesh; R3 to R6 start runs of their own, one process each)" >&2; exit 2; }
+      exec mpirun -np "$ranks" --oversubscribe "$build/cfm-solver" reproduce R1 "${rest[@]}" < /dev/null
+    fi
     # The shipped scenes by default; a --prm-dir of the caller's comes later and wins.
-    exec "$build/cfm-solver" reproduce "$1" --prm-dir "$root/prm" "${@:2}"
+    exec "$build/cfm-solver" reproduce "$case_name" --prm-dir "$root/prm" "${rest[@]}"
     ;;
   mesh-stats|params|calibrate|law)
     ensure_build

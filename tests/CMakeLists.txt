@@ -308,7 +308,7 @@ list(APPEND per_rank_tests mpi_bad_mesh_2_ranks)
 set_tests_properties(${per_rank_tests} mpi_per_rank_default_scene_3 mpi_per_rank_pmma_strip_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The static start on ranks (issue 11, item 6): a per-rank model solves K u = f on
-# the distributed model with Trilinos (Amesos KLU by default, CG + ML chosen) and
+# the distributed model with Trilinos (MUMPS by default; CG + ML and KLU chosen) and
 # holds the state 1 rank finds with CHOLMOD: two blocks pre-pulled 2 um and held
 # (fully supported) on 2 and 4 ranks, and R6's pre-strained strip, free in x (its
 # rigid translation pinned at the node 1 rank pins), 30 us of its crack.
@@ -319,6 +319,7 @@ add_test(NAME mpi_static_start_2_ranks COMMAND ${static_ranks} ${CMAKE_CURRENT_S
 add_test(NAME mpi_static_start_4_ranks_cg_ml COMMAND ${static_ranks} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/interface_pull.prm 4 ${pulled_and_held}
          --set "Initial state/Linear solver = cg-ml")
 add_test(NAME mpi_static_start_pmma_strip_2 COMMAND ${static_ranks} ${CMAKE_SOURCE_DIR}/prm/pmma_strip.prm 2
+         --set "Initial state/Linear solver = amesos-klu"
          --set "Interface upper-lower/Law = RI" --set "Simulation/End time [s] = 30e-6"
          --set "Output/Monitors = energy, boundary forces, law fields" --set "Output/Write fields = false")
 # A pre-cracked specimen cut into free pieces: each body's free rigid modes are
@@ -328,8 +329,10 @@ add_test(NAME mpi_static_start_pmma_strip_2 COMMAND ${static_ranks} ${CMAKE_SOUR
 # with the same message.
 add_test(NAME mpi_static_start_cut_pieces_3 COMMAND ${static_ranks} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mpi/cut_blocks.prm 3)
 add_test(NAME mpi_static_no_equilibrium_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/static_no_equilibrium.sh $<TARGET_FILE:cfm-solver> 2)
+# R1's own mesh on 2 ranks: the crack-tip forces of 1 process (CHOLMOD) to 1e-7.
+add_test(NAME mpi_reproduce_R1_quick_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenes/r1_ranks.sh $<TARGET_FILE:cfm-solver> 2)
 set_tests_properties(mpi_static_start_2_ranks mpi_static_start_4_ranks_cg_ml mpi_static_start_pmma_strip_2
-  mpi_static_start_cut_pieces_3 mpi_static_no_equilibrium_2 PROPERTIES
+  mpi_static_start_cut_pieces_3 mpi_static_no_equilibrium_2 mpi_reproduce_R1_quick_2 PROPERTIES
   LABELS mpi PROCESSORS 2 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # Contact across ranks (issue 11, item 3): each rank pairs its own nodes with its
 # own edges and the edges its neighbours send it at each search; N ranks give the

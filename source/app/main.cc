@@ -45,7 +45,9 @@
 #include <iostream>
 #include <map>
 #include <numeric>
+#include <omp.h>
 #include <sstream>
+#include <thread>
 
 namespace cfm::app
 {
@@ -614,8 +616,8 @@ namespace
                                    "'Linear solver': cholmod runs in one process; a per-rank "
                                    "model on " + std::to_string(ranks) + " ranks (the default "
                                    "'Simulation/MPI model' on several ranks) solves with "
-                                   "amesos-klu or cg-ml (or auto)");
-            options.method = scene.static_solver == "auto" ? (on_ranks ? "amesos-klu" : "cholmod") :
+                                   "amesos-mumps, amesos-klu or cg-ml (or auto)");
+            options.method = scene.static_solver == "auto" ? (on_ranks ? "amesos-mumps" : "cholmod") :
                                                              scene.static_solver;
             try
               {
@@ -1688,13 +1690,23 @@ namespace
                                                       "output/reproduce/" + args[1];
     try
       {
-        const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick) :
+        // R1 on several ranks: the per-rank model (rank 0 makes the mesh and
+        // sends the parts), every rank the same report; rank 0 writes a report
+        // (R2 is computed whole on each rank).
+        const cfm::scenes::PartBuilder part = [](const cfm::mesh::Mesh *whole, const cfm::model::ModelSpec &spec) {
+          return cfm::model::build_part(whole, spec, cfm::dynamics::solver_communicator());
+        };
+        const bool on_ranks = cfm::dynamics::mpi_size() > 1;
+        const auto report = args[1] == "R1" ? cfm::scenes::reproduce_r1(quick, part) :
                             args[1] == "R2" ? cfm::scenes::reproduce_r2(dir) :
                             args[1] == "R6" ? cfm::scenes::reproduce_r6(dir, prm_directory, quick) :
                                               cfm::scenes::reproduce_r5(dir, prm_directory, quick);
-        report.write(dir);
-        std::ifstream md(dir + "/report.md");
-        std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
+        if (!on_ranks || cfm::dynamics::mpi_rank() == 0)
+          {
+            report.write(dir);
+            std::ifstream md(dir + "/report.md");
+            std::cout << md.rdbuf() << "\nwritten: " << dir << "/report.json, report.md\n";
+          }
         return report.all_pass() ? 0 : 1;
       }
     catch (const cfm::calibration::Interrupted &)
@@ -1711,6 +1723,26 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  /// Several ranks on one machine share its cores: each rank's OpenMP threads
+  /// (MUMPS's and CHOLMOD's) are limited to its share, unless OMP_NUM_THREADS
+  /// says otherwise. Left alone, every rank starts one thread per core: the
+  /// static start of R1 on 2 ranks of 2 cores took 4.3 s instead of 3.0 s.
+  void share_cores_between_ranks()
+  {
+    if (std::getenv("OMP_NUM_THREADS"))
+      return;
+    MPI_Comm node;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+    int here = 1;
+    MPI_Comm_size(node, &here);
+    MPI_Comm_free(&node);
+    if (here > 1)
+      omp_set_num_threads(std::max(1, int(std::thread::hardware_concurrency()) / here));
+  }
+} // namespace
+
 int main(int argc, char **argv)
 {
   // A calibration starts each laboratory run as a process of its own: it runs
@@ -1722,6 +1754,7 @@ int main(int argc, char **argv)
     return reproduce_command(std::vector<std::string>(argv + 1, argv + argc));
   // Every other command runs under MPI (a lone process is a world of one rank).
   MPI_Init(&argc, &argv);
+  share_cores_between_ranks();
   const int code = main_without_mpi(argc, argv);
   MPI_Finalize();
   return code;

@@ -465,19 +465,20 @@ namespace cfm::dynamics
       part.displacement.run(rhs, true);
 
       StaticSolution s;
-      s.method = options.method == "cholmod" ? std::string("amesos-klu") : options.method;
+      s.method = options.method == "cholmod" ? std::string("amesos-mumps") : options.method;
       TrilinosReport report;
       const std::vector<double> b(rhs.begin(), rhs.begin() + std::ptrdiff_t(2 * m.owned_nodes));
       const auto x = trilinos_solve_distributed(comm, 2 * first, 2 * m.owned_nodes, 2 * total, rows,
                                                 columns, values, b, s.method, options.tolerance,
                                                 report, s.residual);
       s.iterations = report.iterations;
-      unsigned long long counts[2] = {0, values.size()};
+      unsigned long long free_dofs = 0;
       for (std::size_t d = 0; d < 2 * m.owned_nodes; ++d)
-        counts[0] += fixed[d] ? 0 : 1;
-      MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-      s.free_dofs = counts[0];
-      s.nonzeros  = counts[1];
+        free_dofs += fixed[d] ? 0 : 1;
+      MPI_Allreduce(MPI_IN_PLACE, &free_dofs, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      s.free_dofs = free_dofs;
+      // (The constrained dofs' identity rows are in the matrix too.)
+      s.nonzeros = report.nonzeros;
       s.note      = pinned_note;
       s.displacement.assign(n_dofs, 0.0);
       std::copy(x.begin(), x.end(), s.displacement.begin());
@@ -564,7 +565,7 @@ namespace cfm::dynamics
 
     s.free_dofs = n_free;
     s.note      = pinned_note;
-    s.nonzeros  = K.nonZeros();
+    s.nonzeros  = 2 * std::size_t(K.nonZeros()) - std::size_t(n_free); // both triangles, as on ranks
     const Eigen::VectorXd r = K.selfadjointView<Eigen::Lower>() * x - rhs;
     s.residual = r.norm() / std::max(rhs.norm(), 1e-300);
     s.displacement.assign(n_dofs, 0.0);

@@ -31,10 +31,13 @@ namespace cfm::dynamics
     {
       using namespace dealii;
       using Clock = std::chrono::steady_clock;
-      if (method == "amesos-klu")
+      if (method == "amesos-klu" || method == "amesos-mumps")
         {
+          // KLU: serial (Amesos gathers the matrix to one rank). MUMPS: the
+          // distributed multifrontal LU, its rows where the ranks assembled them.
           SolverControl control(1, 0);
-          TrilinosWrappers::SolverDirect::AdditionalData data(false, "Amesos_Klu");
+          TrilinosWrappers::SolverDirect::AdditionalData data(
+            false, method == "amesos-klu" ? "Amesos_Klu" : "Amesos_Mumps");
           TrilinosWrappers::SolverDirect solver(control, data);
           solver.initialize(K);
           report.setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -46,7 +49,7 @@ namespace cfm::dynamics
         }
       if (method != "cg-ml")
         throw std::runtime_error("trilinos_solve: unknown method '" + method +
-                                 "' (allowed: cg-ml, amesos-klu)");
+                                 "' (allowed: cg-ml, amesos-klu, amesos-mumps)");
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.elliptic              = true;
       data.higher_order_elements = false;
@@ -73,7 +76,7 @@ namespace cfm::dynamics
                                    std::to_string(tolerance) + " (AztecOO: " +
                                    (std::string(e.what()).find("loss of precision") != std::string::npos ?
                                       "loss of precision" : "see below") +
-                                   "); choose a larger tolerance or a direct solver (amesos-klu)\n" +
+                                   "); choose a larger tolerance or a direct solver (amesos-mumps, amesos-klu)\n" +
                                    e.what());
         }
       report.solve_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
@@ -171,6 +174,7 @@ namespace cfm::dynamics
     for (std::size_t i = 0; i < owned_rows; ++i)
       rhs[first_row + i] = b[i];
     rhs.compress(VectorOperation::insert);
+    report.nonzeros = K.n_nonzero_elements();
     solve_with(K, x, rhs, method, tolerance, owned_rows, t0, report);
     TrilinosWrappers::MPI::Vector r(owned, comm);
     K.vmult(r, x);

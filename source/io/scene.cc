@@ -284,13 +284,15 @@ namespace cfm::io
         Patterns::Selection("rest|static|damped relaxation"));
       prm.add_parameter("Linear solver", e.static_solver,
                         "static: the solver of K u = f. auto: cholmod on one process (or a "
-                        "replicated model), amesos-klu on a per-rank model on several ranks. "
+                        "replicated model), amesos-mumps on a per-rank model on several ranks. "
                         "cholmod: supernodal Cholesky (one process; fastest, exact). "
-                        "amesos-klu: Trilinos's direct KLU (on a per-rank model each rank "
-                        "assembles its rows). cg-ml: Trilinos CG with ML's algebraic multigrid "
+                        "amesos-klu: Trilinos's direct KLU (serial: on a per-rank model each "
+                        "rank assembles its rows, one rank factors). amesos-mumps: MUMPS's "
+                        "distributed direct LU through Trilinos (each rank factors its share). "
+                        "cg-ml: Trilinos CG with ML's algebraic multigrid "
                         "(to a relative residual of 1e-10; it breaks down when the interface "
                         "springs are ~1000x stiffer than the bulk, R1: doc/performance.md).",
-                        Patterns::Selection("auto|cholmod|amesos-klu|cg-ml"));
+                        Patterns::Selection("auto|cholmod|amesos-klu|amesos-mumps|cg-ml"));
       prm.add_parameter("Relaxation tolerance", e.relaxation_tolerance,
                         "damped relaxation: it ends when the root mean square of the "
                         "unbalanced nodal force is below this fraction of that of the cells' "

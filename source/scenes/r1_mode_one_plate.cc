@@ -7,18 +7,51 @@
 //   Eq 6-2  C(a/w) = sqrt(sec(pi a/2w)) (1 - 0.025 (a/w)^2 + 0.06 (a/w)^4)
 //   Eq 6-6  F_p/F_p,max = sqrt(m) - sqrt(m-1)
 // It is a static linear problem: one implicit solve.
+#include <cfm/dynamics/parallel.h>
 #include <cfm/dynamics/static_solver.h>
 #include <cfm/mesh/packing.h>
 #include <cfm/model/fields.h>
 #include <cfm/scenes/reproduce.h>
 
+#include <mpi.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace cfm::scenes
 {
-  Report reproduce_r1(const bool quick)
+  namespace
   {
+    /// The node nearest (x, y) of all ranks' owned nodes, ties by node key (the
+    /// same node on any rank count): its local index where it is owned, else -1.
+    long nearest_owned_node(const model::Model &m, const double x, const double y, const bool spread)
+    {
+      const std::size_t nodes = m.partitioned ? m.owned_nodes : m.n_nodes;
+      double            best  = 1e300;
+      std::uint64_t     key   = ~std::uint64_t(0);
+      long              node  = -1;
+      for (std::size_t n = 0; n < nodes; ++n)
+        {
+          const double d = std::hypot(m.reference_position[2 * n] - x, m.reference_position[2 * n + 1] - y);
+          const std::uint64_t k = n < m.node_key.size() ? m.node_key[n] : n;
+          if (d < best || (d == best && k < key))
+            best = d, key = k, node = long(n);
+        }
+      if (!spread)
+        return node;
+      const MPI_Comm comm = dynamics::solver_communicator();
+      double         least = best;
+      MPI_Allreduce(MPI_IN_PLACE, &least, 1, MPI_DOUBLE, MPI_MIN, comm);
+      std::uint64_t lowest = least == best ? key : ~std::uint64_t(0);
+      MPI_Allreduce(MPI_IN_PLACE, &lowest, 1, MPI_UINT64_T, MPI_MIN, comm);
+      return least == best && lowest == key ? node : -1;
+    }
+  } // namespace
+
+  Report reproduce_r1(const bool quick, const PartBuilder &build_part)
+  {
+    const bool spread = build_part && dynamics::mpi_size() > 1;
     // Thesis inputs: E 18 GPa, nu 0.26, k_t = k_s = 1e8 MPa/mm, d_p 0.4 mm, 61
     // particles along the crack (a = 12.2 mm), boundaries 4a above, 3a in front.
     constexpr double E = 18e9, nu = 0.26, k = 1e8 * 1e9, a = 12.2e-3, sigma_f = 1e6;
@@ -32,9 +65,13 @@ namespace cfm::scenes
     const unsigned   half_rows = 2 * unsigned(std::ceil(2 * a / hr));
     const unsigned   rows      = 2 * half_rows;
 
-    auto mesh = mesh::equilateral_packing(-w, -(half_rows * hr), unsigned(std::lround(2 * w / d)),
-                                          rows, d);
-    mesh::mark_horizontal_edges(mesh, "crack", 0.0, -a, a);
+    // On ranks rank 0 alone makes the mesh and sends each rank its part.
+    mesh::Mesh mesh;
+    if (!spread || dynamics::mpi_rank() == 0)
+      {
+        mesh = mesh::equilateral_packing(-w, -(half_rows * hr), unsigned(std::lround(2 * w / d)), rows, d);
+        mesh::mark_horizontal_edges(mesh, "crack", 0.0, -a, a);
+      }
 
     model::ModelSpec spec;
     spec.plane_strain = false; // not given; plane stress (C(a/w) is the same)
@@ -44,29 +81,27 @@ namespace cfm::scenes
     springs.normal_stiffness = springs.shear_stiffness = k;
     spec.interface_materials = {{"body", "body", laws::make_law("elastic", springs)}};
     spec.precracked_curves   = {"crack"};
-    const auto model = model::build_model(mesh, spec);
+    const auto model = spread ? build_part(dynamics::mpi_rank() == 0 ? &mesh : nullptr, spec) :
+                                model::build_model(mesh, spec);
+    mesh = {};
 
     // Remote stress sigma_f as a traction on top and bottom; three dofs pinned at
     // the centres of the bottom and top edges remove the rigid-body motion of the
-    // self-equilibrated plate (their reactions vanish).
+    // self-equilibrated plate (their reactions vanish). On ranks each owner
+    // holds its pins; a part's load is complete on its owned nodes (every
+    // boundary edge at one is local).
     std::vector<double> load(2 * model.n_nodes, 0.0);
     dynamics::add_boundary_traction(model, "top", 0, sigma_f, load);
     dynamics::add_boundary_traction(model, "bottom", 0, -sigma_f, load);
-    auto node_nearest = [&](double x, double y) {
-      unsigned best = 0;
-      double   dist = 1e300;
-      for (unsigned n = 0; n < model.n_nodes; ++n)
-        {
-          const double dd = std::hypot(model.reference_position[2 * n] - x,
-                                       model.reference_position[2 * n + 1] - y);
-          if (dd < dist)
-            dist = dd, best = n;
-        }
-      return best;
-    };
-    const unsigned bottom = node_nearest(0, -(half_rows * hr)), top = node_nearest(0, half_rows * hr);
-    const auto solution = dynamics::solve_linear_static(
-      model, load, {{2 * bottom, 0.0}, {2 * bottom + 1, 0.0}, {2 * top, 0.0}});
+    std::vector<std::pair<unsigned, double>> pins;
+    if (const long bottom = nearest_owned_node(model, 0, -(half_rows * hr), spread); bottom >= 0)
+      pins.insert(pins.end(), {{unsigned(2 * bottom), 0.0}, {unsigned(2 * bottom + 1), 0.0}});
+    if (const long top = nearest_owned_node(model, 0, half_rows * hr, spread); top >= 0)
+      pins.push_back({unsigned(2 * top), 0.0});
+    dynamics::StaticOptions direct;
+    if (spread)
+      direct.method = "amesos-mumps"; // (cholmod runs in one process)
+    const auto solution = dynamics::solve_linear_static(model, load, pins, direct);
 
     // Force per ligament edge: both of its interface points (nodal integration).
     const unsigned n_report = 10;
@@ -74,7 +109,7 @@ namespace cfm::scenes
       std::vector<double> jump;
       model::interface_jumps(model, displacement, jump);
       std::vector<double> force(n_report + 1, 0.0);
-      for (std::size_t p = 0; p < model.n_interface_points; ++p)
+      for (std::size_t p = 0; p < model.owned_points; ++p)
         {
           const unsigned na = model.point_nodes[2 * p];
           const double   xa = model.reference_position[2 * na], ya = model.reference_position[2 * na + 1];
@@ -92,30 +127,33 @@ namespace cfm::scenes
           // Both tips, averaged; T_n = k_t delta_n on the tributary area.
           force[m] += 0.5 * k * jump[2 * p] * model.point_area[p] / spec.thickness;
         }
+      if (spread)
+        MPI_Allreduce(MPI_IN_PLACE, force.data(), int(force.size()), MPI_DOUBLE, MPI_SUM,
+                      dynamics::solver_communicator());
       return force;
     };
     const std::vector<double> force = forces(solution.displacement);
 
-    // The same system through Trilinos (issue 11 item 6): Amesos's KLU beside
-    // CHOLMOD, timed in the same run. (CG with ML's AMG stops with AztecOO's "loss
-    // of precision" on this system at relative residuals 1e-8 and 1e-10, k_t d/E
-    // ~ 2000: not yet usable here; doc/performance.md "Static solve".)
+    // The same system through Trilinos's direct solvers (issue 11 item 6), timed
+    // in the same run: Amesos's KLU (serial) and MUMPS (distributed) beside
+    // CHOLMOD in one process, KLU beside MUMPS on ranks. (CG with ML's AMG stops
+    // with AztecOO's "loss of precision" on this system at relative residuals
+    // 1e-8 and 1e-10, k_t d/E ~ 2000: not usable here; doc/performance.md
+    // "Static solve".)
     struct Other
     {
       const char               *method;
       dynamics::StaticSolution solution;
     };
     std::vector<Other> others;
-    for (const char *method : {"amesos-klu"})
-      {
-        dynamics::StaticOptions options;
-        options.method    = method;
-        options.tolerance = 1e-8;
-        others.push_back({method, dynamics::solve_linear_static(
-                                    model, load,
-                                    {{2 * bottom, 0.0}, {2 * bottom + 1, 0.0}, {2 * top, 0.0}},
-                                    options)});
-      }
+    for (const char *method : {"amesos-klu", "amesos-mumps"})
+      if (method != solution.method)
+        {
+          dynamics::StaticOptions options;
+          options.method    = method;
+          options.tolerance = 1e-8;
+          others.push_back({method, dynamics::solve_linear_static(model, load, pins, options)});
+        }
 
     const double ratio = a / w;
     const double C = std::sqrt(1 / std::cos(M_PI * a / (2 * w))) *
@@ -165,26 +203,29 @@ namespace cfm::scenes
                   "mesh: %zu equilateral triangles of side d_p = %.4g mm (%u along the crack), "
                   "plate %.4g x %.4g mm, a/w = %.4f, C(a/w) = %.5f; %zu interface points; "
                   "k_t d_p/E = %.0f",
-                  model.n_cells, d * 1e3, crack_edges, 2 * w * 1e3, 2 * half_rows * hr * 1e3, ratio,
-                  C, model.n_interface_points, k * d / E);
+                  model.total_cells, d * 1e3, crack_edges, 2 * w * 1e3, 2 * half_rows * hr * 1e3, ratio,
+                  C, model.total_points, k * d / E);
     report.notes.push_back(buf);
     std::snprintf(buf, sizeof buf,
-                  "implicit solve: %zu free dofs, %zu nonzeros, relative residual %.2e, %.2f s",
+                  "implicit solve (%s%s): %zu free dofs, %zu nonzeros, relative residual %.2e, %.2f s",
+                  solution.method.c_str(),
+                  spread ? (", per-rank model on " + std::to_string(dynamics::mpi_size()) + " ranks").c_str() : "",
                   solution.free_dofs, solution.nonzeros, solution.residual, solution.seconds);
     report.notes.push_back(buf);
     for (const auto &o : others)
       {
         std::snprintf(buf, sizeof buf,
                       "the same solve with Trilinos %s: %u iterations, relative residual %.2e, "
-                      "%.2f s (CHOLMOD %.2f s)",
+                      "%.2f s (%s %.2f s)",
                       o.method, o.solution.iterations, o.solution.residual, o.solution.seconds,
-                      solution.seconds);
+                      solution.method.c_str(), solution.seconds);
         report.notes.push_back(buf);
-        // Its crack-tip force against CHOLMOD's. Both direct solves leave relative
-        // residuals of 2-3e-9 on this stiff system (k_t d/E ~ 2000: cond(K) ~ 1e7,
-        // times the rounding of the assembly): the forces agree to that order,
-        // measured 3.3e-9 on the quick mesh; 1e-7 allowed.
-        std::snprintf(buf, sizeof buf, "F_p(m=2), Trilinos %s vs CHOLMOD [N/m]", o.method);
+        // Its crack-tip force against the first solver's. Direct solves leave
+        // relative residuals of 2-3e-9 on this stiff system (k_t d/E ~ 2000:
+        // cond(K) ~ 1e7, times the rounding of the assembly): the forces agree to
+        // that order, measured 3.3e-9 (KLU) on the quick mesh; 1e-7 allowed.
+        std::snprintf(buf, sizeof buf, "F_p(m=2), Trilinos %s vs %s [N/m]", o.method,
+                      solution.method.c_str());
         report.rows.push_back({buf, force[2], forces(o.solution.displacement)[2],
                                1e-7,
                                "the same linear system, another solver"});

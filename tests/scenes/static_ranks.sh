@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The static start on ranks (issue 11, item 6): a per-rank model on N ranks solves
-# K u = f with Trilinos on the distributed model (each rank its rows; Amesos's KLU,
+# K u = f with Trilinos on the distributed model (each rank its rows; MUMPS, KLU
 # or CG + ML) and must find the state 1 rank finds with CHOLMOD: the stored
 # energies to 1e-10 relative (two direct solvers of a system of condition ~1e7
 # differ by ~1e-14 in u), then the dynamic run held at that state: every

@@ -220,6 +220,7 @@ TEST(PatchTest, TrilinosSolversAgreeWithCholmod)
   for (const double u : reference.displacement)
     largest = std::max(largest, std::abs(u));
   for (const auto &[method, bound] : {std::pair<std::string, double>{"amesos-klu", 1e-9},
+                                      std::pair<std::string, double>{"amesos-mumps", 1e-9},
                                       std::pair<std::string, double>{"cg-ml", 1e-3}})
     {
       dynamics::StaticOptions options;

@@ -44,7 +44,7 @@ namespace cfm::dynamics
 
   /// `settings` are the scene's (boundary conditions, loads at t = 0). On a
   /// per-rank model on several ranks the solve is distributed (Trilinos;
-  /// `options.method` "cholmod" becomes "amesos-klu"), collective.
+  /// `options.method` "cholmod" becomes "amesos-mumps"), collective.
   InitialState static_initial_state(const model::Model &model, const SolverSettings &settings,
                                     const StaticOptions &options = {});
 

@@ -18,7 +18,7 @@ namespace cfm::dynamics
   {
     std::vector<double> displacement; ///< 2 per node [m]
     std::size_t         free_dofs = 0;
-    std::size_t         nonzeros  = 0;
+    std::size_t         nonzeros  = 0; ///< of the whole matrix, both triangles
     double              residual  = 0; ///< |K u - f| / |f| on the free dofs
     double              seconds   = 0;
     std::string         note;          ///< rigid motions left free and pinned (else empty)
@@ -28,7 +28,8 @@ namespace cfm::dynamics
 
   /// The linear solver of the static solve: "cholmod" (supernodal Cholesky, the
   /// default), "cg-ml" (Trilinos CG with ML's AMG, to `tolerance` relative
-  /// residual) or "amesos-klu" (Trilinos's direct KLU); doc/performance.md
+  /// residual), "amesos-klu" (Trilinos's direct KLU, serial) or "amesos-mumps"
+  /// (MUMPS's distributed direct LU through Trilinos); doc/performance.md
   /// "Static solve".
   struct StaticOptions
   {

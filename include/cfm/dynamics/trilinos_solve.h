@@ -17,13 +17,15 @@ namespace cfm::dynamics
     unsigned iterations    = 0; ///< CG iterations (0 for the direct solver)
     double   setup_seconds = 0; ///< matrix copy and preconditioner / factorisation
     double   solve_seconds = 0;
+    unsigned long long nonzeros = 0; ///< of the assembled matrix (distributed: over the ranks)
   };
 
   /// Solves K x = b for symmetric positive definite K given by its lower triangle
   /// in compressed-column form (Eigen's default: column j's entries are
   /// rows[start[j] .. start[j+1]), all >= j). method: "cg-ml" (relative residual
   /// `tolerance`; dofs interleaved x, y give ML the two translations as near-null
-  /// space) or "amesos-klu". Throws std::runtime_error if the solve fails.
+  /// space), "amesos-klu" or "amesos-mumps". Throws std::runtime_error if the
+  /// solve fails.
   std::vector<double> trilinos_solve(int n, const int *start, const int *rows, const double *values,
                                      const std::vector<double> &b, const std::string &method,
                                      double tolerance, TrilinosReport &report);

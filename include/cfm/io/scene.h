@@ -67,8 +67,9 @@ namespace cfm::io
     /// `subsection Initial state`: rest, static or damped relaxation (dynamics/prestress.h).
     std::string                     initial_state = "rest";
     dynamics::RelaxationSettings    relaxation;
-    /// `Linear solver` of a static start: "auto" (CHOLMOD on one process, Amesos
-    /// KLU on a per-rank model on several ranks), cholmod, amesos-klu or cg-ml.
+    /// `Linear solver` of a static start: "auto" (CHOLMOD on one process, MUMPS
+    /// on a per-rank model on several ranks), cholmod, amesos-klu, amesos-mumps
+    /// or cg-ml.
     std::string                     static_solver = "auto";
     /// `Simulation/MPI model`: auto, per rank or replicated.
     std::string                     mpi_model = "auto";

@@ -3,6 +3,10 @@
 // each writes report.json and report.md with one row per quantity.
 #pragma once
 
+#include <cfm/mesh/mesh.h>
+#include <cfm/model/model.h>
+
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,8 +32,14 @@ namespace cfm::scenes
     bool all_pass() const;
   };
 
+  /// This rank's part of a model on several ranks: rank 0 gives the whole mesh
+  /// (nullptr on the others; model::build_part in cfm_distributed). Collective.
+  using PartBuilder = std::function<model::Model(const mesh::Mesh *whole, const model::ModelSpec &)>;
+
   /// R1: Mode-I plate, crack-tip interface forces against LEFM (thesis §6.1.1).
-  Report reproduce_r1(bool quick);
+  /// On several ranks with `build_part`: the per-rank model and the distributed
+  /// solve (every rank returns the same report).
+  Report reproduce_r1(bool quick, const PartBuilder &build_part = {});
 
   /// R2: the particle generator's statistics against Table 4-1 (thesis §4.4.1);
   /// writes its domain's .geo into `directory`.
