@@ -442,17 +442,6 @@ namespace
     return cfm::mesh::orientation_statistics(mesh, tags);
   }
 
-  /// Rank 0's plain values (a trivially copyable type) on every rank.
-  template <typename T>
-  void broadcast_bytes(std::vector<T> &x)
-  {
-    static_assert(std::is_trivially_copyable_v<T>);
-    unsigned long long n = x.size();
-    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
-    x.resize(n);
-    MPI_Bcast(x.data(), int(n * sizeof(T)), MPI_CHAR, 0, MPI_COMM_WORLD);
-  }
-
   int run(const std::string &prm_file, const std::string &output_override, bool quiet,
           const bool strict, const std::vector<std::string> &set_arguments,
           const std::string &restart_from)
@@ -581,14 +570,14 @@ namespace
           {
             for (auto &tool : scene.solver.tools)
               if (!tool.curve.empty())
-                broadcast_bytes(tool.vertices);
+                dynamics::broadcast_records(tool.vertices);
             std::vector<mesh::MeshStatistics> s(1, mesh_stats);
-            broadcast_bytes(s);
+            dynamics::broadcast_records(s);
             mesh_stats = s[0];
             std::vector<mesh::OrientationStatistics> o;
             if (orientation)
               o.push_back(*orientation);
-            broadcast_bytes(o);
+            dynamics::broadcast_records(o);
             orientation.reset();
             if (!o.empty())
               orientation = o[0];

@@ -89,7 +89,7 @@ namespace cfm::dynamics
   }
 
   std::vector<char> exchange_bytes(const std::vector<std::vector<char>> &out,
-                                   std::vector<std::size_t> &bytes_from)
+                                   std::vector<std::size_t> &bytes_from, const MPI_Comm comm)
   {
     const int        ranks = int(out.size());
     std::vector<int> send_counts(ranks), send_at(ranks), receive_counts(ranks), receive_at(ranks);
@@ -108,10 +108,10 @@ namespace cfm::dynamics
             flat.insert(flat.end(), out[r].begin(), out[r].end());
           }
       }
-    MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, communicator);
+    MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm);
     for (int r = 0; r < ranks; ++r)
       most[1] += (unsigned long long)receive_counts[r];
-    MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_UNSIGNED_LONG_LONG, MPI_MAX, communicator);
+    MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm);
     if (most[0] >= (1ull << 31) || most[1] >= (1ull << 31))
       throw std::runtime_error("an exchange between the ranks moves more than 2 GiB through one "
                                "rank; run on more ranks");
@@ -120,7 +120,7 @@ namespace cfm::dynamics
       receive_at[r] = total, total += receive_counts[r];
     std::vector<char> in(static_cast<std::size_t>(total));
     MPI_Alltoallv(flat.data(), send_counts.data(), send_at.data(), MPI_BYTE, in.data(),
-                  receive_counts.data(), receive_at.data(), MPI_BYTE, communicator);
+                  receive_counts.data(), receive_at.data(), MPI_BYTE, comm);
     bytes_from.assign(receive_counts.begin(), receive_counts.end());
     return in;
   }

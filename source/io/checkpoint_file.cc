@@ -8,6 +8,7 @@
 // (remap below): no rank reads more than its share of the old ranks' data.
 #include "hdf5_support.h"
 
+#include <cfm/dynamics/parallel.h>
 #include <cfm/io/checkpoint_file.h>
 
 #include <algorithm>
@@ -94,50 +95,6 @@ namespace cfm::io
       x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
       x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
       return x ^ (x >> 31);
-    }
-
-    /// MPI_Alltoallv of values of type T, per destination rank; returns what
-    /// each source sent, end to end in rank order (and the counts per source).
-    template <typename T>
-    std::vector<T> all_to_all(const std::vector<std::vector<T>> &out, MPI_Comm comm,
-                            std::vector<int> *received_counts = nullptr)
-    {
-      const int        ranks = int(out.size());
-      std::vector<int> send_counts(ranks), send_at(ranks), receive_counts(ranks), receive_at(ranks);
-      std::vector<T>   flat;
-      // MPI counts are ints: more than 2 GiB from one rank (a huge part restarted
-      // on far fewer ranks) is refused on every rank rather than overflowed.
-      std::size_t sent = 0;
-      for (const auto &o : out)
-        sent += o.size() * sizeof(T);
-      unsigned long long most[2] = {sent, 0};
-      for (int r = 0; r < ranks; ++r)
-        {
-          send_at[r]     = int(flat.size() * sizeof(T));
-          send_counts[r] = int(out[r].size() * sizeof(T));
-          flat.insert(flat.end(), out[r].begin(), out[r].end());
-        }
-      MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm);
-      for (int r = 0; r < ranks; ++r)
-        most[1] += (unsigned long long)(receive_counts[r] < 0 ? 0 : receive_counts[r]);
-      MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm);
-      if (most[0] > (unsigned long long)std::numeric_limits<int>::max() ||
-          most[1] > (unsigned long long)std::numeric_limits<int>::max())
-        throw std::runtime_error("restarting on this rank count moves more than 2 GiB through one "
-                                 "rank in one step; restart on more ranks");
-      int total = 0;
-      for (int r = 0; r < ranks; ++r)
-        receive_at[r] = total, total += receive_counts[r];
-      std::vector<T> in(std::size_t(total) / sizeof(T));
-      MPI_Alltoallv(flat.data(), send_counts.data(), send_at.data(), MPI_BYTE, in.data(),
-                    receive_counts.data(), receive_at.data(), MPI_BYTE, comm);
-      if (received_counts)
-        {
-          received_counts->resize(ranks);
-          for (int r = 0; r < ranks; ++r)
-            (*received_counts)[r] = receive_counts[r] / int(sizeof(T));
-        }
-      return in;
     }
 
     /// A checkpoint written on R ranks, read on M others. Old rank r's data is
@@ -281,7 +238,7 @@ namespace cfm::io
               std::memcpy(&o[o.size() - record], &position, sizeof position);
               std::memcpy(&o[o.size() - row], &rows[slot * row], row);
             }
-        const auto        in = all_to_all(out, comm);
+        const auto        in = dynamics::exchange_records(out, nullptr, comm);
         const std::size_t n  = indices.at(item.tag.index).keys.size();
         item.data.assign(n * row, 0);
         if (row > 0 && in.size() != n * record)
@@ -381,35 +338,27 @@ namespace cfm::io
             auto &o = asks[scramble(needed[e]) % std::uint64_t(ranks)];
             o.insert(o.end(), {needed[e], std::uint64_t(e)});
           }
-        std::vector<int> held_from, asked_from;
-        const auto       held  = all_to_all(to_directory, comm, &held_from);
-        const auto       asked = all_to_all(asks, comm, &asked_from);
+        std::vector<int> held_from, asked_from; // per value, its source
+        const auto       held  = dynamics::exchange_records(to_directory, &held_from, comm);
+        const auto       asked = dynamics::exchange_records(asks, &asked_from, comm);
         // 2. The directory: whom each reader sends which row.
         std::unordered_map<std::uint64_t, std::pair<int, std::uint64_t>> where; // key -> reader, slot
         std::uint64_t problems[2] = {0, 0};                                      // unknown, twice
-        {
-          std::size_t at = 0;
-          for (int q = 0; q < ranks; ++q)
-            for (int i = 0; i < held_from[q]; i += 2, at += 2)
-              if (!where.emplace(held[at], std::make_pair(q, held[at + 1])).second)
-                ++problems[1];
-        }
+        for (std::size_t at = 0; at + 1 < held.size(); at += 2)
+          if (!where.emplace(held[at], std::make_pair(held_from[at], held[at + 1])).second)
+            ++problems[1];
         std::vector<std::vector<std::uint64_t>> orders(static_cast<std::size_t>(ranks));
-        {
-          std::size_t at = 0;
-          for (int p = 0; p < ranks; ++p)
-            for (int i = 0; i < asked_from[p]; i += 2, at += 2)
+        for (std::size_t at = 0; at + 1 < asked.size(); at += 2)
+          {
+            const auto it = where.find(asked[at]);
+            if (it == where.end())
               {
-                const auto it = where.find(asked[at]);
-                if (it == where.end())
-                  {
-                    ++problems[0];
-                    continue;
-                  }
-                auto &o = orders[std::size_t(it->second.first)];
-                o.insert(o.end(), {it->second.second, std::uint64_t(p), asked[at + 1]});
+                ++problems[0];
+                continue;
               }
-        }
+            auto &o = orders[std::size_t(it->second.first)];
+            o.insert(o.end(), {it->second.second, std::uint64_t(asked_from[at]), asked[at + 1]});
+          }
         MPI_Allreduce(MPI_IN_PLACE, problems, 2, MPI_UINT64_T, MPI_SUM, comm);
         if (problems[0] || problems[1])
           throw std::runtime_error(
@@ -418,7 +367,7 @@ namespace cfm::io
             (problems[1] ? ", " + std::to_string(problems[1]) + " are there twice" : std::string()) +
             " (written for another mesh or model?)");
         // 3. The orders to the readers.
-        const auto order = all_to_all(orders, comm);
+        const auto order = dynamics::exchange_records(orders, nullptr, comm);
         for (std::size_t at = 0; at + 2 < order.size(); at += 3)
           plan.send[std::size_t(order[at + 1])].emplace_back(order[at], order[at + 2]);
         return plans.emplace(index, std::move(plan)).first->second;
@@ -642,16 +591,8 @@ namespace cfm::io
             if (auto first = remap.take_error(); !first.empty()) // (the cause, before what it led to)
               failure = std::move(first);
             // Agreed: the lowest failing rank's message on every rank.
-            int who = failure.empty() ? ranks : rank;
-            MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, comm);
-            if (who < ranks)
-              {
-                int length = int(failure.size());
-                MPI_Bcast(&length, 1, MPI_INT, who, comm);
-                failure.resize(std::size_t(length));
-                MPI_Bcast(failure.data(), length, MPI_CHAR, who, comm);
-                throw std::runtime_error(failure);
-              }
+            if (dynamics::first_failure(failure, comm))
+              throw std::runtime_error(failure);
             if (carried)
               items.emplace(name, std::move(item));
           }

@@ -16,6 +16,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -84,16 +85,18 @@ namespace cfm::dynamics
   /// becomes the lowest failing rank's message on every rank. Collective.
   bool first_failure(std::string &failure, MPI_Comm comm);
 
-  /// Plain records sent to other ranks of the solver's communicator (one
-  /// MPI_Alltoallv): out[r] goes to rank r; returns what every rank sent here,
-  /// end to end in rank order, and with `from` each record's source rank. With
-  /// one entry in `out` (one rank, or a whole model on this process alone) no
-  /// MPI call: out[0] itself. More than 2 GiB through one rank is refused on
-  /// every rank. Collective.
+  MPI_Comm solver_communicator();
+
+  /// Plain records sent to other ranks of comm (one MPI_Alltoallv): out[r] goes
+  /// to rank r; returns what every rank sent here, end to end in rank order, and
+  /// with `from` each record's source rank. With one entry in `out` (one rank,
+  /// or a whole model on this process alone) no MPI call: out[0] itself. More
+  /// than 2 GiB through one rank is refused on every rank. Collective.
   std::vector<char> exchange_bytes(const std::vector<std::vector<char>> &out,
-                                   std::vector<std::size_t> &bytes_from);
+                                   std::vector<std::size_t> &bytes_from, MPI_Comm comm);
   template <typename T>
-  std::vector<T> exchange_records(const std::vector<std::vector<T>> &out, std::vector<int> *from = nullptr)
+  std::vector<T> exchange_records(const std::vector<std::vector<T>> &out, std::vector<int> *from = nullptr,
+                                  MPI_Comm comm = solver_communicator())
   {
     static_assert(std::is_trivially_copyable_v<T>, "records travel as bytes");
     if (out.size() == 1)
@@ -110,7 +113,7 @@ namespace cfm::dynamics
           std::memcpy(bytes[r].data(), out[r].data(), bytes[r].size());
       }
     std::vector<std::size_t> bytes_from;
-    const auto               in = exchange_bytes(bytes, bytes_from);
+    const auto               in = exchange_bytes(bytes, bytes_from, comm);
     std::vector<T>           records(in.size() / sizeof(T));
     if (!records.empty())
       std::memcpy(records.data(), in.data(), in.size());
@@ -121,6 +124,22 @@ namespace cfm::dynamics
           from->insert(from->end(), bytes_from[r] / sizeof(T), int(r));
       }
     return records;
+  }
+
+  /// Rank 0's plain records on every rank of comm (the others' vectors resized
+  /// to them). Collective.
+  template <typename T>
+  void broadcast_records(std::vector<T> &x, MPI_Comm comm = solver_communicator())
+  {
+    static_assert(std::is_trivially_copyable_v<T>, "records travel as bytes");
+    unsigned long long n = x.size();
+    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
+    x.resize(n);
+    auto                 *bytes = reinterpret_cast<char *>(x.data());
+    const std::size_t     total = n * sizeof(T);
+    constexpr std::size_t piece = std::size_t(1) << 30; // (MPI counts are ints)
+    for (std::size_t at = 0; at < total; at += piece)
+      MPI_Bcast(bytes + at, int(std::min(piece, total - at)), MPI_CHAR, 0, comm);
   }
 
   /// Sets a per-rank model's total_cells and total_points (collective).
