@@ -98,10 +98,8 @@ namespace cfm::scenes
       pins.insert(pins.end(), {{unsigned(2 * bottom), 0.0}, {unsigned(2 * bottom + 1), 0.0}});
     if (const long top = nearest_owned_node(model, 0, half_rows * hr, spread); top >= 0)
       pins.push_back({unsigned(2 * top), 0.0});
-    dynamics::StaticOptions direct;
-    if (spread)
-      direct.method = "amesos-mumps"; // (cholmod runs in one process)
-    const auto solution = dynamics::solve_linear_static(model, load, pins, direct);
+    // (On ranks the default cholmod becomes the distributed solver.)
+    const auto solution = dynamics::solve_linear_static(model, load, pins);
 
     // Force per ligament edge: both of its interface points (nodal integration).
     const unsigned n_report = 10;

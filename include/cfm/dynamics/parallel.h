@@ -85,6 +85,7 @@ namespace cfm::dynamics
   /// becomes the lowest failing rank's message on every rank. Collective.
   bool first_failure(std::string &failure, MPI_Comm comm);
 
+  /// The communicator the solver uses (MPI_COMM_WORLD unless restricted).
   MPI_Comm solver_communicator();
 
   /// Plain records sent to other ranks of comm (one MPI_Alltoallv): out[r] goes
@@ -185,8 +186,6 @@ namespace cfm::dynamics
   /// restricted; 0 and 1 when MPI is not initialised).
   int mpi_rank();
   int mpi_size();
-  /// The communicator itself (MPI_COMM_WORLD unless restricted).
-  MPI_Comm solver_communicator();
   /// Makes this process a world of its own (for benchmarks that time 1 rank
   /// inside a 2-rank launch), or undoes it.
   void restrict_to_this_rank(bool on);
